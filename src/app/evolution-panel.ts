@@ -1,0 +1,205 @@
+// The evolution panel: one run per individual type (kept in the page's storage), the form that sets
+// a run up, Start/Pause, Reset, the history charts and the CSV. The loop drives the active run.
+import { createRun, type EvolutionRun } from '../core/evolution.ts';
+import type { IndividualType } from '../core/types.ts';
+import type { EvaluatorPool } from '../../workers/pool.ts';
+import type { PageCharts } from './charts.ts';
+import { byId, EvolutionForm } from './controls.ts';
+import { EvolutionLoop, type LoopState } from './evolution-loop.ts';
+import { historyCsv, type PresetSetup } from './files.ts';
+import type { Notices } from './notices.ts';
+import type { Walk } from './share.ts';
+import type { StatusLine } from './status-line.ts';
+import type { PageStorage } from './storage.ts';
+
+/** Least time between two saves of a running evolution, ms. */
+const SAVE_INTERVAL_MS = 1500;
+
+export interface EvolutionPanelParts {
+  pool: EvaluatorPool;
+  storage: PageStorage;
+  charts: PageCharts;
+  notices: Notices;
+  status: StatusLine;
+  download(name: string, type: string, text: string): void;
+}
+
+export interface EvolutionPanelEvents {
+  /** The active run found a better walker. */
+  bestChanged(run: EvolutionRun): void;
+  /** A run was started afresh: the walker on screen follows its best from now on. */
+  started(): void;
+  /** The active run was reset (deleted). */
+  reset(): void;
+}
+
+export class EvolutionPanel {
+  readonly form = new EvolutionForm();
+  private readonly loop: EvolutionLoop;
+  private readonly storedRuns: Map<IndividualType, EvolutionRun>;
+  private active: IndividualType = 3;
+  private lastSaved = 0;
+
+  constructor(
+    private readonly parts: EvolutionPanelParts,
+    private readonly events: EvolutionPanelEvents,
+  ) {
+    this.storedRuns = parts.storage.loadAllRuns();
+    this.loop = new EvolutionLoop((run, genomes) => parts.pool.evaluate(run.settings.type, run.settings.simulation, genomes), {
+      generation: (run, seconds) => this.onGeneration(run, seconds),
+      state: (state) => this.onLoopState(state),
+      trouble: (message) => parts.notices.show(`Evolution: ${message}.`, 'warning', 'evolution'),
+    });
+    byId<HTMLFormElement>('evolution-form').addEventListener('submit', (event) => {
+      event.preventDefault();
+      this.startOrPause();
+    });
+    byId('reset').addEventListener('click', () => this.resetRun());
+    byId('download-csv').addEventListener('click', () => this.downloadCsv());
+  }
+
+  get activeType(): IndividualType {
+    return this.active;
+  }
+
+  get run(): EvolutionRun | null {
+    return this.loop.run;
+  }
+
+  get state(): LoopState {
+    return this.loop.state;
+  }
+
+  /** The best walker of the active run, if any. */
+  bestWalk(): Walk | null {
+    const run = this.loop.run;
+    if (!run?.best) return null;
+    return { type: run.best.type, settings: run.settings.simulation, genes: run.best.genes };
+  }
+
+  /** Makes `type` the active type: its stored run (if any) in the loop, the form and the charts. */
+  switchRun(type: IndividualType): void {
+    if (this.loop.run && this.loop.run.history.length > 0) this.save(this.loop.run, true);
+    this.active = type;
+    const run = this.storedRuns.get(type) ?? null;
+    this.loop.load(run);
+    if (run) this.form.write(run.settings);
+    else this.form.type.value = String(type);
+    this.parts.status.resetRate();
+    this.showRunCharts();
+    this.onLoopState(this.loop.state);
+  }
+
+  /**
+   * The evolution form as `setup` says (type, model options, evaluation seconds and optimiser), so
+   * that Start evolves the same way. Never while the form belongs to a run in progress, nor when the
+   * setup's type has one (its run keeps its own settings). @returns whether the form was set.
+   */
+  setUpForm(setup: PresetSetup, hint: string): boolean {
+    const busy = this.loop.state === 'running' || this.loop.state === 'pausing' || inProgress(this.loop.run);
+    if (busy || inProgress(this.storedRuns.get(setup.type))) return false;
+    if (setup.type !== this.active) this.switchRun(setup.type);
+    this.form.writeSetup(setup);
+    this.onLoopState(this.loop.state);
+    byId('form-hint').textContent = hint;
+    return true;
+  }
+
+  /** Saves the active run now (the page is going away). */
+  flush(): void {
+    if (this.loop.run && this.loop.run.history.length > 0) this.save(this.loop.run, true);
+  }
+
+  private comparisonRuns(): Map<IndividualType, { label: string; history: EvolutionRun['history'] }> {
+    const runs = new Map<IndividualType, { label: string; history: EvolutionRun['history'] }>();
+    for (const [type, run] of this.storedRuns) {
+      if (run.history.length > 0) runs.set(type, { label: `type ${type} (${run.settings.optimizer === 'ga' ? 'GA' : 'CMA-ES'})`, history: run.history });
+    }
+    return runs;
+  }
+
+  private showRunCharts(): void {
+    this.parts.charts.showHistory(this.loop.run?.history ?? []);
+    this.parts.charts.showComparison(this.comparisonRuns());
+  }
+
+  private save(run: EvolutionRun, force = false): void {
+    const now = performance.now();
+    if (!force && now - this.lastSaved < SAVE_INTERVAL_MS) return;
+    this.lastSaved = now;
+    const problem = this.parts.storage.saveRun(run);
+    if (problem) this.parts.notices.show(`Saving the run: ${problem}.`, 'warning', 'save');
+  }
+
+  private onGeneration(run: EvolutionRun, seconds: number): void {
+    const previousBest = this.storedRuns.get(run.settings.type)?.best?.fitness ?? null;
+    this.storedRuns.set(run.settings.type, run);
+    this.parts.status.recordGeneration(run, seconds);
+    this.save(run);
+    this.showRunCharts();
+    if (run.best && run.best.fitness !== previousBest) this.events.bestChanged(run);
+  }
+
+  private onLoopState(state: LoopState): void {
+    const start = byId<HTMLButtonElement>('start');
+    start.textContent = { idle: 'Start', running: 'Pause', pausing: 'Pausing…', paused: 'Resume' }[state];
+    start.disabled = state === 'pausing';
+    const hasGenerations = inProgress(this.loop.run);
+    this.form.lockRunFields(hasGenerations || state === 'running' || state === 'pausing');
+    this.form.lockType(state === 'running' || state === 'pausing');
+    byId('form-hint').textContent = hasGenerations
+      ? 'This run keeps its settings; reset it to change them, or pick another type (each type keeps its own run).'
+      : state === 'running'
+        ? ''
+        : 'Set up the run, then start it.';
+    if (state === 'paused' && this.loop.run) this.save(this.loop.run, true);
+    this.parts.status.schedule();
+  }
+
+  private startOrPause(): void {
+    const state = this.loop.state;
+    if (state === 'running') {
+      this.loop.pause();
+      return;
+    }
+    if (state === 'idle' || !this.loop.run) {
+      try {
+        const run = createRun(this.form.read());
+        this.storedRuns.set(run.settings.type, run);
+        this.loop.load(run);
+      } catch (error) {
+        this.parts.notices.show(`Cannot start: ${error instanceof Error ? error.message : String(error)}.`, 'error', 'form');
+        return;
+      }
+      this.parts.notices.clear('form');
+      this.events.started();
+    }
+    this.loop.start();
+  }
+
+  private resetRun(): void {
+    const generations = this.loop.run?.history.length ?? 0;
+    if (generations > 0 && !window.confirm(`Reset the type-${this.active} run? Its ${generations} generations and its best walker are deleted.`)) return;
+    this.loop.load(null);
+    this.storedRuns.delete(this.active);
+    this.parts.storage.removeRun(this.active);
+    this.parts.status.resetRate();
+    this.showRunCharts();
+    this.events.reset();
+    this.onLoopState(this.loop.state);
+  }
+
+  private downloadCsv(): void {
+    const run = this.loop.run;
+    if (!run || run.history.length === 0) {
+      this.parts.notices.show('No history yet: start the evolution first.', 'info', 'csv');
+      return;
+    }
+    this.parts.download(`walker-type${run.settings.type}-${run.settings.optimizer}-seed${run.settings.seed}.csv`, 'text/csv', historyCsv(run));
+  }
+}
+
+/** A run with generations keeps its settings (the form shows them, locked). */
+function inProgress(run: EvolutionRun | null | undefined): boolean {
+  return (run?.history.length ?? 0) > 0;
+}

@@ -1,0 +1,75 @@
+// The status line at the top: the active type's generation, best F, the loop's state, the
+// evaluations per second (smoothed) and the busy workers. Redrawn at most once a frame.
+import type { EvolutionRun } from '../core/evolution.ts';
+import type { IndividualType } from '../core/types.ts';
+import type { LoopState } from './evolution-loop.ts';
+
+export interface StatusSource {
+  activeType(): IndividualType;
+  run(): EvolutionRun | null;
+  state(): LoopState;
+  poolSize(): number;
+}
+
+/** Weight of the newest generation's rate in the smoothed evaluations/s. */
+const RATE_SMOOTHING = 0.3;
+
+export class StatusLine {
+  private evaluationsPerSecond: number | null = null;
+  private workersBusy = 0;
+  private scheduled = false;
+
+  constructor(
+    private readonly node: HTMLElement,
+    private readonly source: StatusSource,
+  ) {}
+
+  setBusy(busy: number): void {
+    this.workersBusy = busy;
+    this.schedule();
+  }
+
+  /** Folds a generation's rate into the evaluations/s shown. */
+  recordGeneration(run: EvolutionRun, seconds: number): void {
+    const record = run.history[run.history.length - 1]!;
+    const before = run.history[run.history.length - 2]?.evaluations ?? 0;
+    const rate = (record.evaluations - before) / Math.max(seconds, 1e-3);
+    this.evaluationsPerSecond = this.evaluationsPerSecond === null ? rate : (1 - RATE_SMOOTHING) * this.evaluationsPerSecond + RATE_SMOOTHING * rate;
+    this.schedule();
+  }
+
+  /** Another run (or none): its rate is not yet known. */
+  resetRate(): void {
+    this.evaluationsPerSecond = null;
+    this.schedule();
+  }
+
+  schedule(): void {
+    if (this.scheduled) return;
+    this.scheduled = true;
+    requestAnimationFrame(() => {
+      this.scheduled = false;
+      this.render();
+    });
+  }
+
+  private render(): void {
+    const run = this.source.run();
+    const state = this.source.state();
+    const generations = run?.history.length ?? 0;
+    const best = run?.best?.fitness;
+    const parts = [
+      `Type ${this.source.activeType()}`,
+      `generation ${generations}`,
+      `best F ${best === undefined ? '—' : best.toFixed(4)}`,
+      { idle: 'not started', running: 'running', pausing: 'pausing', paused: 'paused' }[state],
+    ];
+    if (state === 'running' && this.evaluationsPerSecond !== null) parts.push(`${this.evaluationsPerSecond.toFixed(0)} evaluations/s`);
+    parts.push(`workers busy ${this.workersBusy}/${this.source.poolSize()}`);
+    this.node.textContent = parts.join(' · ');
+    this.node.dataset.generation = String(generations);
+    this.node.dataset.state = state;
+    this.node.dataset.best = best === undefined ? '' : String(best);
+    this.node.dataset.evaluationsPerSecond = this.evaluationsPerSecond === null ? '' : String(this.evaluationsPerSecond);
+  }
+}

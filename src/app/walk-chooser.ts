@@ -1,0 +1,147 @@
+// What goes on screen, from where: the run's best, a preset of the gallery, a share link, an
+// imported genome file, a random genome; and the share/export/import buttons. Keeps the gallery.
+import { randomGenes, typeInfo } from '../core/genome.ts';
+import { Random } from '../core/random.ts';
+import type { IndividualType } from '../core/types.ts';
+import { byId, element } from './controls.ts';
+import type { EvolutionPanel } from './evolution-panel.ts';
+import { genomeJson, parseGenomeJson, parsePresets, presetSetup, type Preset } from './files.ts';
+import type { Notices } from './notices.ts';
+import { decodeShareLink, isShareLink, type Walk } from './share.ts';
+import type { PageMemory } from './storage.ts';
+import { sameWalk, type WalkerPanel } from './walker-panel.ts';
+
+export interface WalkChooserParts {
+  walker: WalkerPanel;
+  evolution: EvolutionPanel;
+  notices: Notices;
+  download(name: string, type: string, text: string): void;
+}
+
+export class WalkChooser {
+  private presets: Preset[] = [];
+
+  constructor(private readonly parts: WalkChooserParts) {
+    byId('show-best').addEventListener('click', () => this.showBest());
+    byId('copy-link').addEventListener('click', () => this.copyLink());
+    byId('export-genome').addEventListener('click', () => {
+      const walk = parts.walker.screen.walk;
+      parts.download(`walker-type${walk.type}.json`, 'application/json', genomeJson(walk, parts.walker.shownFitness()));
+    });
+    byId<HTMLInputElement>('import-genome').addEventListener('change', (event) => void this.importFile(event.target as HTMLInputElement));
+    window.addEventListener('hashchange', () => this.applyHash(parts.walker.screen.walk));
+  }
+
+  showBest(): void {
+    const best = this.parts.evolution.bestWalk();
+    if (best) this.parts.walker.show(best, 'best', `generation ${this.parts.evolution.run!.history.length}`);
+  }
+
+  showPreset(preset: Preset): void {
+    this.parts.evolution.setUpForm(presetSetup(preset), `Set up as “${preset.name}” was evolved: Start evolves the same way.`);
+    this.parts.walker.show(preset, 'preset', preset.name);
+  }
+
+  /** After the user picked another type: its run's best, else its first preset, else a random genome. */
+  typeSelected(type: IndividualType): void {
+    const { walker } = this.parts;
+    if (walker.screen.walk.type !== type || walker.screen.source === 'best') {
+      if (this.parts.evolution.bestWalk()) this.showBest();
+      else {
+        const preset = this.presets.find((p) => p.type === type);
+        if (preset) this.showPreset(preset);
+        else walker.show({ type, settings: walker.screen.walk.settings, genes: randomGenes(type, new Random(Date.now() >>> 0)) }, 'random', '');
+      }
+    }
+  }
+
+  /** The first walker on screen: the link's, else the one remembered, else the run's best, else the first preset. */
+  async open(memory: PageMemory | null): Promise<void> {
+    const { walker, evolution } = this.parts;
+    const fallback: Walk = memory?.onScreen ??
+      evolution.bestWalk() ?? { type: evolution.activeType, settings: evolution.form.read().simulation, genes: randomGenes(evolution.activeType, new Random(1)) };
+    walker.place({ walk: fallback, source: 'random', detail: '' });
+    // The presets first: a walker on screen that is one is shown as it (and sets up the form).
+    this.presets = await this.loadPresets();
+    this.renderPresets();
+    if (this.applyHash(fallback)) return;
+    const remembered = memory?.onScreen ? this.presetOf(memory.onScreen) : undefined;
+    if (remembered) this.showPreset(remembered);
+    else if (memory?.onScreen) walker.show(memory.onScreen, 'edited', '');
+    else if (evolution.bestWalk()) this.showBest();
+    else if (this.presets[0]) this.showPreset(this.presets[0]); // first open: the evolution panel starts on the preset's type too
+    else walker.show({ ...fallback, genes: randomGenes(fallback.type, new Random(Date.now() >>> 0)) }, 'random', '');
+  }
+
+  /** The preset a walk is, if any (a reload or a link of an unedited preset). */
+  private presetOf(walk: Walk): Preset | undefined {
+    return this.presets.find((preset) => sameWalk(preset, walk));
+  }
+
+  private applyHash(fallback: Walk): boolean {
+    if (!isShareLink(location.hash)) return false;
+    const { notices, evolution, walker } = this.parts;
+    const decoded = decodeShareLink(location.hash, fallback);
+    if (decoded.problems.length > 0) {
+      notices.show(
+        `This link could not be read as it is: ${decoded.problems.join('; ')}. Showing the nearest valid walker instead (${decoded.repairs.join('; ') || 'nothing changed'}).`,
+        'error',
+        'link',
+      );
+    } else {
+      notices.clear('link');
+    }
+    const best = evolution.bestWalk();
+    const preset = decoded.problems.length === 0 ? this.presetOf(decoded.walk) : undefined;
+    if (best && sameWalk(best, decoded.walk)) walker.show(decoded.walk, 'best', `generation ${evolution.run!.history.length}`);
+    else if (preset) this.showPreset(preset);
+    else walker.show(decoded.walk, 'link', '');
+    return true;
+  }
+
+  private async importFile(input: HTMLInputElement): Promise<void> {
+    const file = input.files?.[0];
+    input.value = '';
+    if (!file) return;
+    try {
+      this.parts.walker.show(parseGenomeJson(await file.text()), 'file', file.name);
+    } catch (error) {
+      this.parts.notices.show(`${file.name} is not a genome this page reads: ${error instanceof Error ? error.message : String(error)}.`, 'error', 'import');
+    }
+  }
+
+  private copyLink(): void {
+    const { notices } = this.parts;
+    const url = location.href;
+    navigator.clipboard?.writeText(url).then(
+      () => notices.show('Share link copied.', 'info', 'copy'),
+      () => notices.show(`Copy this link: ${url}`, 'info', 'copy'),
+    ) ?? notices.show(`Copy this link: ${url}`, 'info', 'copy');
+  }
+
+  private async loadPresets(): Promise<Preset[]> {
+    try {
+      const response = await fetch('./presets.json', { cache: 'no-cache' });
+      if (!response.ok) return [];
+      const parsed = parsePresets(await response.json());
+      if (parsed.skipped.length > 0) this.parts.notices.show(`Presets: ${parsed.skipped.length} entries skipped (${parsed.skipped[0]}).`, 'warning', 'presets');
+      return parsed.presets;
+    } catch {
+      return []; // no gallery (yet), or not JSON: the page works without it
+    }
+  }
+
+  private renderPresets(): void {
+    const list = byId('presets');
+    list.replaceChildren(
+      ...this.presets.map((preset) => {
+        const title = [preset.description, typeInfo(preset.type).label].filter((t) => t !== '').join(' — ');
+        const button = element('button', { type: 'button', title }, preset.name);
+        if (preset.fitness !== null) button.append(element('span', { class: 'muted' }, ` F ${preset.fitness.toFixed(3)}`));
+        button.addEventListener('click', () => this.showPreset(preset));
+        return button;
+      }),
+    );
+    byId('presets-section').hidden = this.presets.length === 0;
+  }
+}
