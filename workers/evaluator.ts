@@ -1,6 +1,7 @@
 // The worker's loop body, host-agnostic: a pure function of a request, given ammo.js.
 import type { AmmoModule } from '../src/physics/ammo.ts';
 import { simulate } from '../src/physics/simulate.ts';
+import { checkRequest } from './messages.ts';
 import type { Evaluation, WorkerRequest, WorkerResponse } from './protocol.ts';
 
 const EMPTY_MODULES = { H: 0, V: 0, D: 0, S: 0, PA: 0 };
@@ -26,8 +27,15 @@ export function handleRequest(ammo: AmmoModule, request: WorkerRequest): { respo
   return { response: { op: 'simulated', id: request.id, result }, transfer };
 }
 
-/** Wraps handleRequest so that any failure becomes an error response, never a dead worker. */
-export async function respond(ammo: Promise<AmmoModule>, request: WorkerRequest): Promise<{ response: WorkerResponse; transfer: ArrayBuffer[] }> {
+/** Checks a request and wraps handleRequest, so that any failure becomes an error response (naming
+ *  the field of a malformed request), never a dead worker. */
+export async function respond(ammo: Promise<AmmoModule>, data: unknown): Promise<{ response: WorkerResponse; transfer: ArrayBuffer[] }> {
+  const checked = checkRequest(data);
+  if (!checked.ok) {
+    const id = (data as { id?: unknown } | null)?.id;
+    return { response: { op: 'error', id: typeof id === 'number' ? id : -1, message: `malformed request: ${checked.message}` }, transfer: [] };
+  }
+  const request = checked.value;
   try {
     return handleRequest(await ammo, request);
   } catch (error) {

@@ -4,13 +4,14 @@
 import type { SimulationSettings } from '../src/core/settings.ts';
 import type { IndividualType } from '../src/core/types.ts';
 import type { SimulationResult } from '../src/physics/simulate.ts';
+import { checkResponse } from './messages.ts';
 import type { Evaluation, WorkerRequest, WorkerResponse } from './protocol.ts';
 
 /** The little the pool needs of a worker. */
 export interface WorkerHandle {
   post(request: WorkerRequest): void;
-  /** Called with every response. */
-  onResponse(listener: (response: WorkerResponse) => void): void;
+  /** Called with every message of the worker (checked by the pool before use). */
+  onResponse(listener: (response: unknown) => void): void;
   /** Called once if the worker throws outside a request or exits. */
   onFailure(listener: (reason: string) => void): void;
   terminate(): void;
@@ -145,8 +146,15 @@ export class EvaluatorPool {
 
   private listen(slot: Slot): void {
     const handle = slot.handle;
-    handle.onResponse((response) => {
-      if (slot.handle !== handle || !slot.task || response.id !== slot.requestId) return;
+    handle.onResponse((data) => {
+      if (slot.handle !== handle || !slot.task) return;
+      const checked = checkResponse(data);
+      if (!checked.ok) {
+        this.fail(slot, `a malformed answer (${checked.message})`);
+        return;
+      }
+      const response = checked.value;
+      if (response.id !== slot.requestId) return;
       const task = slot.task;
       slot.task = null;
       this.clearTimer(slot);

@@ -29,8 +29,8 @@ export interface EvolutionPanelEvents {
   bestChanged(run: EvolutionRun): void;
   /** A run was started afresh: the walker on screen follows its best from now on. */
   started(): void;
-  /** The active run was reset (deleted). */
-  reset(): void;
+  /** The active run was reset (deleted); it had `generations`. */
+  reset(type: IndividualType, generations: number): void;
 }
 
 export class EvolutionPanel {
@@ -91,18 +91,25 @@ export class EvolutionPanel {
   }
 
   /**
-   * The evolution form as `setup` says (type, model options, evaluation seconds and optimiser), so
-   * that Start evolves the same way. Never while the form belongs to a run in progress, nor when the
-   * setup's type has one (its run keeps its own settings). @returns whether the form was set.
+   * Makes the evolution form follow the walker shown (`name`): its type, and, unless that type has a
+   * run in progress (which keeps its own settings), its model options, evaluation seconds and
+   * optimiser, so that Start evolves walkers like it. A running evolution is never interrupted: the
+   * hint then says how to evolve the walker shown.
    */
-  setUpForm(setup: PresetSetup, hint: string): boolean {
-    const busy = this.loop.state === 'running' || this.loop.state === 'pausing' || inProgress(this.loop.run);
-    if (busy || inProgress(this.storedRuns.get(setup.type))) return false;
+  followWalker(setup: PresetSetup, name: string): void {
+    const hint = byId('form-hint');
+    if (this.loop.state === 'running' || this.loop.state === 'pausing') {
+      if (setup.type !== this.active) hint.textContent = `Evolving type ${this.active}; ${name} is type ${setup.type}: pause, then pick type ${setup.type} to evolve walkers like it.`;
+      return;
+    }
     if (setup.type !== this.active) this.switchRun(setup.type);
+    if (inProgress(this.loop.run)) {
+      hint.textContent = `The type-${setup.type} run in progress keeps its own settings (reset it to evolve as ${name} was set up).`;
+      return;
+    }
     this.form.writeSetup(setup);
     this.onLoopState(this.loop.state);
-    byId('form-hint').textContent = hint;
-    return true;
+    hint.textContent = `Set up like ${name} (type ${setup.type}, ${setup.optimizer === 'ga' ? 'GA' : 'CMA-ES'}, ${setup.simulation.seconds} s evaluations): Start evolves walkers like it.`;
   }
 
   /** Saves the active run now (the page is going away). */
@@ -185,7 +192,7 @@ export class EvolutionPanel {
     this.parts.storage.removeRun(this.active);
     this.parts.status.resetRate();
     this.showRunCharts();
-    this.events.reset();
+    this.events.reset(this.active, generations);
     this.onLoopState(this.loop.state);
   }
 

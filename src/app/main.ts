@@ -58,10 +58,9 @@ const evolution: EvolutionPanel = new EvolutionPanel(
     bestChanged: () => {
       if (walker.screen.source === 'best') chooser.showBest();
     },
-    // Follow the run's best from its first generation on.
-    started: () => walker.place({ ...walker.screen, source: 'best' }),
-    reset: () => {
-      if (walker.screen.source === 'best') walker.relabel('edited', 'the best of the run just reset');
+    started: () => chooser.followRun(),
+    reset: (type, generations) => {
+      if (walker.screen.source === 'best') walker.relabel('kept', `the best of the type-${type} run just reset (it had ${generations} generations)`);
       else walker.renderSource();
     },
   },
@@ -86,8 +85,28 @@ evolution.form.type.addEventListener('change', () => {
 });
 window.addEventListener('pagehide', () => evolution.flush());
 
+/** One notice for every stored entry set aside while opening, with a way to keep them. */
+function reportRejected(): void {
+  const rejected = storage.rejected;
+  if (rejected.length === 0) return;
+  const list = rejected.map((entry) => `${entry.what}: ${entry.reason}`).join('; ');
+  const count = rejected.length === 1 ? 'One saved entry' : `${rejected.length} saved entries`;
+  const stuck = storage.stuck.length > 0 ? ' (the browser refused to move some; they stay where they were)' : '';
+  notices.show(`${count} could not be read and ${rejected.length === 1 ? 'was' : 'were'} set aside, not deleted${stuck}: ${list}. The page opens without ${rejected.length === 1 ? 'it' : 'them'}.`, 'warning', 'rejected', [
+    { label: 'Export them', run: () => download('walker-rejected-storage.json', 'application/json', storage.rejectedJson()) },
+    {
+      label: 'Discard',
+      run: () => {
+        if (!window.confirm('Delete the set-aside entries for good?')) return;
+        storage.discardRejected();
+        notices.clear('rejected');
+      },
+    },
+  ]);
+}
+
 async function startUp(): Promise<void> {
-  for (const problem of storage.problems) notices.show(`Saved state: ${problem}.`, 'warning');
+  reportRejected();
   const memory = storage.loadPage();
   evolution.switchRun(memory?.activeType ?? 3);
   await chooser.open(memory);

@@ -7,7 +7,8 @@
 // −0 kept), so the round trip is exact. Pure: no DOM.
 import { GenomeError, parseIndividualType, typeInfo } from '../core/genome.ts';
 import { DEFAULT_SETTINGS, resolveSettings, SettingsError, type SimulationSettings } from '../core/settings.ts';
-import type { IndividualType } from '../core/types.ts';
+import { shownValue } from '../core/schemas.ts';
+import { INDIVIDUAL_TYPES, type IndividualType } from '../core/types.ts';
 
 export const SHARE_VERSION = 1;
 
@@ -125,7 +126,7 @@ export function decodeShareLink(hash: string, fallback: Walk): DecodedLink {
   }
   const [version, ...rest] = text.split('/');
   if (version !== `v${SHARE_VERSION}`) {
-    const shown = version === undefined || version === '' ? 'none' : `'${version.slice(0, 20)}'`;
+    const shown = version === undefined || version === '' ? 'none' : shownValue(version);
     problems.push(
       /^v\d+$/.test(version ?? '')
         ? `share-link version ${shown} is not one this page reads (it reads v${SHARE_VERSION})`
@@ -141,20 +142,20 @@ export function decodeShareLink(hash: string, fallback: Walk): DecodedLink {
     const eq = field.indexOf('=');
     const key = eq < 0 ? field : field.slice(0, eq);
     if (eq < 0) {
-      problems.push(`field '${key.slice(0, 20)}' has no value`);
+      problems.push(`field ${shownValue(key)} has no value`);
       continue;
     }
-    if (fields.has(key)) problems.push(`field '${key}' appears twice; the last is used`);
+    if (fields.has(key)) problems.push(`field ${shownValue(key)} appears twice; the last is used`);
     fields.set(key, field.slice(eq + 1));
   }
   for (const key of fields.keys()) {
-    if (key !== 't' && key !== 'g' && !SETTING_BY_KEY.has(key)) problems.push(`unknown field '${key.slice(0, 20)}' ignored`);
+    if (key !== 't' && key !== 'g' && !SETTING_BY_KEY.has(key)) problems.push(`unknown field ${shownValue(key)} ignored`);
   }
 
   let type = fallback.type;
   const typeText = fields.get('t');
   if (typeText === undefined) {
-    problems.push('the individual type (t=1..5) is missing');
+    problems.push(`the individual type (t=, one of ${INDIVIDUAL_TYPES.join(', ')}) is missing`);
     repairs.push(`type ${type} kept`);
   } else {
     try {

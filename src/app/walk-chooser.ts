@@ -5,7 +5,7 @@ import { Random } from '../core/random.ts';
 import type { IndividualType } from '../core/types.ts';
 import { byId, element } from './controls.ts';
 import type { EvolutionPanel } from './evolution-panel.ts';
-import { genomeJson, parseGenomeJson, parsePresets, presetSetup, type Preset } from './files.ts';
+import { genomeJson, MAX_FILE_CHARACTERS, parseGenomeJson, parsePresets, presetSetup, type Preset } from './files.ts';
 import type { Notices } from './notices.ts';
 import { decodeShareLink, isShareLink, type Walk } from './share.ts';
 import type { PageMemory } from './storage.ts';
@@ -38,8 +38,24 @@ export class WalkChooser {
   }
 
   showPreset(preset: Preset): void {
-    this.parts.evolution.setUpForm(presetSetup(preset), `Set up as “${preset.name}” was evolved: Start evolves the same way.`);
+    this.parts.evolution.followWalker(presetSetup(preset), `“${preset.name}”`);
     this.parts.walker.show(preset, 'preset', preset.name);
+  }
+
+  /** Start: the view follows the run's best from its first generation on; the walker it replaces is
+   *  one click away. */
+  followRun(): void {
+    const { walker, notices, evolution } = this.parts;
+    const before = walker.screen;
+    walker.place({ ...before, source: 'best' });
+    if (before.source === 'best') return;
+    const name = before.source === 'preset' ? `“${before.detail}”` : 'the walker shown before';
+    notices.show(`The view now follows the type-${evolution.activeType} run's best walker; ${name} is one click away.`, 'info', 'follow', [
+      { label: `Show ${before.source === 'preset' ? before.detail : 'it'}`, run: () => {
+        notices.clear('follow');
+        walker.show(before.walk, before.source, before.detail);
+      } },
+    ]);
   }
 
   /** After the user picked another type: its run's best, else its first preset, else a random genome. */
@@ -78,24 +94,37 @@ export class WalkChooser {
     return this.presets.find((preset) => sameWalk(preset, walk));
   }
 
+  /** Shows the link's walker. A text that is no link of this page at all (another version, not a
+   *  link) changes nothing on screen. @returns whether a walker of the link is shown. */
   private applyHash(fallback: Walk): boolean {
     if (!isShareLink(location.hash)) return false;
     const { notices, evolution, walker } = this.parts;
     const decoded = decodeShareLink(location.hash, fallback);
+    const unread = decoded.walk === fallback;
     if (decoded.problems.length > 0) {
       notices.show(
-        `This link could not be read as it is: ${decoded.problems.join('; ')}. Showing the nearest valid walker instead (${decoded.repairs.join('; ') || 'nothing changed'}).`,
+        unread
+          ? `This link is not one this page reads: ${decoded.problems.join('; ')}. The walker on screen is unchanged.`
+          : `This link could not be read as it is: ${decoded.problems.join('; ')}. Showing the nearest valid walker instead (${decoded.repairs.join('; ') || 'nothing changed'}).`,
         'error',
         'link',
       );
     } else {
       notices.clear('link');
     }
+    if (unread) {
+      if (!walker.hasShown) return false; // first open: the page opens as without a link
+      walker.refresh(); // puts the walker's own link back in the address bar
+      return true;
+    }
     const best = evolution.bestWalk();
     const preset = decoded.problems.length === 0 ? this.presetOf(decoded.walk) : undefined;
     if (best && sameWalk(best, decoded.walk)) walker.show(decoded.walk, 'best', `generation ${evolution.run!.history.length}`);
     else if (preset) this.showPreset(preset);
-    else walker.show(decoded.walk, 'link', '');
+    else {
+      evolution.followWalker(presetSetup(decoded.walk), 'the walker from the link');
+      walker.show(decoded.walk, 'link', decoded.problems.length > 0 ? 'repaired: the nearest valid walker' : '');
+    }
     return true;
   }
 
@@ -103,10 +132,17 @@ export class WalkChooser {
     const file = input.files?.[0];
     input.value = '';
     if (!file) return;
+    const { notices, evolution, walker } = this.parts;
+    const name = file.name.length > 60 ? `${file.name.slice(0, 57)}…` : file.name;
     try {
-      this.parts.walker.show(parseGenomeJson(await file.text()), 'file', file.name);
+      if (file.size > MAX_FILE_CHARACTERS) throw new Error(`too large (${file.size} bytes)`);
+      const read = parseGenomeJson(await file.text());
+      notices.clear('import');
+      if (read.ignored.length > 0) notices.show(`${name}: ${read.ignored.join('; ')}.`, 'warning', 'import');
+      evolution.followWalker(presetSetup(read.walk, read.optimizer), `the walker of ${name}`);
+      walker.show(read.walk, 'file', name);
     } catch (error) {
-      this.parts.notices.show(`${file.name} is not a genome this page reads: ${error instanceof Error ? error.message : String(error)}.`, 'error', 'import');
+      notices.show(`${name} is not a genome this page reads: ${error instanceof Error ? error.message : String(error)}.`, 'error', 'import');
     }
   }
 
@@ -124,7 +160,8 @@ export class WalkChooser {
       const response = await fetch('./presets.json', { cache: 'no-cache' });
       if (!response.ok) return [];
       const parsed = parsePresets(await response.json());
-      if (parsed.skipped.length > 0) this.parts.notices.show(`Presets: ${parsed.skipped.length} entries skipped (${parsed.skipped[0]}).`, 'warning', 'presets');
+      const faults = [...parsed.skipped, ...parsed.ignored];
+      if (faults.length > 0) this.parts.notices.show(`Presets: ${parsed.skipped.length} skipped, ${parsed.ignored.length} fields ignored (${faults[0]}).`, 'warning', 'presets');
       return parsed.presets;
     } catch {
       return []; // no gallery (yet), or not JSON: the page works without it

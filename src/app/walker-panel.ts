@@ -12,7 +12,7 @@ import { encodeShareLink, type Walk } from './share.ts';
 import type { WalkerView } from './view3d.ts';
 
 /** Where the walker on screen came from. */
-export type Source = 'best' | 'edited' | 'preset' | 'link' | 'random' | 'file';
+export type Source = 'best' | 'kept' | 'edited' | 'preset' | 'link' | 'random' | 'file';
 
 export interface OnScreen {
   walk: Walk;
@@ -54,6 +54,7 @@ export class WalkerPanel {
   private simulating = false;
   private wanted: WalkRequest | null = null;
   private evaluationSummary = '';
+  private shownOnce = false;
   private readonly sliders = new GeneSliders(byId('gene-sliders'), (genes) => {
     this.editedAt = performance.now();
     this.show({ ...this.screen.walk, genes }, 'edited', '', { keepTime: true, fromEdit: true });
@@ -70,6 +71,11 @@ export class WalkerPanel {
     return this.current !== null;
   }
 
+  /** Whether a walker has been shown (not only placed) yet. */
+  get hasShown(): boolean {
+    return this.shownOnce;
+  }
+
   /** Sets what is on screen without simulating it (before the first show). */
   place(screen: OnScreen): void {
     this.current = screen;
@@ -84,6 +90,7 @@ export class WalkerPanel {
 
   show(walk: Walk, source: Source, detail: string, options: { keepTime?: boolean; fromEdit?: boolean } = {}): void {
     this.current = { walk: { type: walk.type, settings: { ...walk.settings }, genes: [...walk.genes] }, source, detail };
+    this.shownOnce = true;
     if (!options.fromEdit) this.editedAt = null;
     this.sliders.show(walk.type, walk.genes);
     history.replaceState(null, '', `#${encodeShareLink(this.screen.walk)}`);
@@ -111,9 +118,10 @@ export class WalkerPanel {
     const label = typeInfo(walk.type).label;
     const text: Record<Source, string> = {
       best: `Best of the type-${walk.type} run${detail ? `, found by ${detail}` : ''}`,
+      kept: `Kept on screen: ${detail}`,
       edited: `Edited walker${detail ? `, from ${detail}` : ''}`,
       preset: `Preset: ${detail}`,
-      link: 'Walker from a share link',
+      link: `Walker from a share link${detail ? ` (${detail})` : ''}`,
       random: 'A random genome',
       file: `Imported genome${detail ? `: ${detail}` : ''}`,
     };

@@ -2,6 +2,7 @@
 // and the loop that advances a run through a worker pool.
 import { existsSync, readFileSync, renameSync, writeFileSync } from 'node:fs';
 import { RUN_FORMAT_VERSION, evolveGeneration, generationsDone, type EvolutionRun, type EvolutionSettings } from '../core/evolution.ts';
+import { InputError, parse, parseJsonText, runFileSchema, versionProblem } from '../core/schemas.ts';
 import type { EvaluatorPool } from '../../workers/pool.ts';
 import { UsageError } from './cli.ts';
 
@@ -18,16 +19,17 @@ export function writeRun(path: string, run: EvolutionRun, workers: number): void
   renameSync(temporary, path);
 }
 
+/** The run of an evolve/experiment output file, checked whole. @throws UsageError naming the file and field. */
 export function readRun(path: string): EvolutionRun {
   if (!existsSync(path)) throw new UsageError(`cannot read ${path}`);
-  let file: Partial<EvolutionRun> & { settings?: EvolutionSettings & { workers?: number } };
+  let file: EvolutionRun & { settings: EvolutionSettings & { workers?: number } };
   try {
-    file = JSON.parse(readFileSync(path, 'utf8'));
-  } catch {
-    throw new UsageError(`${path} is not valid JSON`);
-  }
-  if (file.version !== RUN_FORMAT_VERSION || !file.settings || !file.state || !Array.isArray(file.history)) {
-    throw new UsageError(`${path} is not an evolve run of format ${RUN_FORMAT_VERSION}`);
+    const data = parseJsonText(readFileSync(path, 'utf8'));
+    const version = versionProblem(data);
+    if (version) throw new InputError(version);
+    file = parse(runFileSchema, data);
+  } catch (error) {
+    throw new UsageError(`${path} is not an evolve run this reads: ${error instanceof Error ? error.message : String(error)}`);
   }
   const { workers: _workers, ...settings } = file.settings;
   return { version: RUN_FORMAT_VERSION, settings, state: file.state, history: file.history, best: file.best ?? null };

@@ -10,7 +10,7 @@ const genes = randomGenes(2, new Random(3));
 
 describe('the presets loader', () => {
   it('reads good entries and skips bad ones with a reason', () => {
-    const { presets, skipped } = parsePresets([
+    const { presets, skipped, ignored } = parsePresets([
       { name: 'Good', type: 2, settings: { seconds: 10, knee: 'anatomical', futureSetting: 1 }, genes, fitness: 0.5, description: 'x' },
       { name: 'Bad type', type: 9, genes },
       { name: 'Short', type: 2, genes: genes.slice(0, 3) },
@@ -22,14 +22,16 @@ describe('the presets loader', () => {
     expect(presets[0]!.fitness).toBe(0.5);
     expect(presets[1]!.settings).toEqual(DEFAULT_SETTINGS);
     expect(skipped).toHaveLength(3);
-    expect(skipped[0]).toMatch(/preset 2: individual type/);
-    expect(skipped[1]).toMatch(/preset 3: type 2 needs 36 genes, got 3/);
+    expect(skipped[0]).toBe('preset 2: type: expected one of 1, 2, 3, 4, 5, 6, got 9');
+    expect(skipped[1]).toMatch(/preset 3: genes: type 2 needs 36 genes, got 3/);
+    // A setting of a newer writer is dropped, and said so.
+    expect(ignored).toEqual(['preset 1: settings.futureSetting (not a setting this page knows; ignored)']);
   });
 
   it('gives none for a file that is not a list, or empty', () => {
     expect(parsePresets({ hello: 1 }).presets).toEqual([]);
     expect(parsePresets({ hello: 1 }).skipped[0]).toMatch(/not a list/);
-    expect(parsePresets([])).toEqual({ presets: [], skipped: [] });
+    expect(parsePresets([])).toEqual({ presets: [], skipped: [], ignored: [] });
     expect(parsePresets(null).presets).toEqual([]);
   });
 });
@@ -57,17 +59,17 @@ describe('genome files', () => {
   const walk = { type: 2 as const, settings: resolveSettings({ seconds: 7, gaitReward: true }), genes };
 
   it('round-trip exactly', () => {
-    expect(parseGenomeJson(genomeJson(walk, 0.25))).toEqual(walk);
+    expect(parseGenomeJson(genomeJson(walk, 0.25))).toEqual({ walk, ignored: [] });
   });
 
   it('read an evolve output file and a preset entry', () => {
     const evolveFile = JSON.stringify({ settings: { simulation: walk.settings }, best: { type: 2, genes } });
-    expect(parseGenomeJson(evolveFile)).toEqual(walk);
-    expect(parseGenomeJson(JSON.stringify({ name: 'p', type: 2, settings: walk.settings, genes }))).toEqual(walk);
+    expect(parseGenomeJson(evolveFile).walk).toEqual(walk);
+    expect(parseGenomeJson(JSON.stringify({ name: 'p', type: 2, settings: walk.settings, genes })).walk).toEqual(walk);
   });
 
   it('say why a file is refused', () => {
-    expect(() => parseGenomeJson('{')).toThrow(/not JSON/);
+    expect(() => parseGenomeJson('{')).toThrow(/not valid JSON/);
     expect(() => parseGenomeJson('[1,2]')).toThrow(/expected an object/);
     expect(() => parseGenomeJson(JSON.stringify({ type: 2, genes: genes.map(() => 'x') }))).toThrow(/gene 0 .* not a number/);
   });

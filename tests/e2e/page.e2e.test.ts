@@ -181,11 +181,17 @@ describe('the walker page', () => {
   it('asks before a reset, and a reset clears the run', async () => {
     const { page } = await openPage(context);
     await page.waitForFunction(() => Number(document.querySelector<HTMLElement>('#status')?.dataset.generation) >= 3, null, WAIT);
-    // A preset shown leaves the form of a run in progress as it is.
+    // A preset shown while the run is paused: the form follows it to its type (whose run, if any,
+    // keeps its settings); the type-3 run stays as it was, and is back on picking type 3.
     if ((await page.locator('#presets button').count()) > 0) {
+      const preset = await firstPreset(page);
       await page.locator('#presets button').first().click();
       await page.waitForFunction(() => /^Preset: /.test(document.querySelector('#walker-source')?.textContent ?? ''), null, WAIT);
-      expect(await page.inputValue('#type')).toBe('3');
+      expect(await page.inputValue('#type')).toBe(String(preset.type));
+      expect(await page.inputValue('#optimizer')).toBe(preset.type === 6 ? 'cmaes' : 'ga');
+      expect(await page.textContent('#form-hint')).toMatch(/Start evolves walkers like it/);
+      await page.selectOption('#type', '3');
+      await page.waitForFunction(() => Number(document.querySelector<HTMLElement>('#status')?.dataset.generation) >= 3, null, WAIT);
       expect(await page.inputValue('#optimizer')).toBe('ga');
       expect(await page.inputValue('#population')).toBe('6');
       expect(await page.isDisabled('#population')).toBe(true);
