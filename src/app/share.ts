@@ -8,16 +8,13 @@
 import { GenomeError, parseIndividualType, typeInfo } from '../core/genome.ts';
 import { DEFAULT_SETTINGS, resolveSettings, SettingsError, type SimulationSettings } from '../core/settings.ts';
 import { shownValue } from '../core/schemas.ts';
+import type { Walk } from '../core/walk-files.ts';
 import { INDIVIDUAL_TYPES, type IndividualType } from '../core/types.ts';
 
 export const SHARE_VERSION = 1;
 
 /** What a share link holds: everything that decides the walk and its F. */
-export interface Walk {
-  type: IndividualType;
-  settings: SimulationSettings;
-  genes: number[];
-}
+export type { Walk };
 
 export interface DecodedLink {
   /** The walk of the link, or the nearest valid walk when it had problems. */

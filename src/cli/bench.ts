@@ -12,7 +12,7 @@ import { HumanoidWorld } from '../physics/humanoid.ts';
 import { simulate } from '../physics/simulate.ts';
 import { EvaluatorPool } from '../../workers/pool.ts';
 import { defaultWorkerCount, spawnNodeWorker } from '../../workers/spawn-node.ts';
-import { numberOption, parseOptions, runMain } from './cli.ts';
+import { numberOption, parseCommand, runMain } from './cli.ts';
 
 function median(values: number[]): number {
   const sorted = [...values].sort((a, b) => a - b);
@@ -21,11 +21,15 @@ function median(values: number[]): number {
 }
 
 runMain('bench', async () => {
-  const args = parseOptions(process.argv.slice(2), {
-    json: { type: 'boolean' },
-    repeats: { type: 'string' },
-    evaluations: { type: 'string' },
-    workers: { type: 'string' },
+  const args = parseCommand(process.argv.slice(2), {
+    usage: 'npm run bench --',
+    summary: 'Speed figures: evaluations/s per type on one thread, the joint limits, world build cost, the worker pool.',
+    flags: {
+      json: { type: 'boolean', help: 'print the figures as JSON too' },
+      repeats: { type: 'string', value: 'N', help: 'repeats per figure (medians)', defaultText: '5' },
+      evaluations: { type: 'string', value: 'N', help: 'evaluations per repeat', defaultText: '20' },
+      workers: { type: 'string', value: 'W', help: 'workers of the pool figure', defaultText: 'max(2, logical cores − 1)' },
+    },
   });
   const repeats = numberOption(args.repeats, 'repeats', (n) => Number.isInteger(n) && n > 0) ?? 5;
   const perRepeat = numberOption(args.evaluations, 'evaluations', (n) => Number.isInteger(n) && n > 0) ?? 20;

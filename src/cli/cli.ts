@@ -1,17 +1,90 @@
-// Shared plumbing of the command-line tools: argument parsing and one-line failures.
-import { parseArgs, type ParseArgsConfig } from 'node:util';
+// Shared plumbing of the command-line tools: one flag table per command (with help text and
+// defaults), strict parsing that takes negative numbers as values, --help on every command, and
+// one-line failures.
+import { parseArgs } from 'node:util';
 
 export class UsageError extends Error {
   override name = 'UsageError';
 }
 
-/** Parses argv strictly: an unknown option or a missing value is a UsageError. */
-export function parseOptions<T extends NonNullable<ParseArgsConfig['options']>>(argv: string[], options: T) {
-  try {
-    return parseArgs({ args: argv, options, strict: true, allowPositionals: false }).values;
-  } catch (error) {
-    throw new UsageError(error instanceof Error ? error.message.split('\n')[0]! : String(error));
+export interface Flag {
+  type: 'string' | 'boolean';
+  /** One line: what the flag does. */
+  help?: string;
+  /** Placeholder of the value in the help, e.g. "N" or "FILE.json". */
+  value?: string;
+  /** The default as parseArgs applies it (a string flag's text). */
+  default?: string;
+  /** The default in words, when it is worked out at run time ("cores − 1", "the config's"). */
+  defaultText?: string;
+}
+
+export type FlagTable = Record<string, Flag>;
+
+export interface Command<T extends FlagTable> {
+  /** As typed: "npm run simulate --". */
+  usage: string;
+  /** What the command does, one or two lines. */
+  summary: string;
+  flags: T;
+}
+
+type Values<T extends FlagTable> = {
+  [K in keyof T]?: T[K]['type'] extends 'boolean' ? boolean : string;
+} & { [K in keyof T as T[K]['default'] extends string ? K : never]-?: string };
+
+/** The help of a command: its usage, summary and every flag with its default. */
+export function helpText<T extends FlagTable>(command: Command<T>): string {
+  const rows = Object.entries({ ...command.flags, help: { type: 'boolean', help: 'this text' } as Flag }).map(([name, flag]) => {
+    const left = `  --${name}${flag.type === 'string' ? ` ${flag.value ?? 'VALUE'}` : ''}`;
+    const fallback = flag.default ?? flag.defaultText;
+    return { left, right: `${flag.help ?? ''}${fallback === undefined ? '' : ` (default: ${fallback})`}` };
+  });
+  const width = Math.max(...rows.map((r) => r.left.length)) + 2;
+  return [`usage: ${command.usage} [options]`, command.summary, '', ...rows.map((r) => `${r.left.padEnd(width)}${r.right}`.trimEnd())].join('\n');
+}
+
+/** A value that starts with '-' but is a number or a list of numbers ("-0.3,0.1", "-2"). */
+const NEGATIVE_NUMBERS = /^-(\d|\.\d)[\d.eE+,-]*$/;
+
+/** `--flag -0.3,…` as `--flag=-0.3,…`, so that parseArgs takes the negative numbers as the value. */
+function joinNegativeValues(argv: readonly string[], flags: FlagTable): string[] {
+  const out: string[] = [];
+  for (let i = 0; i < argv.length; i++) {
+    const arg = argv[i]!;
+    const name = arg.startsWith('--') && !arg.includes('=') ? arg.slice(2) : null;
+    const next = argv[i + 1];
+    if (name !== null && flags[name]?.type === 'string' && next !== undefined && NEGATIVE_NUMBERS.test(next)) {
+      out.push(`${arg}=${next}`);
+      i++;
+    } else out.push(arg);
   }
+  return out;
+}
+
+/**
+ * Parses argv against the command's flags, strictly: an unknown flag or a missing value is a
+ * UsageError. `--help` prints the help and exits.
+ */
+export function parseCommand<T extends FlagTable>(argv: string[], command: Command<T>): Values<T> {
+  const options: Record<string, { type: 'string' | 'boolean'; default?: string }> = { help: { type: 'boolean' } };
+  for (const [name, flag] of Object.entries(command.flags)) options[name] = flag.default === undefined ? { type: flag.type } : { type: flag.type, default: flag.default };
+  let values: Record<string, unknown>;
+  try {
+    values = parseArgs({ args: joinNegativeValues(argv, command.flags), options, strict: true, allowPositionals: false }).values;
+  } catch (error) {
+    throw new UsageError(`${error instanceof Error ? error.message.split('\n')[0]! : String(error)} (--help lists the options)`);
+  }
+  if (values.help) {
+    process.stdout.write(`${helpText(command)}\n`);
+    process.exit(0);
+  }
+  return values as Values<T>;
+}
+
+/** Parses argv against `options` (a flag table without help texts). Prefer parseCommand. */
+export function parseOptions<T extends FlagTable>(argv: string[], options: T): Values<T> {
+  return parseCommand(argv, { usage: `npm run ${process.argv[1]?.replace(/^.*\/|\.ts$/g, '') ?? ''} --`, summary: '', flags: options });
 }
 
 export function numberOption(value: string | undefined, name: string, check?: (n: number) => boolean): number | undefined {

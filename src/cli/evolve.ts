@@ -1,6 +1,5 @@
-// npm run evolve -- --type T [--generations N] [--population P] [--seed S] [--workers W] [--seconds S]
-//   [--optimizer ga|cmaes] [--dt D] [--knee thesis|anatomical] [--torque segment|joint]
-//   [--phase seed|half-period] [--stop-at-fall] [--gait-reward] [--resume FILE.json] --out FILE.json
+// npm run evolve -- --type T [--generations N] [--population P] [--seed S] [--workers W]
+//   [--optimizer ga|cmaes] [simulation flags] [--resume FILE.json] --out FILE.json; --help lists every flag.
 // One progress line per generation; the output file is rewritten as the run goes, and on Ctrl-C.
 import { createRun, generationsDone, type EvolutionRun, type EvolutionSettings } from '../core/evolution.ts';
 import { parseIndividualType } from '../core/genome.ts';
@@ -9,46 +8,50 @@ import type { OptimizerKind } from '../core/optimizers/optimizer.ts';
 import { resolveSettings } from '../core/settings.ts';
 import { EvaluatorPool } from '../../workers/pool.ts';
 import { defaultWorkerCount, spawnNodeWorker } from '../../workers/spawn-node.ts';
-import { UsageError, numberOption, parseOptions, runMain } from './cli.ts';
+import { CMAES_DEFAULTS } from '../core/optimizers/cmaes.ts';
+import { GA_DEFAULTS } from '../core/optimizers/ga.ts';
+import { INDIVIDUAL_TYPES } from '../core/types.ts';
+import { UsageError, numberOption, parseCommand, runMain, type Command, type FlagTable } from './cli.ts';
+import { simulationFlags, simulationOverrides } from './simulation-flags.ts';
 import { evolveTo, formatDuration, progressLine, readRun, writeRun } from './run-file.ts';
 
 /** Rewrite the output file every this many generations (and at the end or on Ctrl-C). */
 const SAVE_EVERY = 10;
 
+const COMMAND = {
+  usage: 'npm run evolve --',
+  summary: 'Evolves walkers of one type headless, one progress line per generation; the output file is rewritten as it goes, and on Ctrl-C.',
+  flags: {
+    type: { type: 'string', value: 'T', help: `individual type, one of ${INDIVIDUAL_TYPES.join(', ')}` },
+    generations: { type: 'string', value: 'N', help: 'generations to run (more, with --resume)', default: '1000' },
+    population: { type: 'string', value: 'P', help: 'population size', defaultText: `GA ${GA_DEFAULTS.populationSize}, CMA-ES 4 + ⌊3 ln n⌋` },
+    seed: { type: 'string', value: 'S', help: 'random seed of the run', default: '1' },
+    workers: { type: 'string', value: 'W', help: 'evaluator threads', defaultText: `logical cores − 1 (${defaultWorkerCount()} here)` },
+    optimizer: { type: 'string', value: OPTIMIZER_KINDS.join('|'), help: 'the optimiser', default: 'ga' },
+    'mutation-rate': { type: 'string', value: 'R', help: 'GA: mutation rate per gene', defaultText: String(GA_DEFAULTS.mutationRate) },
+    'crossover-rate': { type: 'string', value: 'R', help: 'GA: crossover rate', defaultText: String(GA_DEFAULTS.crossoverRate) },
+    elitism: { type: 'string', value: 'N', help: 'GA: elites kept', defaultText: String(GA_DEFAULTS.elitism) },
+    sigma: { type: 'string', value: 'S', help: "CMA-ES: initial step size, a fraction of each gene's range", defaultText: String(CMAES_DEFAULTS.initialSigma) },
+    ...simulationFlags(),
+    resume: { type: 'string', value: 'FILE.json', help: 'go on with the run of an output file (its own settings)' },
+    out: { type: 'string', value: 'FILE.json', help: 'the output file (required)' },
+    quiet: { type: 'boolean', help: 'no progress lines' },
+  },
+} as const satisfies Command<FlagTable>;
+
 runMain('evolve', async () => {
-  const args = parseOptions(process.argv.slice(2), {
-    type: { type: 'string' },
-    generations: { type: 'string' },
-    population: { type: 'string' },
-    seed: { type: 'string' },
-    workers: { type: 'string' },
-    seconds: { type: 'string' },
-    dt: { type: 'string' },
-    knee: { type: 'string' },
-    torque: { type: 'string' },
-    phase: { type: 'string' },
-    'stop-at-fall': { type: 'boolean' },
-    'gait-reward': { type: 'boolean' },
-    optimizer: { type: 'string' },
-    'mutation-rate': { type: 'string' },
-    'crossover-rate': { type: 'string' },
-    elitism: { type: 'string' },
-    sigma: { type: 'string' },
-    resume: { type: 'string' },
-    out: { type: 'string' },
-    quiet: { type: 'boolean' },
-  });
+  const args = parseCommand(process.argv.slice(2), COMMAND);
   if (!args.out) throw new UsageError('--out FILE.json is required');
   const integer = (n: number) => Number.isInteger(n) && n >= 0;
-  const generations = numberOption(args.generations, 'generations', (n) => integer(n) && n > 0) ?? 1000;
+  const generations = numberOption(args.generations, 'generations', (n) => integer(n) && n > 0)!;
   const workers = numberOption(args.workers, 'workers', (n) => integer(n) && n > 0) ?? defaultWorkerCount();
 
   let run: EvolutionRun;
   if (args.resume) {
     run = readRun(args.resume);
   } else {
-    if (args.type === undefined) throw new UsageError('--type is required (1..5)');
-    const optimizer = (args.optimizer ?? 'ga') as OptimizerKind;
+    if (args.type === undefined) throw new UsageError(`--type is required (one of ${INDIVIDUAL_TYPES.join(', ')})`);
+    const optimizer = args.optimizer as OptimizerKind;
     if (!OPTIMIZER_KINDS.includes(optimizer)) throw new UsageError(`--optimizer must be one of ${OPTIMIZER_KINDS.join(', ')}`);
     const population = numberOption(args.population, 'population', (n) => integer(n) && n >= 2);
     const optimizerSettings: Record<string, unknown> = {};
@@ -69,16 +72,8 @@ runMain('evolve', async () => {
       type: parseIndividualType(Number(args.type)),
       optimizer,
       optimizerSettings,
-      simulation: resolveSettings({
-        seconds: args.seconds,
-        dt: args.dt,
-        knee: args.knee,
-        torqueMode: args.torque,
-        phaseMode: args.phase,
-        stopAtFall: args['stop-at-fall'],
-        gaitReward: args['gait-reward'],
-      }),
-      seed: numberOption(args.seed, 'seed', integer) ?? 1,
+      simulation: resolveSettings(simulationOverrides(args)),
+      seed: numberOption(args.seed, 'seed', integer)!,
     };
     try {
       run = createRun(settings);

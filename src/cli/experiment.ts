@@ -12,18 +12,22 @@ import { loadAmmoNode } from '../physics/ammo-node.ts';
 import { REPLAY_SECONDS, replayWalker } from '../physics/replay.ts';
 import { EvaluatorPool } from '../../workers/pool.ts';
 import { defaultWorkerCount, spawnNodeWorker } from '../../workers/spawn-node.ts';
-import { UsageError, numberOption, parseOptions, runMain } from './cli.ts';
+import { UsageError, numberOption, parseCommand, runMain } from './cli.ts';
 import { evolveTo, formatDuration, readRun, writeRun } from './run-file.ts';
 
 runMain('experiment', async () => {
-  const args = parseOptions(process.argv.slice(2), {
-    config: { type: 'string' },
-    types: { type: 'string' },
-    seeds: { type: 'string' },
-    evaluations: { type: 'string' },
-    workers: { type: 'string' },
-    'out-dir': { type: 'string' },
-    list: { type: 'boolean' },
+  const args = parseCommand(process.argv.slice(2), {
+    usage: 'npm run experiment --',
+    summary: 'Runs every type × seed of a named configuration (resumable), then replays each best walker and writes summary.json.',
+    flags: {
+      config: { type: 'string', value: 'NAME', help: `the configuration: ${Object.keys(EXPERIMENTS).join(', ')}` },
+      types: { type: 'string', value: 'T,T', help: 'types to run', defaultText: "the config's" },
+      seeds: { type: 'string', value: 'S,S', help: 'seeds to run', defaultText: "the config's" },
+      evaluations: { type: 'string', value: 'N', help: 'evaluations per run', defaultText: "the config's" },
+      workers: { type: 'string', value: 'W', help: 'evaluator threads', defaultText: 'logical cores − 1' },
+      'out-dir': { type: 'string', value: 'DIR', help: 'where the run files go (DIR/NAME/)', defaultText: 'runs' },
+      list: { type: 'boolean', help: 'list the configurations' },
+    },
   });
   if (args.list || !args.config) {
     const lines = Object.values(EXPERIMENTS).map((e) => `  ${e.name.padEnd(20)} ${e.description}`);

@@ -10,7 +10,7 @@ import { loadAmmoNode } from '../physics/ammo-node.ts';
 import type { AmmoModule } from '../physics/ammo.ts';
 import { REPLAY_SECONDS, replayWalker } from '../physics/replay.ts';
 import { simulate } from '../physics/simulate.ts';
-import { parseOptions, runMain } from './cli.ts';
+import { parseCommand, runMain } from './cli.ts';
 import { readRun } from './run-file.ts';
 
 /** Configurations whose best walker goes into the gallery, with the name it gets there. */
@@ -22,7 +22,14 @@ const SOURCES: { config: string; name: (type: number) => string; description: st
 ];
 
 runMain('presets', async () => {
-  const args = parseOptions(process.argv.slice(2), { runs: { type: 'string' }, out: { type: 'string' } });
+  const args = parseCommand(process.argv.slice(2), {
+    usage: 'npm run presets --',
+    summary: "Writes the gallery: the best walker of each type of the experiment runs, replayed for 30 s, best first.",
+    flags: {
+      runs: { type: 'string', value: 'DIR', help: 'the experiment runs', defaultText: 'runs' },
+      out: { type: 'string', value: 'FILE.json', help: 'the gallery file', defaultText: 'public/presets.json' },
+    },
+  });
   const runsDirectory = args.runs ?? 'runs';
   const out = args.out ?? 'public/presets.json';
   const ammo = await loadAmmoNode();

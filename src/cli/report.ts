@@ -16,16 +16,20 @@ import { FigureRenderer } from '../report/render.ts';
 import { REPLAY_SECONDS, replayBest, startHeight } from '../report/replay.ts';
 import { bestRunPerType, usable, type ConfigRuns, type ReplaySummary } from '../report/runs.ts';
 import { compareTables, configTable, replayLookup, runKey, statusLine } from '../report/tables.ts';
-import { UsageError, parseOptions, runMain } from './cli.ts';
+import { UsageError, parseCommand, runMain } from './cli.ts';
 
 runMain('report', async () => {
-  const args = parseOptions(process.argv.slice(2), {
-    runs: { type: 'string' },
-    out: { type: 'string' },
-    configs: { type: 'string' },
-    'include-partial': { type: 'boolean' },
-    'no-replay': { type: 'boolean' },
-    chromium: { type: 'string' },
+  const args = parseCommand(process.argv.slice(2), {
+    usage: 'npm run report --',
+    summary: 'Charts (PNG, drawn in headless Chromium) and tables (summary.md) of the experiment runs.',
+    flags: {
+      runs: { type: 'string', value: 'DIR', help: 'the experiment runs', defaultText: 'runs' },
+      out: { type: 'string', value: 'DIR', help: 'where charts and summary.md go', defaultText: 'docs/results' },
+      configs: { type: 'string', value: 'A,B', help: 'configurations to report', defaultText: 'all' },
+      'include-partial': { type: 'boolean', help: 'draw partial runs too, marked so' },
+      'no-replay': { type: 'boolean', help: 'skip the 30 s replays (no pelvis charts)' },
+      chromium: { type: 'string', value: 'PATH', help: 'the Chromium to draw with', defaultText: '/usr/bin/chromium' },
+    },
   });
   const runsDirectory = args.runs ?? 'runs';
   const outDirectory = args.out ?? 'docs/results';

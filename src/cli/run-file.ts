@@ -3,6 +3,7 @@
 import { existsSync, readFileSync, renameSync, writeFileSync } from 'node:fs';
 import { RUN_FORMAT_VERSION, evolveGeneration, generationsDone, type EvolutionRun, type EvolutionSettings } from '../core/evolution.ts';
 import { InputError, parse, parseJsonText, runFileSchema, versionProblem } from '../core/schemas.ts';
+import { parseGenomeJson, type ReadWalk } from '../core/walk-files.ts';
 import type { EvaluatorPool } from '../../workers/pool.ts';
 import { UsageError } from './cli.ts';
 
@@ -33,6 +34,23 @@ export function readRun(path: string): EvolutionRun {
   }
   const { workers: _workers, ...settings } = file.settings;
   return { version: RUN_FORMAT_VERSION, settings, state: file.state, history: file.history, best: file.best ?? null };
+}
+
+/** The walk of a genome file (the page's export, a preset entry, an evolve run's best). @throws UsageError. */
+export function readWalkFile(path: string): ReadWalk {
+  let text: string;
+  try {
+    text = readFileSync(path, 'utf8');
+  } catch {
+    throw new UsageError(`cannot read ${path}`);
+  }
+  try {
+    const read = parseGenomeJson(text);
+    for (const line of read.ignored) process.stderr.write(`${path}: ${line}\n`);
+    return read;
+  } catch (error) {
+    throw new UsageError(`${path} is not a genome file this reads: ${error instanceof Error ? error.message : String(error)}`);
+  }
 }
 
 export function formatDuration(seconds: number): string {

@@ -1,57 +1,46 @@
-// npm run simulate -- --type T --genes g1,g2,... [--seconds S] [--dt D] [--torque segment|joint]
-//   [--phase seed|half-period] [--knee thesis|anatomical] [--stop-at-fall] [--gait-reward] [--trace] [--json]
-//   [--from FILE.json]   (replay the best genome of an evolve output file)
-import { readFileSync } from 'node:fs';
+// npm run simulate -- --type T --genes g1,g2,... [simulation flags] [--trace] [--json]
+//   [--from FILE.json]   (a genome file, a preset or an evolve run's best); --help lists every flag.
 import { classifyGait } from '../core/diagnostics.ts';
 import { parseIndividualType, validateGenes } from '../core/genome.ts';
 import { resolveSettings } from '../core/settings.ts';
 import { loadAmmoNode } from '../physics/ammo-node.ts';
 import { simulate } from '../physics/simulate.ts';
-import { UsageError, parseOptions, runMain } from './cli.ts';
+import { INDIVIDUAL_TYPES } from '../core/types.ts';
+import { UsageError, parseCommand, runMain, type Command, type FlagTable } from './cli.ts';
+import { readWalkFile } from './run-file.ts';
+import { simulationFlags, simulationOverrides } from './simulation-flags.ts';
+
+const COMMAND = {
+  usage: 'npm run simulate --',
+  summary: 'Simulates one genome and prints its F, fitness modules and gait.',
+  flags: {
+    type: { type: 'string', value: 'T', help: `individual type, one of ${INDIVIDUAL_TYPES.join(', ')}` },
+    genes: { type: 'string', value: 'G1,G2,…', help: 'the genome, comma-separated (negative numbers as they are)' },
+    from: { type: 'string', value: 'FILE.json', help: "replay a genome file: the page's export, a preset, or an evolve run's best (its settings too)" },
+    ...simulationFlags(),
+    trace: { type: 'boolean', help: 'record every step (with --json)' },
+    json: { type: 'boolean', help: 'print the result as JSON' },
+  },
+} as const satisfies Command<FlagTable>;
 
 runMain('simulate', async () => {
-  const args = parseOptions(process.argv.slice(2), {
-    type: { type: 'string' },
-    genes: { type: 'string' },
-    from: { type: 'string' },
-    seconds: { type: 'string' },
-    dt: { type: 'string' },
-    iterations: { type: 'string' },
-    torque: { type: 'string' },
-    phase: { type: 'string' },
-    knee: { type: 'string' },
-    'stop-at-fall': { type: 'boolean' },
-    'gait-reward': { type: 'boolean' },
-    trace: { type: 'boolean' },
-    json: { type: 'boolean' },
-  });
+  const args = parseCommand(process.argv.slice(2), COMMAND);
   let typeValue: unknown = args.type;
   let genesValue: unknown[] | undefined = args.genes?.split(',').map((g) => (g.trim() === '' ? g : Number(g)));
   let fileSettings: Record<string, unknown> = {};
   if (args.from) {
-    const saved = readJson(args.from) as { best?: { type?: unknown; genes?: unknown }; settings?: { simulation?: Record<string, unknown> } };
-    if (!saved.best || !Array.isArray(saved.best.genes)) throw new UsageError(`${args.from} has no best genome`);
-    typeValue ??= saved.best.type;
-    genesValue ??= saved.best.genes;
-    fileSettings = saved.settings?.simulation ?? {};
+    const { walk } = readWalkFile(args.from);
+    typeValue ??= walk.type;
+    genesValue ??= walk.genes;
+    fileSettings = { ...walk.settings };
   }
-  if (typeValue === undefined) throw new UsageError('--type is required (1..5)');
+  if (typeValue === undefined) throw new UsageError(`--type is required (one of ${INDIVIDUAL_TYPES.join(', ')})`);
   if (!genesValue) throw new UsageError('--genes is required (comma-separated numbers)');
   const type = parseIndividualType(typeof typeValue === 'string' ? Number(typeValue) : typeValue);
   // Keep what the user typed for the error message when a gene is not a number.
   const raw = args.genes?.split(',');
   const genes = validateGenes(type, genesValue.map((g, i) => (Number.isNaN(g) && raw ? raw[i] : g)));
-  const settings = resolveSettings({
-    ...fileSettings,
-    seconds: args.seconds ?? fileSettings.seconds,
-    dt: args.dt ?? fileSettings.dt,
-    solverIterations: args.iterations ?? fileSettings.solverIterations,
-    torqueMode: args.torque ?? fileSettings.torqueMode,
-    phaseMode: args.phase ?? fileSettings.phaseMode,
-    knee: args.knee ?? fileSettings.knee,
-    stopAtFall: args['stop-at-fall'] ?? fileSettings.stopAtFall,
-    gaitReward: args['gait-reward'] ?? fileSettings.gaitReward,
-  });
+  const settings = resolveSettings({ ...fileSettings, ...simulationOverrides(args) });
   const ammo = await loadAmmoNode();
   const result = simulate(ammo, type, genes, settings, { trace: args.trace ?? false });
   if (args.json) {
@@ -71,17 +60,3 @@ runMain('simulate', async () => {
   ];
   process.stdout.write(`${lines.join('\n')}\n`);
 });
-
-function readJson(path: string): unknown {
-  let text: string;
-  try {
-    text = readFileSync(path, 'utf8');
-  } catch {
-    throw new UsageError(`cannot read ${path}`);
-  }
-  try {
-    return JSON.parse(text);
-  } catch {
-    throw new UsageError(`${path} is not valid JSON`);
-  }
-}

@@ -1,0 +1,64 @@
+// One flag table for the simulation settings, shared by every command that simulates: each setting
+// of SimulationSettings is a flag (so that a setting added later is a flag without edits here), named
+// in kebab-case unless it has had a shorter name since the first CLI. resolveSettings checks values.
+import { DEFAULT_SETTINGS, type SimulationSettings } from '../core/settings.ts';
+import type { Flag, FlagTable } from './cli.ts';
+
+type SettingName = keyof SimulationSettings;
+
+/** Flag names in use since the first CLI, where they differ from the setting's kebab-case name. */
+const FLAG_NAMES: Partial<Record<SettingName, string>> = { solverIterations: 'iterations', torqueMode: 'torque', phaseMode: 'phase' };
+
+/** What each flag does; a setting without an entry is described by its name. */
+const HELP: Partial<Record<SettingName, { help: string; value?: string }>> = {
+  dt: { help: 'physics time step, s', value: 'S' },
+  solverIterations: { help: 'constraint solver iterations per step', value: 'N' },
+  seconds: { help: 'simulated time of one evaluation, s', value: 'S' },
+  torqueMode: { help: "segment (the thesis's) or joint (and its opposite on the parent)", value: 'MODE' },
+  phaseMode: { help: 'seed (Δ = π/2 s) or half-period', value: 'MODE' },
+  knee: { help: "thesis (free, −π..π) or anatomical (flexion only)", value: 'MODE' },
+  stopAtFall: { help: 'end an evaluation at the first fall' },
+  gaitReward: { help: 'multiply F by the gait term' },
+};
+
+const kebab = (name: string) => name.replace(/[A-Z]/g, (c) => `-${c.toLowerCase()}`);
+
+function flagName(setting: SettingName): string {
+  return FLAG_NAMES[setting] ?? kebab(setting);
+}
+
+function defaultText(value: unknown): string {
+  return typeof value === 'number' && value > 0 && value < 1 && Number.isInteger(1 / value) ? `1/${1 / value}` : String(value);
+}
+
+/** The flags of every simulation setting: a boolean setting is a switch (with --no-… when it defaults
+ *  to true), any other takes a value. */
+export function simulationFlags(): FlagTable {
+  const flags: FlagTable = {};
+  for (const [setting, value] of Object.entries(DEFAULT_SETTINGS) as [SettingName, unknown][]) {
+    const name = flagName(setting);
+    const help = HELP[setting]?.help ?? `the ${setting} setting`;
+    if (typeof value === 'boolean') {
+      flags[name] = { type: 'boolean', help, defaultText: value ? 'on' : 'off' };
+      if (value) flags[`no-${name}`] = { type: 'boolean', help: `turn ${name} off` };
+    } else {
+      const flag: Flag = { type: 'string', help, defaultText: defaultText(value) };
+      if (HELP[setting]?.value) flag.value = HELP[setting]!.value!;
+      flags[name] = flag;
+    }
+  }
+  return flags;
+}
+
+/** The settings the user gave on the command line (flags absent: not in the result), for resolveSettings. */
+export function simulationOverrides(values: Record<string, unknown>): Partial<Record<SettingName, unknown>> {
+  const overrides: Partial<Record<SettingName, unknown>> = {};
+  for (const [setting, value] of Object.entries(DEFAULT_SETTINGS) as [SettingName, unknown][]) {
+    const name = flagName(setting);
+    if (typeof value === 'boolean') {
+      if (values[name] === true) overrides[setting] = true;
+      if (values[`no-${name}`] === true) overrides[setting] = false;
+    } else if (values[name] !== undefined) overrides[setting] = values[name];
+  }
+  return overrides;
+}

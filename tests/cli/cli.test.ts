@@ -1,0 +1,86 @@
+// The command-line plumbing: one flag table per command, negative numbers as values, --help on
+// every command with every flag and its default, the simulation flags from the settings themselves.
+import { execFileSync, spawnSync } from 'node:child_process';
+import { readFileSync } from 'node:fs';
+import { describe, expect, it } from 'vitest';
+import { DEFAULT_SETTINGS } from '../../src/core/settings.ts';
+import { helpText, parseCommand, UsageError } from '../../src/cli/cli.ts';
+import { simulationFlags, simulationOverrides } from '../../src/cli/simulation-flags.ts';
+
+const command = {
+  usage: 'npm run test --',
+  summary: 'A test command.',
+  flags: { genes: { type: 'string', help: 'numbers' }, count: { type: 'string', help: 'a count', default: '3' }, quiet: { type: 'boolean' } },
+} as const;
+
+describe('the flag parser', () => {
+  it('takes negative numbers and lists of them as values', () => {
+    expect(parseCommand(['--genes', '-0.3,0.1,-2e-3'], command).genes).toBe('-0.3,0.1,-2e-3');
+    expect(parseCommand(['--genes', '-.5'], command).genes).toBe('-.5');
+    expect(parseCommand(['--count', '-4'], command).count).toBe('-4');
+    expect(parseCommand(['--genes=-1,2'], command).genes).toBe('-1,2');
+  });
+
+  it('still refuses an unknown flag or a flag where a value should be, in one line', () => {
+    expect(() => parseCommand(['--nope'], command)).toThrow(UsageError);
+    expect(() => parseCommand(['--genes', '--quiet'], command)).toThrow(/--genes/);
+    expect(() => parseCommand(['--genes', '-x'], command)).toThrow(/--genes/);
+  });
+
+  it('applies the defaults of the table', () => {
+    expect(parseCommand([], command).count).toBe('3');
+  });
+
+  it('prints every flag with its default', () => {
+    const help = helpText(command);
+    expect(help).toMatch(/^usage: npm run test -- \[options\]/);
+    expect(help).toMatch(/--genes VALUE\s+numbers/);
+    expect(help).toMatch(/--count VALUE\s+a count \(default: 3\)/);
+    expect(help).toMatch(/--help\s+this text/);
+  });
+});
+
+describe('the simulation flags', () => {
+  it('are one per setting, each with its default, and map back onto the settings', () => {
+    const flags = simulationFlags();
+    expect(Object.keys(flags)).toHaveLength(Object.keys(DEFAULT_SETTINGS).length + Object.values(DEFAULT_SETTINGS).filter((v) => v === true).length);
+    for (const flag of Object.values(flags)) expect(flag.help).toBeTruthy();
+    expect(simulationOverrides({ dt: '0.01', torque: 'joint', 'stop-at-fall': true, knee: undefined })).toEqual({ dt: '0.01', torqueMode: 'joint', stopAtFall: true });
+    expect(simulationOverrides({})).toEqual({});
+  });
+});
+
+const COMMANDS = ['simulate', 'evolve', 'experiment', 'bench', 'presets', 'report', 'verify'];
+
+describe('every command', () => {
+  for (const name of COMMANDS) {
+    it(`${name} answers --help with its flags and exits 0`, () => {
+      const result = spawnSync('npx', ['tsx', `src/cli/${name}.ts`, '--help'], { encoding: 'utf8' });
+      expect(result.status).toBe(0);
+      expect(result.stdout).toMatch(new RegExp(`^usage: npm run ${name} -- \\[options\\]`));
+      expect(result.stdout).toMatch(/--help\s+this text/);
+      if (name === 'simulate' || name === 'evolve') {
+        for (const flag of Object.keys(simulationFlags())) expect(result.stdout).toMatch(new RegExp(`--${flag}\\b.*\\(default: `));
+      }
+    });
+  }
+});
+
+describe('npm run simulate', () => {
+  it('takes a genome whose first gene is negative, as typed: `--genes -17.38,…`', () => {
+    const presets = JSON.parse(readFileSync(new URL('../../public/presets.json', import.meta.url), 'utf8')) as { type: number; genes: number[]; settings: { dt: number; seconds: number }; fitness: number }[];
+    const preset = presets.find((p) => p.genes[0]! < 0 && p.type <= 5)!;
+    const output = execFileSync(
+      'npx',
+      ['tsx', 'src/cli/simulate.ts', '--type', String(preset.type), '--genes', preset.genes.join(','), '--dt', String(preset.settings.dt), '--seconds', String(preset.settings.seconds), '--json'],
+      { encoding: 'utf8' },
+    );
+    expect(JSON.parse(output).fitness).toBe(preset.fitness);
+  });
+
+  it('names the type range from the type table when --type is missing', () => {
+    const result = spawnSync('npx', ['tsx', 'src/cli/simulate.ts', '--genes', '1,2'], { encoding: 'utf8' });
+    expect(result.status).toBe(1);
+    expect(result.stderr.trim()).toBe('simulate: --type is required (one of 1, 2, 3, 4, 5, 6)');
+  });
+});
