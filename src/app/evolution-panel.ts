@@ -10,6 +10,7 @@ import { historyCsv, type PresetSetup } from './files.ts';
 import type { Notices } from './notices.ts';
 import type { Walk } from './share.ts';
 import type { StatusLine } from './status-line.ts';
+import type { RunLocks } from './run-locks.ts';
 import type { PageStorage } from './storage.ts';
 
 /** Least time between two saves of a running evolution, ms. */
@@ -21,6 +22,7 @@ export interface EvolutionPanelParts {
   charts: PageCharts;
   notices: Notices;
   status: StatusLine;
+  locks: RunLocks;
   download(name: string, type: string, text: string): void;
 }
 
@@ -39,6 +41,8 @@ export class EvolutionPanel {
   private readonly storedRuns: Map<IndividualType, EvolutionRun>;
   private active: IndividualType = 3;
   private lastSaved = 0;
+  /** The type whose run this tab is evolving (and holds the lock of), if any. */
+  private evolving: IndividualType | null = null;
 
   constructor(
     private readonly parts: EvolutionPanelParts,
@@ -52,9 +56,9 @@ export class EvolutionPanel {
     });
     byId<HTMLFormElement>('evolution-form').addEventListener('submit', (event) => {
       event.preventDefault();
-      this.startOrPause();
+      void this.startOrPause();
     });
-    byId('reset').addEventListener('click', () => this.resetRun());
+    byId('reset').addEventListener('click', () => void this.resetRun());
     byId('download-csv').addEventListener('click', () => this.downloadCsv());
   }
 
@@ -81,6 +85,8 @@ export class EvolutionPanel {
   switchRun(type: IndividualType): void {
     if (this.loop.run && this.loop.run.history.length > 0) this.save(this.loop.run, true);
     this.active = type;
+    if (this.parts.locks.heldElsewhere(type)) this.tellHeldElsewhere(type);
+    else this.parts.notices.clear('elsewhere');
     const run = this.storedRuns.get(type) ?? null;
     this.loop.load(run);
     if (run) this.form.write(run.settings);
@@ -117,6 +123,81 @@ export class EvolutionPanel {
     if (this.loop.run && this.loop.run.history.length > 0) this.save(this.loop.run, true);
   }
 
+  /** Another tab saved a run: this tab's copy follows it (unless this tab is its writer). */
+  storedRunChanged(type: IndividualType): void {
+    if (this.evolving === type) return; // this tab is its writer
+    const previousBest = this.storedRuns.get(type)?.best?.fitness ?? null;
+    const run = this.parts.storage.loadRun(type);
+    if (run) this.storedRuns.set(type, run);
+    else this.storedRuns.delete(type);
+    if (type === this.active) {
+      this.loop.load(run);
+      if (run) this.form.write(run.settings);
+      this.onLoopState(this.loop.state);
+      if (run?.best && run.best.fitness !== previousBest) this.events.bestChanged(run);
+    }
+    this.showRunCharts();
+  }
+
+  /** Another tab asks for the run this tab evolves: it pauses, saves and lets go. */
+  handOver(type: IndividualType): void {
+    if (this.evolving !== type) {
+      this.parts.locks.release(type);
+      return;
+    }
+    this.handingOver = true;
+    this.loop.pause();
+  }
+
+  /** Whether another tab holds a run changed: the buttons and the status say so. */
+  remoteChanged(type: IndividualType): void {
+    if (type !== this.active) return;
+    if (this.parts.locks.heldElsewhere(type)) this.tellHeldElsewhere(type);
+    else this.parts.notices.clear('elsewhere');
+    this.onLoopState(this.loop.state);
+  }
+
+  /** Whether the active run is being evolved in another tab. */
+  get elsewhere(): boolean {
+    return this.parts.locks.heldElsewhere(this.active);
+  }
+
+  private handingOver = false;
+
+  private tellHeldElsewhere(type: IndividualType): void {
+    const text =
+      this.handedOver === type
+        ? `Another tab took the type-${type} run over: here it is read-only now, and follows that tab.`
+        : `The type-${type} run is evolving in another tab of this page: here it is read-only and follows that tab's progress. Take it over to evolve it here (the other tab pauses and hands it over, nothing is lost).`;
+    this.parts.notices.show(text, 'warning', 'elsewhere', [{ label: this.handedOver === type ? 'Take it back' : 'Take over', run: () => void this.takeOver() }]);
+  }
+
+  /** The type whose run this tab last handed over to another tab (for the wording). */
+  private handedOver: IndividualType | null = null;
+
+  private async takeOver(): Promise<void> {
+    const type = this.active;
+    this.parts.notices.show(`Taking the type-${type} run over from the other tab…`, 'info', 'elsewhere');
+    await this.parts.locks.takeOver(type);
+    if (type !== this.active || this.loop.state === 'running') {
+      this.parts.locks.release(type);
+      return;
+    }
+    this.reloadOwnedRun(type);
+    this.parts.notices.show(`Took the type-${type} run over at generation ${this.loop.run?.history.length ?? 0}; it goes on here.`, 'info', 'elsewhere');
+    this.startLoop(type);
+  }
+
+  /** The run as the last writer saved it: this tab's copy may be behind. */
+  private reloadOwnedRun(type: IndividualType): void {
+    const stored = this.parts.storage.loadRun(type);
+    if (stored) this.storedRuns.set(type, stored);
+    const run = stored ?? (this.loop.run && this.loop.run.history.length === 0 ? this.loop.run : null);
+    this.loop.load(run);
+    if (stored) this.form.write(stored.settings);
+    this.showRunCharts();
+  }
+
   private comparisonRuns(): Map<IndividualType, { label: string; history: EvolutionRun['history'] }> {
     const runs = new Map<IndividualType, { label: string; history: EvolutionRun['history'] }>();
     for (const [type, run] of this.storedRuns) {
@@ -131,6 +212,7 @@ export class EvolutionPanel {
   }
 
   private save(run: EvolutionRun, force = false): void {
+    if (!this.parts.locks.owns(run.settings.type)) return; // another tab is its writer
     const now = performance.now();
     if (!force && now - this.lastSaved < SAVE_INTERVAL_MS) return;
     this.lastSaved = now;
@@ -149,8 +231,10 @@ export class EvolutionPanel {
 
   private onLoopState(state: LoopState): void {
     const start = byId<HTMLButtonElement>('start');
-    start.textContent = { idle: 'Start', running: 'Pause', pausing: 'Pausing…', paused: 'Resume' }[state];
+    const elsewhere = this.elsewhere && state !== 'running' && state !== 'pausing';
+    start.textContent = elsewhere ? 'Take over' : { idle: 'Start', running: 'Pause', pausing: 'Pausing…', paused: 'Resume' }[state];
     start.disabled = state === 'pausing';
+    byId<HTMLButtonElement>('reset').disabled = elsewhere;
     const hasGenerations = inProgress(this.loop.run);
     this.form.lockRunFields(hasGenerations || state === 'running' || state === 'pausing');
     this.form.lockType(state === 'running' || state === 'pausing');
@@ -159,34 +243,87 @@ export class EvolutionPanel {
       : state === 'running'
         ? ''
         : 'Set up the run, then start it.';
-    if (state === 'paused' && this.loop.run) this.save(this.loop.run, true);
+    if ((state === 'paused' || state === 'idle') && this.evolving !== null) {
+      // Stopped: saved, then the run is free for another tab.
+      const type = this.evolving;
+      if (this.loop.run) this.save(this.loop.run, true);
+      this.evolving = null;
+      this.parts.locks.release(type);
+      if (this.handingOver) {
+        this.handingOver = false;
+        this.handedOver = type;
+        this.tellHeldElsewhere(type);
+      }
+    } else if (state === 'paused' && this.loop.run) this.save(this.loop.run, true);
     this.parts.status.schedule();
   }
 
-  private startOrPause(): void {
+  private async startOrPause(): Promise<void> {
     const state = this.loop.state;
     if (state === 'running') {
       this.loop.pause();
       return;
     }
-    if (state === 'idle' || !this.loop.run) {
+    if (state === 'pausing') return;
+    const type = this.active;
+    if (this.elsewhere) {
+      await this.takeOver();
+      return;
+    }
+    if (!(await this.parts.locks.tryAcquire(type))) {
+      this.tellHeldElsewhere(type);
+      this.onLoopState(this.loop.state);
+      return;
+    }
+    if (type !== this.active || this.loop.state === 'running') {
+      this.parts.locks.release(type);
+      return;
+    }
+    // Another tab may have saved generations since this tab read the run.
+    const stored = this.parts.storage.loadRun(type);
+    if (stored && stored.history.length > (this.loop.run?.history.length ?? 0)) {
+      this.storedRuns.set(type, stored);
+      this.loop.load(stored);
+      this.form.write(stored.settings);
+      this.showRunCharts();
+    }
+    this.startLoop(type);
+  }
+
+  /** Starts (or resumes) the loop on the active run; this tab holds the run's lock. */
+  private startLoop(type: IndividualType): void {
+    if (this.handedOver === type) this.handedOver = null;
+    if (this.loop.state === 'idle' || !this.loop.run) {
       try {
         const run = createRun(this.form.read());
         this.storedRuns.set(run.settings.type, run);
         this.loop.load(run);
       } catch (error) {
         this.parts.notices.show(`Cannot start: ${error instanceof Error ? error.message : String(error)}.`, 'error', 'form');
+        this.parts.locks.release(type);
         return;
       }
       this.parts.notices.clear('form');
       this.events.started();
     }
+    this.evolving = type;
     this.loop.start();
   }
 
-  private resetRun(): void {
+  private async resetRun(): Promise<void> {
+    const type = this.active;
     const generations = this.loop.run?.history.length ?? 0;
-    if (generations > 0 && !window.confirm(`Reset the type-${this.active} run? Its ${generations} generations and its best walker are deleted.`)) return;
+    if (generations > 0 && !window.confirm(`Reset the type-${type} run? Its ${generations} generations and its best walker are deleted.`)) return;
+    const ownedBefore = this.evolving === type;
+    if (!ownedBefore && !(await this.parts.locks.tryAcquire(type))) {
+      this.tellHeldElsewhere(type);
+      return;
+    }
+    if (type !== this.active) {
+      if (!ownedBefore) this.parts.locks.release(type);
+      return;
+    }
+    this.evolving = null;
     this.loop.load(null);
     this.storedRuns.delete(this.active);
     this.parts.storage.removeRun(this.active);
@@ -194,6 +331,7 @@ export class EvolutionPanel {
     this.showRunCharts();
     this.events.reset(this.active, generations);
     this.onLoopState(this.loop.state);
+    this.parts.locks.release(type);
   }
 
   private downloadCsv(): void {

@@ -2,14 +2,16 @@
 // Evolution runs in workers, one run per type, saved; the walker on screen has its own genome,
 // simulated again on every edit; the walk chooser decides what is on screen.
 import './page.css';
-import { createBrowserPool, defaultPoolSize } from './browser-pool.ts';
+import { INDIVIDUAL_TYPES } from '../core/types.ts';
+import { createBrowserPool, poolSizeFrom } from './browser-pool.ts';
 import { PageCharts } from './charts.ts';
 import { byId, element } from './controls.ts';
 import { EvolutionPanel } from './evolution-panel.ts';
 import { Notices } from './notices.ts';
 import { ReplayControls } from './replay-controls.ts';
 import { StatusLine } from './status-line.ts';
-import { browserStore, PageStorage } from './storage.ts';
+import { RunLocks } from './run-locks.ts';
+import { browserStore, PageStorage, runKey } from './storage.ts';
 import { WalkChooser } from './walk-chooser.ts';
 import { WalkerPanel } from './walker-panel.ts';
 import { WalkerView } from './view3d.ts';
@@ -39,9 +41,12 @@ const status = new StatusLine(byId('status'), {
   activeType: () => evolution.activeType,
   run: () => evolution.run,
   state: () => evolution.state,
+  elsewhere: () => evolution.elsewhere,
   poolSize: () => pool.size,
 });
-const pool = createBrowserPool(defaultPoolSize(), (event) => {
+const search = new URLSearchParams(location.search);
+// ?workers=N and ?wasm=per-worker are for measuring (npm run bench:page).
+const pool = createBrowserPool(poolSizeFrom(search), (event) => {
   if (event.kind === 'busy') status.setBusy(event.busy);
   else {
     notices.show(
@@ -50,10 +55,14 @@ const pool = createBrowserPool(defaultPoolSize(), (event) => {
       `worker-${event.worker}`,
     );
   }
-});
+}, { shareWasm: search.get('wasm') !== 'per-worker' });
 
+const locks = new RunLocks({
+  takeOverAsked: (type) => evolution.handOver(type),
+  remoteChanged: (type) => evolution.remoteChanged(type),
+});
 const evolution: EvolutionPanel = new EvolutionPanel(
-  { pool, storage, charts, notices, status, download },
+  { pool, storage, charts, notices, status, locks, download },
   {
     bestChanged: () => {
       if (walker.screen.source === 'best') chooser.showBest();
@@ -84,6 +93,11 @@ evolution.form.type.addEventListener('change', () => {
   chooser.typeSelected(type);
 });
 window.addEventListener('pagehide', () => evolution.flush());
+// Another tab saved a run (this tab's copy follows it; only its writer saves it).
+window.addEventListener('storage', (event) => {
+  const type = INDIVIDUAL_TYPES.find((t) => event.key === runKey(t));
+  if (type !== undefined) evolution.storedRunChanged(type);
+});
 
 /** One notice for every stored entry set aside while opening, with a way to keep them. */
 function reportRejected(): void {
@@ -106,8 +120,9 @@ function reportRejected(): void {
 }
 
 async function startUp(): Promise<void> {
-  reportRejected();
   const memory = storage.loadPage();
+  reportRejected();
+  await locks.survey();
   evolution.switchRun(memory?.activeType ?? 3);
   await chooser.open(memory);
   status.schedule();

@@ -8,6 +8,8 @@ export interface StatusSource {
   activeType(): IndividualType;
   run(): EvolutionRun | null;
   state(): LoopState;
+  /** Whether another tab is evolving the active type's run (this tab shows it read-only). */
+  elsewhere(): boolean;
   poolSize(): number;
 }
 
@@ -62,13 +64,14 @@ export class StatusLine {
       `Type ${this.source.activeType()}`,
       `generation ${generations}`,
       `best F ${best === undefined ? '—' : best.toFixed(4)}`,
-      { idle: 'not started', running: 'running', pausing: 'pausing', paused: 'paused' }[state],
+      this.source.elsewhere() && state !== 'running' ? 'evolving in another tab (read-only here)' : { idle: 'not started', running: 'running', pausing: 'pausing', paused: 'paused' }[state],
     ];
     if (state === 'running' && this.evaluationsPerSecond !== null) parts.push(`${this.evaluationsPerSecond.toFixed(0)} evaluations/s`);
     parts.push(`workers busy ${this.workersBusy}/${this.source.poolSize()}`);
     this.node.textContent = parts.join(' · ');
     this.node.dataset.generation = String(generations);
     this.node.dataset.state = state;
+    this.node.dataset.elsewhere = String(this.source.elsewhere());
     this.node.dataset.best = best === undefined ? '' : String(best);
     this.node.dataset.evaluationsPerSecond = this.evaluationsPerSecond === null ? '' : String(this.evaluationsPerSecond);
   }

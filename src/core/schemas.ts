@@ -111,7 +111,7 @@ export function parseJsonText(text: string): unknown {
     const detail = error instanceof Error ? error.message : '';
     // The engine's message may quote the input; only its position is kept.
     const position = /position (\d+)/.exec(detail)?.[1];
-    const truncated = /end of (JSON|data)|Unterminated/i.test(detail);
+    const truncated = /end of (JSON|data)|Unterminated/i.test(detail) || (position !== undefined && Number(position) >= text.trimEnd().length);
     throw new InputError(`not valid JSON${truncated ? ' (cut short?)' : position ? ` (fault at character ${position})` : ''}`);
   }
 }
@@ -238,6 +238,7 @@ function runProblem(run: EvolutionRun): string | null {
   const genes = typeInfo(settings.type).geneCount;
   if (state.bounds.min.length !== genes || state.bounds.max.length !== genes) return `state.bounds: type ${settings.type} has ${genes} genes, the bounds ${state.bounds.min.length}`;
   if (best && best.type !== settings.type) return `best.type: a type-${best.type} walker in a type-${settings.type} run`;
+  if (best && best.genes.length !== genes) return `best.genes: type ${settings.type} has ${genes} genes, the best walker ${best.genes.length}`;
   if (history.length !== state.generation) return `history: ${history.length} generations recorded, the optimiser has told ${state.generation}`;
   const gap = history.findIndex((record, i) => record.generation !== i);
   if (gap >= 0) return `history[${gap}].generation: expected ${gap}, got ${history[gap]!.generation} (generations lost or repeated)`;

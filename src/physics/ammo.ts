@@ -8,6 +8,8 @@ export interface AmmoSource {
   wasmBinary?: ArrayBuffer | Uint8Array;
   /** URL of the emitted .wasm asset (page and workers). */
   wasmUrl?: string;
+  /** The .wasm compiled already (the page compiles it once and hands it to every worker). */
+  wasmModule?: WebAssembly.Module;
 }
 
 let loading: Promise<AmmoModule> | undefined;
@@ -17,6 +19,14 @@ export function loadAmmo(source: AmmoSource): Promise<AmmoModule> {
   if (!loading) {
     const options: Record<string, unknown> = {};
     if (source.wasmBinary) options.wasmBinary = source.wasmBinary;
+    if (source.wasmModule) {
+      const module = source.wasmModule;
+      // Emscripten's hook: instantiate from the module given instead of fetching and compiling.
+      options.instantiateWasm = (imports: WebAssembly.Imports, receive: (instance: WebAssembly.Instance) => void) => {
+        void WebAssembly.instantiate(module, imports).then(receive);
+        return {};
+      };
+    }
     if (source.wasmUrl) {
       const url = source.wasmUrl;
       options.locateFile = (path: string) => (path.endsWith('.wasm') ? url : path);
