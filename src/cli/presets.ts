@@ -38,7 +38,7 @@ runMain('presets', async () => {
     const directory = join(runsDirectory, source.config);
     if (!existsSync(directory)) continue;
     const runs = readdirSync(directory)
-      .filter((f) => /^type\d-seed\d+\.json$/.test(f))
+      .filter((f) => /^type\d+-seed\d+\.json$/.test(f))
       .map((f) => readRun(join(directory, f)))
       .filter((r): r is EvolutionRun & { best: NonNullable<EvolutionRun['best']> } => r.best !== null);
     const byType = new Map<number, Preset>();

@@ -4,10 +4,10 @@ import { existsSync, readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import type { ExperimentConfig } from '../core/experiments.ts';
 import { runFileName } from '../core/experiments.ts';
-import type { IndividualType } from '../core/types.ts';
+import { INDIVIDUAL_TYPES, type IndividualType } from '../core/types.ts';
 import { classifyRun, runFileProblem, type ConfigRuns, type RunEntry, type RunFile, type SummaryEntry } from './runs.ts';
 
-const RUN_FILE = /^type([1-6])-seed(\d+)\.json$/;
+const RUN_FILE = /^type(\d+)-seed(\d+)\.json$/;
 
 function readJson(path: string): { value?: unknown; error?: string } {
   try {
@@ -34,7 +34,9 @@ export function loadConfig(runsDirectory: string, config: ExperimentConfig): Con
   if (existsSync(directory)) {
     for (const name of readdirSync(directory)) {
       const match = RUN_FILE.exec(name);
-      if (match) keys.set(`${match[1]}/${match[2]}`, { type: Number(match[1]) as IndividualType, seed: Number(match[2]) });
+      // Types from the type table, so that a seventh type needs no edit here.
+      const type = INDIVIDUAL_TYPES.find((t) => t === Number(match?.[1]));
+      if (match && type !== undefined) keys.set(`${type}/${match[2]}`, { type, seed: Number(match[2]) });
     }
   }
   const runs: RunEntry[] = [...keys.values()]
