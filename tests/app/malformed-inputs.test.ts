@@ -79,7 +79,10 @@ const readers: Record<InputKind, (input: unknown, key?: string) => Promise<strin
     throw new Error('accepted');
   },
   'worker-request': async (input) => {
-    const { response } = await respond(Promise.reject(new Error('never loaded: the request is refused first')), input);
+    // ammo.js never loads: a request that got past the check would answer with this message instead.
+    const ammo = Promise.reject(new Error('ammo.js was asked for'));
+    ammo.catch(() => {});
+    const { response } = await respond(ammo, input);
     expect(response.op).toBe('error');
     return (response as { message: string }).message;
   },
