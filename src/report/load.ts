@@ -4,6 +4,8 @@ import { existsSync, readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import type { ExperimentConfig } from '../core/experiments.ts';
 import { runFileName } from '../core/experiments.ts';
+import * as v from 'valibot';
+import { check, finiteNumber, individualTypeSchema } from '../core/schemas.ts';
 import { INDIVIDUAL_TYPES, type IndividualType } from '../core/types.ts';
 import { classifyRun, runFileProblem, type ConfigRuns, type RunEntry, type RunFile, type SummaryEntry } from './runs.ts';
 
@@ -17,17 +19,37 @@ function readJson(path: string): { value?: unknown; error?: string } {
   }
 }
 
-function readSummary(directory: string): SummaryEntry[] | null {
+/** summary.json as npm run experiment writes it; loose (a newer writer may add fields), but every
+ *  entry the report reads is checked. */
+const summaryFileSchema = v.looseObject({
+  summary: v.array(
+    v.looseObject({
+      type: individualTypeSchema,
+      seed: v.pipe(v.number(), v.integer()),
+      fitness: finiteNumber,
+      evaluations: v.pipe(v.number(), v.integer(), v.minValue(0)),
+      generations: v.pipe(v.number(), v.integer(), v.minValue(0)),
+      wallSeconds: v.nullable(finiteNumber),
+      workers: v.pipe(v.number(), v.integer(), v.minValue(1)),
+      replay: v.looseObject({ fitness: finiteNumber, distance: finiteNumber, steps: v.number(), gait: v.string() }),
+    }),
+  ),
+});
+
+/** The summary's entries, null when there is none, or why it could not be read. */
+function readSummary(directory: string): { entries: SummaryEntry[] | null; problem?: string } {
   const path = join(directory, 'summary.json');
-  if (!existsSync(path)) return null;
-  const { value } = readJson(path);
-  const summary = (value as { summary?: unknown } | undefined)?.summary;
-  return Array.isArray(summary) ? (summary as SummaryEntry[]) : null;
+  if (!existsSync(path)) return { entries: null };
+  const { value, error } = readJson(path);
+  if (error) return { entries: null, problem: error };
+  const checked = check(summaryFileSchema, value);
+  return checked.ok ? { entries: checked.value.summary as unknown as SummaryEntry[] } : { entries: null, problem: checked.message };
 }
 
 export function loadConfig(runsDirectory: string, config: ExperimentConfig): ConfigRuns {
   const directory = join(runsDirectory, config.name);
-  const summary = existsSync(directory) ? readSummary(directory) : null;
+  const read = existsSync(directory) ? readSummary(directory) : { entries: null };
+  const summary = read.entries;
   // The config's types × seeds, and any other run file found in its directory (--types, --seeds).
   const keys = new Map<string, { type: IndividualType; seed: number }>();
   for (const type of config.types) for (const seed of config.seeds) keys.set(`${type}/${seed}`, { type, seed });
@@ -57,5 +79,6 @@ export function loadConfig(runsDirectory: string, config: ExperimentConfig): Con
     budget: config.evaluations,
     runs,
     hasSummary: summary !== null,
+    ...(read.problem ? { summaryProblem: read.problem } : {}),
   };
 }

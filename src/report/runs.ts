@@ -51,6 +51,8 @@ export interface ConfigRuns {
   runs: RunEntry[];
   /** summary.json was present and readable. */
   hasSummary: boolean;
+  /** Why summary.json was there but not read (one line naming the field). */
+  summaryProblem?: string;
 }
 
 /**

@@ -42,7 +42,8 @@ export function statusLine(config: ConfigRuns): string {
     const n = count(status);
     if (n > 0) parts.push(`${n} ${status}`);
   }
-  if (!config.hasSummary) parts.push('no summary.json yet: replays marked † are the report’s own (the best run of each type), the others come with summary.json');
+  if (config.summaryProblem) parts.push(`summary.json not read (${config.summaryProblem}): replays marked † are the report’s own`);
+  else if (!config.hasSummary) parts.push('no summary.json yet: replays marked † are the report’s own (the best run of each type), the others come with summary.json');
   return parts.join(', ');
 }
 
