@@ -4,7 +4,7 @@ import type { EvolutionSettings } from '../core/evolution.ts';
 import { typeInfo } from '../core/genome.ts';
 import { GA_DEFAULTS, type GaSettings } from '../core/optimizers/ga.ts';
 import { CMAES_DEFAULTS, type CmaesSettings } from '../core/optimizers/cmaes.ts';
-import { DEFAULT_SETTINGS, resolveSettings, type SimulationSettings } from '../core/settings.ts';
+import { DEFAULT_DT, DEFAULT_SETTINGS, resolveSettings, settingsForType, type SimulationSettings } from '../core/settings.ts';
 import { INDIVIDUAL_TYPES, type IndividualType } from '../core/types.ts';
 import { parseIndividualType } from '../core/genome.ts';
 
@@ -53,6 +53,7 @@ export class EvolutionForm {
   private readonly cmaFields = byId<HTMLFieldSetElement>('cmaes-settings');
   /** Not on the form: kept from the settings last written, so that reading gives them back. */
   private solverIterations = DEFAULT_SETTINGS.solverIterations;
+  private limits = DEFAULT_SETTINGS.limits;
   /** Fields that define a run: locked once it has generations. */
   private readonly runFields: (HTMLInputElement | HTMLSelectElement)[];
 
@@ -64,11 +65,16 @@ export class EvolutionForm {
       this.gaitReward,
     ];
     this.optimizer.addEventListener('change', () => this.showOptimizerFields());
+    // A new type starts at its own default step, with speculative limits.
+    this.type.addEventListener('change', () => {
+      this.stepsPerSecond.value = String(Number((1 / DEFAULT_DT[this.selectedType]).toPrecision(12)));
+      this.limits = 'speculative';
+    });
     this.write({
       type: 3,
       optimizer: 'ga',
       optimizerSettings: {},
-      simulation: resolveSettings(),
+      simulation: settingsForType(3),
       seed: 1,
     });
   }
@@ -89,6 +95,7 @@ export class EvolutionForm {
           seconds: number(this.seconds, 'evaluation seconds'),
           dt: 1 / hz,
           solverIterations: this.solverIterations,
+          limits: this.limits,
           torqueMode: this.torqueMode.value,
           phaseMode: this.phaseMode.value,
           knee: this.knee.value,
@@ -146,6 +153,7 @@ export class EvolutionForm {
     this.seconds.value = String(s.seconds);
     this.stepsPerSecond.value = String(Number((1 / s.dt).toPrecision(12)));
     this.solverIterations = s.solverIterations;
+    this.limits = s.limits;
     this.torqueMode.value = s.torqueMode;
     this.phaseMode.value = s.phaseMode;
     this.knee.value = s.knee;

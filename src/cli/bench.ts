@@ -1,11 +1,14 @@
 // npm run bench [-- --json] [--repeats N] [--evaluations N] [--workers W]
 // Speed figures (medians of several repeats; the machine is shared and noisy, so read ratios):
-// single-thread evaluations/s and µs per physics step per type, the cost of building and freeing
-// one world, and evaluations/s with 1 worker and with all workers, with the parallel efficiency.
+// single-thread evaluations/s and µs per physics step per type at its default step, beside a bare
+// ammo.js loop of the same world (bare · project · bare in each repeat), the worst joint-limit
+// overrun, the cost of building and freeing one world, evaluations/s with 1 worker and with all
+// workers with the parallel efficiency, and the wall time of a thesis-sized run.
 import { JOINT_LIMITS } from '../core/constants.ts';
 import { randomGenes, typeInfo } from '../core/genome.ts';
 import { Random } from '../core/random.ts';
-import { DEFAULT_SETTINGS, resolveSettings } from '../core/settings.ts';
+import { DEFAULT_DT, settingsForType, type SimulationSettings } from '../core/settings.ts';
+import type { IndividualType } from '../core/types.ts';
 import { INDIVIDUAL_TYPES } from '../core/types.ts';
 import { loadAmmoNode } from '../physics/ammo-node.ts';
 import { HumanoidWorld } from '../physics/humanoid.ts';
@@ -19,6 +22,11 @@ function median(values: number[]): number {
   const mid = sorted.length >> 1;
   return sorted.length % 2 ? sorted[mid]! : (sorted[mid - 1]! + sorted[mid]!) / 2;
 }
+
+/** Amplitude of the bare loop's torques, N·m: the thesis's largest (its Table 4). */
+const BARE_TORQUE = 80;
+/** A thesis-sized GA run: 1000 generations of 50, the elite of each generation after the first kept. */
+const THESIS_RUN_EVALUATIONS = 50 * 1000 - 999;
 
 runMain('bench', async () => {
   const args = parseOptions(process.argv.slice(2), {
@@ -34,24 +42,66 @@ runMain('bench', async () => {
     if (!args.json) process.stdout.write(`${line}\n`);
   };
   const ammo = await loadAmmoNode();
-  const settings = DEFAULT_SETTINGS;
-  const steps = Math.round(settings.seconds / settings.dt);
   const rng = new Random(1);
-  log(`settings: ${settings.seconds} s evaluations at dt ${settings.dt.toPrecision(4)} s (${steps} steps), ${repeats} repeats of ${perRepeat}`);
+  log(`settings: 4 s evaluations at each type's default step, ${repeats} repeats of ${perRepeat}`);
 
-  const single: Record<string, { evaluationsPerSecond: number; microsecondsPerStep: number }> = {};
+  /** The floor: the same world stepped with torques only (no controller, guard, substeps, reads,
+   *  trace or fitness), driven by sines of the thesis's largest amplitude. Returns ms per evaluation. */
+  const bareEvaluation = (settings: SimulationSettings): number => {
+    const steps = Math.round(settings.seconds / settings.dt);
+    const torques = { leftThigh: 0, rightThigh: 0, leftShin: 0, rightShin: 0 };
+    const start = performance.now();
+    const world = new HumanoidWorld(ammo, settings);
+    try {
+      for (let k = 0; k < steps; k++) {
+        const phase = 2 * Math.PI * k * settings.dt;
+        torques.leftThigh = BARE_TORQUE * Math.sin(phase);
+        torques.rightThigh = -torques.leftThigh;
+        torques.leftShin = BARE_TORQUE * Math.cos(phase);
+        torques.rightShin = -torques.leftShin;
+        world.applyTorques(torques);
+        world.stepUnguarded();
+      }
+    } finally {
+      world.destroy();
+    }
+    return performance.now() - start;
+  };
+
+  const single: Record<string, { dt: number; evaluationsPerSecond: number; microsecondsPerStep: number; bareEvaluationsPerSecond: number; ratioToBare: number }> = {};
   for (const type of INDIVIDUAL_TYPES) {
+    const settings = settingsForType(type);
+    const steps = Math.round(settings.seconds / settings.dt);
     const genomes = Array.from({ length: perRepeat }, () => randomGenes(type, rng));
     simulate(ammo, type, genomes[0]!, settings);
-    const times: number[] = [];
+    bareEvaluation(settings);
+    const project: number[] = [];
+    const bare: number[] = [];
+    const bareBatch = () => {
+      let total = 0;
+      for (let i = 0; i < perRepeat; i++) total += bareEvaluation(settings);
+      bare.push(total / perRepeat);
+    };
     for (let r = 0; r < repeats; r++) {
+      bareBatch();
       const start = performance.now();
       for (const genes of genomes) simulate(ammo, type, genes, settings);
-      times.push((performance.now() - start) / perRepeat);
+      project.push((performance.now() - start) / perRepeat);
+      bareBatch();
     }
-    const ms = median(times);
-    single[type] = { evaluationsPerSecond: 1000 / ms, microsecondsPerStep: (ms * 1000) / steps };
-    log(`type ${type}: ${(1000 / ms).toFixed(1)} evaluations/s on one thread, ${((ms * 1000) / steps).toFixed(1)} µs per step`);
+    const ms = median(project);
+    const bareMs = median(bare);
+    single[type] = {
+      dt: settings.dt,
+      evaluationsPerSecond: 1000 / ms,
+      microsecondsPerStep: (ms * 1000) / steps,
+      bareEvaluationsPerSecond: 1000 / bareMs,
+      ratioToBare: bareMs / ms,
+    };
+    log(
+      `type ${type} at dt 1/${Math.round(1 / settings.dt)} s: ${(1000 / ms).toFixed(1)} evaluations/s on one thread (${((ms * 1000) / steps).toFixed(1)} µs per step); ` +
+        `bare loop ${(1000 / bareMs).toFixed(1)}; ratio ${(bareMs / ms).toFixed(2)}`,
+    );
   }
 
   // Joint limits (SPEC §2): the worst overrun over whole evaluations of random genomes of every type,
@@ -59,8 +109,8 @@ runMain('bench', async () => {
   let hipOverrun = 0;
   let kneeOverrun = 0;
   for (const knee of ['thesis', 'anatomical'] as const) {
-    const limitSettings = resolveSettings({ knee });
     for (const type of INDIVIDUAL_TYPES) {
+      const limitSettings = settingsForType(type, { knee });
       const specs = typeInfo(type).genes;
       for (let k = 0; k < 8; k++) {
         const genes = randomGenes(type, rng).map((g, i) =>
@@ -82,13 +132,14 @@ runMain('bench', async () => {
   const worldTimes: number[] = [];
   for (let r = 0; r < repeats; r++) {
     const start = performance.now();
-    for (let i = 0; i < 100; i++) new HumanoidWorld(ammo, settings).destroy();
+    for (let i = 0; i < 100; i++) new HumanoidWorld(ammo, settingsForType(3)).destroy();
     worldTimes.push((performance.now() - start) / 100);
   }
   const worldMs = median(worldTimes);
   log(`build and free one world: ${(worldMs * 1000).toFixed(0)} µs`);
 
   // Parallel: the same generation-sized batches of type 3 through the pool.
+  const settings = settingsForType(3);
   const batch = Array.from({ length: 50 }, () => randomGenes(3, rng));
   const poolRate = async (size: number) => {
     const pool = new EvaluatorPool(spawnNodeWorker, { size });
@@ -110,11 +161,24 @@ runMain('bench', async () => {
   const all = await poolRate(workers);
   const efficiency = all / (one * workers);
   log(`pool, ${workers} workers: ${all.toFixed(1)} evaluations/s, parallel efficiency ${efficiency.toFixed(2)}`);
-  const thesisRun = (50 * 1000 - 1000) / all;
-  log(`a thesis-sized run (1000 generations of 50, 4 s each) would take about ${(thesisRun / 60).toFixed(1)} min at this rate`);
+  // The default worker count runs the thesis-sized run; the GA re-evaluates none of its elite.
+  const defaultWorkers = defaultWorkerCount();
+  const defaultRate = defaultWorkers === workers ? all : defaultWorkers === 1 ? one : await poolRate(defaultWorkers);
+  const thesisRunSeconds = THESIS_RUN_EVALUATIONS / defaultRate;
+  log(
+    `a thesis-sized run (type 3, 1000 generations of 50, 4 s at dt 1/${Math.round(1 / DEFAULT_DT[3])} s) with the default ${defaultWorkers} workers: ` +
+      `about ${(thesisRunSeconds / 60).toFixed(1)} min at ${defaultRate.toFixed(1)} evaluations/s`,
+  );
   if (args.json) {
     process.stdout.write(
-      `${JSON.stringify({ settings, repeats, single, limits: { hipOverrun, kneeOverrun }, worldMicroseconds: worldMs * 1000, pool: { oneWorker: one, workers, allWorkers: all, efficiency } })}\n`,
+      `${JSON.stringify({
+        repeats,
+        single,
+        limits: { hipOverrun, kneeOverrun },
+        worldMicroseconds: worldMs * 1000,
+        pool: { type: 3 as IndividualType, dt: settings.dt, oneWorker: one, workers, allWorkers: all, efficiency },
+        thesisRun: { type: 3, workers: defaultWorkers, evaluations: THESIS_RUN_EVALUATIONS, evaluationsPerSecond: defaultRate, estimatedSeconds: thesisRunSeconds },
+      })}\n`,
     );
   }
 });

@@ -6,7 +6,7 @@ import { createRun, generationsDone, type EvolutionRun, type EvolutionSettings }
 import { parseIndividualType } from '../core/genome.ts';
 import { OPTIMIZER_KINDS } from '../core/optimizers/registry.ts';
 import type { OptimizerKind } from '../core/optimizers/optimizer.ts';
-import { resolveSettings } from '../core/settings.ts';
+import { settingsForType } from '../core/settings.ts';
 import { EvaluatorPool } from '../../workers/pool.ts';
 import { defaultWorkerCount, spawnNodeWorker } from '../../workers/spawn-node.ts';
 import { UsageError, numberOption, parseOptions, runMain } from './cli.ts';
@@ -65,11 +65,12 @@ runMain('evolve', async () => {
       const sigma = numberOption(args.sigma, 'sigma', (n) => n > 0 && n <= 1);
       if (sigma !== undefined) optimizerSettings.initialSigma = sigma;
     }
+    const type = parseIndividualType(Number(args.type));
     const settings: EvolutionSettings = {
-      type: parseIndividualType(Number(args.type)),
+      type,
       optimizer,
       optimizerSettings,
-      simulation: resolveSettings({
+      simulation: settingsForType(type, {
         seconds: args.seconds,
         dt: args.dt,
         knee: args.knee,

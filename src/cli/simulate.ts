@@ -4,7 +4,7 @@
 import { readFileSync } from 'node:fs';
 import { classifyGait } from '../core/diagnostics.ts';
 import { parseIndividualType, validateGenes } from '../core/genome.ts';
-import { resolveSettings } from '../core/settings.ts';
+import { resolveSettings, settingsForType } from '../core/settings.ts';
 import { loadAmmoNode } from '../physics/ammo-node.ts';
 import { simulate } from '../physics/simulate.ts';
 import { UsageError, parseOptions, runMain } from './cli.ts';
@@ -41,7 +41,9 @@ runMain('simulate', async () => {
   // Keep what the user typed for the error message when a gene is not a number.
   const raw = args.genes?.split(',');
   const genes = validateGenes(type, genesValue.map((g, i) => (Number.isNaN(g) && raw ? raw[i] : g)));
-  const settings = resolveSettings({
+  // A run file carries its settings (one without a dt means the old default); a new walk takes its type's step.
+  const settingsFrom = args.from ? resolveSettings : (partial: Parameters<typeof resolveSettings>[0]) => settingsForType(type, partial);
+  const settings = settingsFrom({
     ...fileSettings,
     seconds: args.seconds ?? fileSettings.seconds,
     dt: args.dt ?? fileSettings.dt,

@@ -1,7 +1,14 @@
 // Simulation settings: plain data shared by the CLI, the workers and the page.
-import type { PhaseMode, TorqueMode } from './types.ts';
+import type { IndividualType, PhaseMode, TorqueMode } from './types.ts';
 
 export type KneeMode = 'thesis' | 'anatomical';
+
+/** How the joint limits are held (README "Joint limits"). "motor": the hinge motor brakes a joint
+ *  predicted to pass its limit, and a step that may reach a limit is split in three (the first
+ *  method; every run, link and preset made before "speculative" uses it). "speculative": each step,
+ *  each limited joint's nearer limit is armed ahead of time as a one-sided bound on its rate, so it
+ *  lands on the limit and never pulls towards it; only steps where a joint moves fast are split. */
+export type LimitMode = 'motor' | 'speculative';
 
 export interface SimulationSettings {
   /** Physics time step, s. */
@@ -20,9 +27,11 @@ export interface SimulationSettings {
   /** Multiply F by the gait term: alternating touch-downs against a target cadence, capped at 1
    *  (beyond the thesis, issue "make it walk"). */
   gaitReward: boolean;
+  limits: LimitMode;
 }
 
-/** The thesis's configuration. dt: the largest step at which the joint limits hold (measured, README). */
+/** The thesis's configuration, and what any setting missing from a link, file or saved run means:
+ *  dt is 1/120 s, the default before per-type steps, so that everything made before replays exactly. */
 export const DEFAULT_SETTINGS: Readonly<SimulationSettings> = Object.freeze({
   dt: 1 / 120,
   solverIterations: 10,
@@ -32,7 +41,26 @@ export const DEFAULT_SETTINGS: Readonly<SimulationSettings> = Object.freeze({
   knee: 'thesis',
   stopAtFall: false,
   gaitReward: false,
+  limits: 'motor',
 });
+
+/** The physics step for a new run of each type, s, with speculative limits: the largest of 1/60,
+ *  1/80, 1/100, 1/120 s at which the hips stay within 0.05 rad of their limits over whole evaluations
+ *  of random genomes at the largest torques (32 per type and knee; measured, README "Joint limits":
+ *  worst 0.036 rad at 1/100 s, 0.058 at 1/80 s). Type 6's PD controllers were tuned at 1/120 s. */
+export const DEFAULT_DT: Readonly<Record<IndividualType, number>> = Object.freeze({
+  1: 1 / 100,
+  2: 1 / 100,
+  3: 1 / 100,
+  4: 1 / 100,
+  5: 1 / 100,
+  6: 1 / 120,
+});
+
+/** Settings for a new run of `type`: its default step, the thesis's values for the rest, then `partial`. */
+export function settingsForType(type: IndividualType, partial: Partial<Record<keyof SimulationSettings, unknown>> = {}): SimulationSettings {
+  return resolveSettings({ dt: DEFAULT_DT[type], limits: 'speculative', ...stripUndefined(partial) });
+}
 
 export class SettingsError extends Error {
   override name = 'SettingsError';
@@ -42,6 +70,7 @@ const CHOICES = {
   torqueMode: ['segment', 'joint'],
   phaseMode: ['seed', 'half-period'],
   knee: ['thesis', 'anatomical'],
+  limits: ['motor', 'speculative'],
 } as const;
 
 /** Fills defaults and checks every field; throws SettingsError with a one-line message. */
@@ -68,6 +97,7 @@ export function resolveSettings(partial: Partial<Record<keyof SimulationSettings
     knee: choice(merged.knee, 'knee', CHOICES.knee),
     stopAtFall: boolean(merged.stopAtFall, 'stopAtFall'),
     gaitReward: boolean(merged.gaitReward, 'gaitReward'),
+    limits: choice(merged.limits, 'limits', CHOICES.limits),
   };
 }
 

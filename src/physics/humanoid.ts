@@ -2,7 +2,7 @@
 // Seven segments in five rigid bodies: pelvis, two thighs, and each shin with its foot as one
 // compound body (the ankle is rigid, 0..0, so this is exact and cannot overrun; SPEC §2 table).
 import { BODY, CONTACT, GRAVITY, JOINT_LIMITS } from '../core/constants.ts';
-import type { KneeMode } from '../core/settings.ts';
+import type { KneeMode, LimitMode } from '../core/settings.ts';
 import type { JointAngles, SegmentTorques, TorqueMode, TraceReference, TraceSample, Vec3 } from '../core/types.ts';
 import type { AmmoModule } from './ammo.ts';
 import { ANKLE_HEIGHT, HIP_HEIGHT, KNEE_HEIGHT, SHIN_FOOT } from './body-layout.ts';
@@ -25,6 +25,14 @@ const GUARD_MAX_IMPULSE = 100;
  *  (chosen, measured: README "Joint limits"). */
 const LIMIT_SUBSTEPS = 3;
 const LIMIT_SUBSTEP_MARGIN = 0.05;
+/** Speculative limits: the small distance (rad) past the joint's angle at which Bullet's limit is
+ *  set so that it is active now, and the solver's error reduction that scales its target rate
+ *  (Bullet's default ERP, 0.2). */
+const SPECULATIVE_OFFSET = 1e-3;
+const SOLVER_ERP = 0.2;
+/** Speculative limits: a step in which a limited joint may move more than this (rad) is split in
+ *  LIMIT_SUBSTEPS (chosen, measured: README "Joint limits"). */
+const FAST_STEP = 0.1;
 
 /** Hinge axis in world: −X, so that a positive angle or torque swings the child segment forward. */
 const PITCH_AXIS: Point = [-1, 0, 0];
@@ -35,6 +43,7 @@ const JOINT_FRAME: Quat = axisAngle([0, 1, 0], -Math.PI / 2);
 export interface HumanoidOptions {
   knee: KneeMode;
   torqueMode: TorqueMode;
+  limits: LimitMode;
   solverIterations: number;
   /** Physics step, s: the hip guard predicts one step ahead. */
   dt: number;
@@ -196,6 +205,11 @@ export class HumanoidWorld {
   /** Advances exactly one step of dt (SPEC §11: the default arguments would step 1/60 s). When a
    *  limited joint may reach its limit, the step is split into substeps, each guarded (see limitGuard). */
   step(): void {
+    if (this.options.limits === 'speculative') this.stepSpeculative();
+    else this.stepWithMotorGuard();
+  }
+
+  private stepWithMotorGuard(): void {
     const dt = this.options.dt;
     let near = false;
     for (const joint of this.limited) {
@@ -219,6 +233,43 @@ export class HumanoidWorld {
       this.world.stepSimulation(subDt, 0);
       this.elapsed += subDt;
     }
+  }
+
+  /** A step with speculative limits: each limited joint's nearer limit bounds its rate to what
+   *  reaches the limit at the step's end; a step in which a joint moves fast is split. */
+  private stepSpeculative(): void {
+    const dt = this.options.dt;
+    let fast = false;
+    for (const joint of this.limited) {
+      this.read(joint);
+      fast ||= Math.abs(joint.velocity) * dt + Math.abs(joint.acceleration) * dt * dt > FAST_STEP;
+    }
+    const substeps = fast ? LIMIT_SUBSTEPS : 1;
+    const subDt = dt / substeps;
+    for (let k = 0; k < substeps; k++) {
+      this.applyActuatorTorques();
+      for (const joint of this.limited) armSpeculativeLimit(joint);
+      this.world.stepSimulation(subDt, 0);
+      this.elapsed += subDt;
+      if (k + 1 < substeps) for (const joint of this.limited) this.read(joint);
+    }
+  }
+
+  private applyActuatorTorques(): void {
+    const tq = this.torques;
+    const joint = this.options.torqueMode === 'joint';
+    this.torque(this.leftThigh.body, tq.leftThigh - (joint ? tq.leftShin : 0));
+    this.torque(this.rightThigh.body, tq.rightThigh - (joint ? tq.rightShin : 0));
+    this.torque(this.leftShin.body, tq.leftShin);
+    this.torque(this.rightShin.body, tq.rightShin);
+  }
+
+  /** One step of dt with the torques set and nothing else: no limit guard, no substeps, no reads.
+   *  The floor the evaluator is measured against (npm run bench); the hips may overrun their limits. */
+  stepUnguarded(): void {
+    this.applyActuatorTorques();
+    this.world.stepSimulation(this.options.dt, 0);
+    this.elapsed += this.options.dt;
   }
 
   /** Fills `out` with the current state at time t (reuses its arrays: no allocation). */
@@ -413,6 +464,23 @@ function limitGuard(joint: LimitedJoint, torque: number, dt: number): void {
   if (predicted > joint.high) joint.hinge.enableAngularMotor(true, (joint.high - joint.angle) / dt, GUARD_MAX_IMPULSE);
   else if (predicted < joint.low) joint.hinge.enableAngularMotor(true, (joint.low - joint.angle) / dt, GUARD_MAX_IMPULSE);
   else joint.hinge.enableAngularMotor(false, 0, 0);
+}
+
+/** Arms the joint's nearer limit for the coming (sub)step as a one-sided bound on its rate:
+ *  at most (limit − angle)/dt towards the limit, so that it lands on the limit and no further.
+ *  Bullet solves a hinge limit only once the joint is past it, with the target rate
+ *  ERP/dt · (limit − angle) · bias; so the limit is set a hair past the current angle, which makes
+ *  it active now, and the bias is chosen to make that target the wanted rate (negative while the
+ *  joint is inside: it may still approach). Never pulls: the limit's impulse is one-sided. */
+function armSpeculativeLimit(joint: LimitedJoint): void {
+  const angle = joint.hinge.getHingeAngle();
+  if (angle > (joint.low + joint.high) / 2) {
+    const bias = (joint.high - angle) / (SOLVER_ERP * -SPECULATIVE_OFFSET);
+    joint.hinge.setLimit(joint.low, angle - SPECULATIVE_OFFSET, LIMIT_SOFTNESS, bias, 0);
+  } else {
+    const bias = (joint.low - angle) / (SOLVER_ERP * SPECULATIVE_OFFSET);
+    joint.hinge.setLimit(angle + SPECULATIVE_OFFSET, joint.high, LIMIT_SOFTNESS, bias, 0);
+  }
 }
 
 function readOrigin(body: RigidBody, out: Vec3): void {

@@ -2,7 +2,7 @@ import { execFileSync } from 'node:child_process';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { randomGenes } from '../../src/core/genome.ts';
 import { Random } from '../../src/core/random.ts';
-import { DEFAULT_SETTINGS, resolveSettings } from '../../src/core/settings.ts';
+import { resolveSettings, settingsForType } from '../../src/core/settings.ts';
 import { INDIVIDUAL_TYPES } from '../../src/core/types.ts';
 import type { AmmoModule } from '../../src/physics/ammo.ts';
 import { simulate } from '../../src/physics/simulate.ts';
@@ -14,9 +14,9 @@ beforeAll(async () => {
 });
 
 describe('determinism and memory', () => {
-  it('gives bit-identical F in two processes (the simulate command)', () => {
+  it('gives bit-identical F in two processes (the simulate command, at type 3 defaults)', () => {
     const genes = randomGenes(3, new Random(99));
-    const inProcess = simulate(ammo, 3, genes, DEFAULT_SETTINGS);
+    const inProcess = simulate(ammo, 3, genes, settingsForType(3));
     const runOnce = () =>
       JSON.parse(
         execFileSync('npx', ['tsx', 'src/cli/simulate.ts', '--type', '3', '--genes', genes.join(','), '--json'], { encoding: 'utf8' }),

@@ -4,7 +4,7 @@ import { createController, randomGenes, typeInfo } from '../../src/core/genome.t
 import { gaitFromTrace } from '../../src/core/diagnostics.ts';
 import { fitnessFromTrace } from '../../src/core/fitness.ts';
 import { Random } from '../../src/core/random.ts';
-import { DEFAULT_SETTINGS, resolveSettings } from '../../src/core/settings.ts';
+import { DEFAULT_DT, DEFAULT_SETTINGS, resolveSettings, settingsForType } from '../../src/core/settings.ts';
 import { INDIVIDUAL_TYPES, THESIS_TYPES, type IndividualType, type SegmentTorques } from '../../src/core/types.ts';
 import type { AmmoModule } from '../../src/physics/ammo.ts';
 import { HumanoidWorld } from '../../src/physics/humanoid.ts';
@@ -107,8 +107,30 @@ describe('joint limits', () => {
   }
 
   for (const knee of ['thesis', 'anatomical'] as const) {
-    it(`hold over whole evaluations of random genomes of every type at the largest torques (${knee} knee)`, () => {
+    it(`hold with speculative limits at each type's default step, random genomes at the largest torques (${knee} knee)`, () => {
+      const rng = new Random(2025);
+      let worstHip = 0;
+      let worstKnee = 0;
+      for (const type of INDIVIDUAL_TYPES) {
+        const settings = settingsForType(type, { knee });
+        expect(settings.limits).toBe('speculative');
+        expect(settings.dt).toBe(DEFAULT_DT[type]);
+        for (const genes of genomes(type, 8, rng)) {
+          for (const s of simulate(ammo, type, genes, settings, { trace: true }).trace!) {
+            const j = s.joints;
+            worstHip = Math.max(worstHip, Math.abs(j.leftHip) - JOINT_LIMITS.hip.high, Math.abs(j.rightHip) - JOINT_LIMITS.hip.high);
+            worstKnee = Math.max(worstKnee, j.leftKnee, j.rightKnee, -JOINT_LIMITS.anatomicalKnee.high - Math.min(j.leftKnee, j.rightKnee));
+          }
+        }
+      }
+      expect(worstHip).toBeLessThan(HIP_TOLERANCE);
+      // 0.09 rad measured at these extremes (README "Joint limits").
+      if (knee === 'anatomical') expect(worstKnee).toBeLessThan(0.15);
+    });
+
+    it(`hold with the motor guard at 1/120 s over whole evaluations of random genomes of every type at the largest torques (${knee} knee)`, () => {
       const settings = resolveSettings({ knee });
+      expect(settings.limits).toBe('motor');
       const rng = new Random(2024);
       let worstHip = 0;
       let worstAnkle = 0;
@@ -131,6 +153,39 @@ describe('joint limits', () => {
       if (knee === "anatomical") expect(worstKnee).toBeLessThan(0.15);
     });
   }
+});
+
+describe('speculative limits', () => {
+  it('land a joint driven hard into its limit on the limit, from either side, without pulling it there', () => {
+    for (const torque of [200, -200]) {
+      const settings = settingsForType(3, { seconds: 1 });
+      const world = new HumanoidWorld(ammo, settings);
+      try {
+        const sample = world.emptySample();
+        const hips: number[] = [];
+        for (let k = 0; k < 60; k++) {
+          world.applyTorques({ ...ZERO, leftThigh: torque });
+          world.step();
+          world.sample(sample, 0);
+          hips.push(sample.joints.leftHip);
+        }
+        const limit = Math.sign(torque) * JOINT_LIMITS.hip.high;
+        // Within 1 mrad of the limit once there, and never past it by more than that.
+        expect(Math.max(...hips.map((h) => Math.sign(torque) * (h - limit)))).toBeLessThan(1e-3);
+        expect(Math.abs(hips.at(-1)! - limit)).toBeLessThan(1e-3);
+      } finally {
+        world.destroy();
+      }
+    }
+    // Far from the limits an armed limit is a bound that does not bind: gentle torques give the
+    // same motion as with the motor guard (which is off there) to within float32 solver noise.
+    const gentle = { leftThigh: 5, rightThigh: -5, leftShin: 0, rightShin: 0 };
+    const hipsWith = (limits: 'motor' | 'speculative') => run(gentle, 0.2, resolveSettings({ limits })).samples.map((s) => s.joints.leftHip);
+    const motor = hipsWith('motor');
+    const speculative = hipsWith('speculative');
+    expect(Math.max(...motor.map(Math.abs))).toBeLessThan(0.5);
+    motor.forEach((h, i) => expect(Math.abs(speculative[i]! - h)).toBeLessThan(1e-4));
+  });
 });
 
 describe('simulate', () => {

@@ -1,0 +1,27 @@
+import { describe, expect, it } from 'vitest';
+import { DEFAULT_DT, DEFAULT_SETTINGS, resolveSettings, SettingsError, settingsForType } from '../../src/core/settings.ts';
+import { INDIVIDUAL_TYPES } from '../../src/core/types.ts';
+
+describe('settings', () => {
+  it('mean the old defaults when a link, file or saved run lacks them: dt 1/120 s, the motor guard', () => {
+    const old = resolveSettings({ seconds: 4, knee: 'thesis' });
+    expect(old.dt).toBe(1 / 120);
+    expect(old.limits).toBe('motor');
+    expect(DEFAULT_SETTINGS.dt).toBe(1 / 120);
+  });
+
+  it("give a new run its type's default step and speculative limits, unless told otherwise", () => {
+    for (const type of INDIVIDUAL_TYPES) {
+      const settings = settingsForType(type);
+      expect(settings.dt).toBe(DEFAULT_DT[type]);
+      expect(settings.limits).toBe('speculative');
+    }
+    expect(settingsForType(3, { dt: 1 / 240, limits: 'motor' })).toMatchObject({ dt: 1 / 240, limits: 'motor' });
+    expect(settingsForType(3, { dt: undefined })).toMatchObject({ dt: DEFAULT_DT[3] });
+  });
+
+  it('reject an unknown limit mode with a one-line message', () => {
+    expect(() => resolveSettings({ limits: 'soft' })).toThrow(SettingsError);
+    expect(() => resolveSettings({ limits: 'soft' })).toThrow("limits must be one of motor, speculative, got 'soft'");
+  });
+});
