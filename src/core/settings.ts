@@ -10,6 +10,11 @@ export type KneeMode = 'thesis' | 'anatomical';
  *  lands on the limit and never pulls towards it; only steps where a joint moves fast are split. */
 export type LimitMode = 'motor' | 'speculative';
 
+/** "locked": the thesis's pelvis, which cannot rotate (an external torque holds it upright).
+ *  "free": the pelvis turns freely in pitch and the whole humanoid moves in its sagittal plane
+ *  (README "Free pelvis"); then nothing outside acts on it but gravity and the ground. */
+export type PelvisMode = 'locked' | 'free';
+
 export interface SimulationSettings {
   /** Physics time step, s. */
   dt: number;
@@ -28,6 +33,7 @@ export interface SimulationSettings {
    *  (beyond the thesis, issue "make it walk"). */
   gaitReward: boolean;
   limits: LimitMode;
+  pelvis: PelvisMode;
 }
 
 /** The thesis's configuration, and what any setting missing from a link, file or saved run means:
@@ -42,6 +48,7 @@ export const DEFAULT_SETTINGS: Readonly<SimulationSettings> = Object.freeze({
   stopAtFall: false,
   gaitReward: false,
   limits: 'motor',
+  pelvis: 'locked',
 });
 
 /** The physics step for a new run of each type, s, with speculative limits: the largest of 1/60,
@@ -71,6 +78,7 @@ const CHOICES = {
   phaseMode: ['seed', 'half-period'],
   knee: ['thesis', 'anatomical'],
   limits: ['motor', 'speculative'],
+  pelvis: ['locked', 'free'],
 } as const;
 
 /** Fills defaults and checks every field; throws SettingsError with a one-line message. */
@@ -98,6 +106,7 @@ export function resolveSettings(partial: Partial<Record<keyof SimulationSettings
     stopAtFall: boolean(merged.stopAtFall, 'stopAtFall'),
     gaitReward: boolean(merged.gaitReward, 'gaitReward'),
     limits: choice(merged.limits, 'limits', CHOICES.limits),
+    pelvis: choice(merged.pelvis, 'pelvis', CHOICES.pelvis),
   };
 }
 

@@ -45,6 +45,9 @@ export interface TraceSample {
   pelvis: Vec3;
   /** Pelvis linear velocity, m/s. */
   pelvisVelocity: Vec3;
+  /** Pelvis pitch in the world, rad, in the joint angles' sense (positive tips it forward, +Z):
+   *  a segment's pitch is the pelvis's plus the joint angles down its chain. 0 with a locked pelvis. */
+  pelvisPitch: number;
   /** Foot centres, m. */
   leftFoot: Vec3;
   rightFoot: Vec3;

@@ -2,7 +2,7 @@
 // Seven segments in five rigid bodies: pelvis, two thighs, and each shin with its foot as one
 // compound body (the ankle is rigid, 0..0, so this is exact and cannot overrun; SPEC §2 table).
 import { BODY, CONTACT, GRAVITY, JOINT_LIMITS } from '../core/constants.ts';
-import type { KneeMode, LimitMode } from '../core/settings.ts';
+import type { KneeMode, LimitMode, PelvisMode } from '../core/settings.ts';
 import type { JointAngles, SegmentTorques, TorqueMode, TraceReference, TraceSample, Vec3 } from '../core/types.ts';
 import type { AmmoModule } from './ammo.ts';
 import { ANKLE_HEIGHT, HIP_HEIGHT, KNEE_HEIGHT, SHIN_FOOT } from './body-layout.ts';
@@ -44,9 +44,19 @@ export interface HumanoidOptions {
   knee: KneeMode;
   torqueMode: TorqueMode;
   limits: LimitMode;
+  pelvis: PelvisMode;
   solverIterations: number;
   /** Physics step, s: the hip guard predicts one step ahead. */
   dt: number;
+  /** For tests of conservation laws: gravity (m/s², default the model's) and whether there is ground. */
+  gravity?: number;
+  ground?: boolean;
+}
+
+/** Mass (kg) and moment of inertia about the pitch axis through the centre of mass (kg·m²) of a body. */
+interface BodyMass {
+  mass: number;
+  pitchInertia: number;
 }
 
 /** A hinge with limits that the guard keeps: its state as last read. */
@@ -112,6 +122,8 @@ export class HumanoidWorld {
   private readonly bodies: RigidBody[] = [];
   private readonly torques: SegmentTorques = { leftThigh: 0, rightThigh: 0, leftShin: 0, rightShin: 0 };
   private readonly limited: LimitedJoint[] = [];
+  /** Per body, in bodyPoses order: pelvis, left thigh, right thigh, left shin, right shin. */
+  private readonly masses: BodyMass[] = [];
   /** Simulated time, s. */
   private elapsed = 0;
   private destroyed = false;
@@ -127,19 +139,23 @@ export class HumanoidWorld {
     const broadphase = owner.own(new A.btDbvtBroadphase());
     const solver = owner.own(new A.btSequentialImpulseConstraintSolver());
     const world = (this.world = owner.own(new A.btDiscreteDynamicsWorld(dispatcher, broadphase, solver, config)));
-    this.scratch = owner.own(new A.btVector3(0, -GRAVITY, 0));
+    this.scratch = owner.own(new A.btVector3(0, -(options.gravity ?? GRAVITY), 0));
     world.setGravity(this.scratch);
     world.getSolverInfo().set_m_numIterations(options.solverIterations);
 
     // Ground: static plane y = 0.
     this.scratch.setValue(0, 1, 0);
     const groundShape = owner.own(new A.btStaticPlaneShape(this.scratch, 0));
-    this.addBody(groundShape, 0, [0, 0, 0], [0, 0, 0], IDENTITY, CONTACT.groundFriction);
+    if (options.ground ?? true) this.addBody(groundShape, 0, [0, 0, 0], [0, 0, 0], IDENTITY, CONTACT.groundFriction);
 
     const { pelvis, thigh, shin, foot } = BODY;
     const pelvisShape = owner.own(new A.btSphereShape(pelvis.radius));
-    // Zero inverse inertia and angular factor: the pelvis cannot rotate (SPEC §2).
-    this.pelvis = this.segment(pelvisShape, pelvis.mass, [0, 0, 0], [0, HIP_HEIGHT, 0], IDENTITY, true);
+    // Locked: zero inverse inertia and angular factor, the pelvis cannot rotate (SPEC §2).
+    // Free: a solid sphere's inertia, turning in pitch like every other body.
+    const pelvisInertia = (2 / 5) * pelvis.mass * pelvis.radius ** 2;
+    const locked = options.pelvis === 'locked';
+    this.pelvis = this.segment(pelvisShape, pelvis.mass, [pelvisInertia, pelvisInertia, pelvisInertia], [0, HIP_HEIGHT, 0], IDENTITY, locked);
+    this.masses.push({ mass: pelvis.mass, pitchInertia: locked ? Infinity : pelvisInertia });
 
     const thighInertia = capsuleInertia(thigh.mass, thigh.radius, thigh.length);
     const thighAboutHip = thighInertia.transverse + thigh.mass * (thigh.length / 2) ** 2;
@@ -150,6 +166,7 @@ export class HumanoidWorld {
     // Facing +Z with Y up, the left side is +X.
     this.leftThigh = this.segment(thighShape, thigh.mass, thighInertiaLocal, [side, thighCentreY, 0], IDENTITY);
     this.rightThigh = this.segment(thighShape, thigh.mass, thighInertiaLocal, [-side, thighCentreY, 0], IDENTITY);
+    this.masses.push({ mass: thigh.mass, pitchInertia: thighInertia.transverse }, { mass: thigh.mass, pitchInertia: thighInertia.transverse });
 
     // Shin and foot: one compound body at its exact centre of mass and principal axes.
     const { frame, toLocal, shinOffset, footOffset, footSegment } = SHIN_FOOT;
@@ -168,6 +185,9 @@ export class HumanoidWorld {
     const shinCentre = (x: number): Point => [x, ANKLE_HEIGHT + frame.y, frame.z];
     this.leftShin = this.segment(shinFootShape, frame.mass, frame.inertia, shinCentre(side), shinRotation);
     this.rightShin = this.segment(shinFootShape, frame.mass, frame.inertia, shinCentre(-side), shinRotation);
+    // The shin+foot's principal frame is turned about X only, so X stays a principal axis.
+    this.masses.push({ mass: frame.mass, pitchInertia: frame.inertia[0] }, { mass: frame.mass, pitchInertia: frame.inertia[0] });
+    if (!locked) this.keepInSagittalPlane();
 
     const hip = JOINT_LIMITS.hip;
     this.leftHip = this.hinge(this.pelvis, this.leftThigh, [side, HIP_HEIGHT, 0], hip);
@@ -219,13 +239,8 @@ export class HumanoidWorld {
     const substeps = near ? LIMIT_SUBSTEPS : 1;
     const subDt = dt / substeps;
     const tq = this.torques;
-    const joint = this.options.torqueMode === 'joint';
     for (let k = 0; k < substeps; k++) {
-      this.torque(this.leftThigh.body, tq.leftThigh - (joint ? tq.leftShin : 0));
-      this.torque(this.rightThigh.body, tq.rightThigh - (joint ? tq.rightShin : 0));
-      this.torque(this.leftShin.body, tq.leftShin);
-      this.torque(this.rightShin.body, tq.rightShin);
-      // The pelvis's reaction (joint mode) has no effect: it cannot rotate.
+      this.applyActuatorTorques();
       for (const limited of this.limited) {
         if (k > 0) this.read(limited);
         limitGuard(limited, tq[limited.torque], subDt);
@@ -262,6 +277,8 @@ export class HumanoidWorld {
     this.torque(this.rightThigh.body, tq.rightThigh - (joint ? tq.rightShin : 0));
     this.torque(this.leftShin.body, tq.leftShin);
     this.torque(this.rightShin.body, tq.rightShin);
+    // The hips' reaction on the pelvis; a locked pelvis cannot turn, so it is left out there.
+    if (joint && this.options.pelvis === 'free') this.torque(this.pelvis.body, -(tq.leftThigh + tq.rightThigh));
   }
 
   /** One step of dt with the torques set and nothing else: no limit guard, no substeps, no reads.
@@ -284,6 +301,7 @@ export class HumanoidWorld {
     out.leftFootClearance = this.readFoot(this.leftShin.body, out.leftFoot);
     out.rightFootClearance = this.readFoot(this.rightShin.body, out.rightFoot);
     const pelvisPitch = this.pitch(this.pelvis);
+    out.pelvisPitch = pelvisPitch;
     const leftThigh = this.pitch(this.leftThigh);
     const rightThigh = this.pitch(this.rightThigh);
     const j = out.joints;
@@ -301,6 +319,7 @@ export class HumanoidWorld {
       t: 0,
       pelvis: [0, 0, 0],
       pelvisVelocity: [0, 0, 0],
+      pelvisPitch: 0,
       leftFoot: [0, 0, 0],
       rightFoot: [0, 0, 0],
       leftFootClearance: 0,
@@ -321,6 +340,70 @@ export class HumanoidWorld {
     }
   }
 
+  /** Total angular momentum about the pitch axis (+ forward, as the joint angles) through the
+   *  humanoid's centre of mass, kg·m²/s: each body's spin plus its orbit, Σ I·ω + m·(r − c) × v. */
+  pitchAngularMomentum(): number {
+    const bodies = [this.pelvis, this.leftThigh, this.rightThigh, this.leftShin, this.rightShin];
+    let mass = 0;
+    let cy = 0;
+    let cz = 0;
+    let vy = 0;
+    let vz = 0;
+    for (let i = 0; i < bodies.length; i++) {
+      const m = this.masses[i]!.mass;
+      const o = bodies[i]!.body.getWorldTransform().getOrigin();
+      const v = bodies[i]!.body.getLinearVelocity();
+      mass += m;
+      cy += m * o.y();
+      cz += m * o.z();
+      vy += m * v.y();
+      vz += m * v.z();
+    }
+    cy /= mass;
+    cz /= mass;
+    vy /= mass;
+    vz /= mass;
+    let momentum = 0;
+    for (let i = 0; i < bodies.length; i++) {
+      const { mass: m, pitchInertia } = this.masses[i]!;
+      const body = bodies[i]!.body;
+      const o = body.getWorldTransform().getOrigin();
+      const v = body.getLinearVelocity();
+      const spin = Number.isFinite(pitchInertia) ? pitchInertia * body.getAngularVelocity().x() : 0;
+      // About +X: (r × v)_x = r_y v_z − r_z v_y, relative to the centre of mass and its velocity.
+      const orbit = m * ((o.y() - cy) * (v.z() - vz) - (o.z() - cz) * (v.y() - vy));
+      momentum += spin + orbit;
+    }
+    // The pitch axis is −X.
+    return PITCH_AXIS[0] * momentum;
+  }
+
+  /** For tests of conservation laws: sets the whole humanoid turning rigidly in pitch at `rate`
+   *  rad/s (+ forward) about its centre of mass. */
+  setRigidPitchRate(rate: number): void {
+    const bodies = [this.pelvis, this.leftThigh, this.rightThigh, this.leftShin, this.rightShin];
+    let mass = 0;
+    let cy = 0;
+    let cz = 0;
+    for (let i = 0; i < bodies.length; i++) {
+      const o = bodies[i]!.body.getWorldTransform().getOrigin();
+      mass += this.masses[i]!.mass;
+      cy += this.masses[i]!.mass * o.y();
+      cz += this.masses[i]!.mass * o.z();
+    }
+    cy /= mass;
+    cz /= mass;
+    // ω about +X is −rate; v = ω × (r − c) = (0, −ω_x (z − c_z), ω_x (y − c_y)).
+    const wx = PITCH_AXIS[0] * rate;
+    for (const segment of bodies) {
+      const o = segment.body.getWorldTransform().getOrigin();
+      this.scratch.setValue(wx, 0, 0);
+      segment.body.setAngularVelocity(this.scratch);
+      this.scratch.setValue(0, -wx * (o.z() - cz), wx * (o.y() - cy));
+      segment.body.setLinearVelocity(this.scratch);
+    }
+  }
+
   destroy(): void {
     if (this.destroyed) return;
     this.destroyed = true;
@@ -328,6 +411,18 @@ export class HumanoidWorld {
     for (const hinge of [this.leftHip, this.rightHip, this.leftKnee, this.rightKnee]) this.world.removeConstraint(hinge);
     for (let i = this.bodies.length - 1; i >= 0; i--) this.world.removeRigidBody(this.bodies[i]!);
     this.owner.freeAll();
+  }
+
+  /** The sagittal plane by Bullet's per-body factors: no sideways motion (linear X), no roll or
+   *  yaw (angular Y, Z). They zero those components of each velocity update, so they add no force
+   *  and no torque in the plane: pitch moves as if they were not there. */
+  private keepInSagittalPlane(): void {
+    for (const segment of [this.pelvis, this.leftThigh, this.rightThigh, this.leftShin, this.rightShin]) {
+      this.scratch.setValue(0, 1, 1);
+      segment.body.setLinearFactor(this.scratch);
+      this.scratch.setValue(1, 0, 0);
+      segment.body.setAngularFactor(this.scratch);
+    }
   }
 
   private addBody(

@@ -22,6 +22,7 @@ export function sample(o: SampleOverrides = {}): TraceSample {
     t: o.t ?? 0,
     pelvis: o.pelvis ?? [0, H0, 0],
     pelvisVelocity: o.pelvisVelocity ?? [0, 0, 0],
+    pelvisPitch: 0,
     leftFoot: o.leftFoot ?? [-0.1, 0.04, 0],
     rightFoot: o.rightFoot ?? [0.1, 0.04, 0],
     leftFootClearance: o.leftFootClearance ?? 0,

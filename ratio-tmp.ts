@@ -1,0 +1,17 @@
+import { randomGenes } from './src/core/genome.ts';
+import { Random } from './src/core/random.ts';
+import { resolveSettings, settingsForType } from './src/core/settings.ts';
+import { loadAmmoNode } from './src/physics/ammo-node.ts';
+import { HumanoidWorld } from './src/physics/humanoid.ts';
+import { simulate } from './src/physics/simulate.ts';
+const ammo = await loadAmmoNode();
+const type = Number(process.env.TYPE ?? 3) as 3;
+const dt = Number(process.env.DT ?? 0.01);
+const settings = settingsForType(type, { dt });
+const rng = new Random(1);
+const genomes = Array.from({ length: 30 }, () => randomGenes(type, rng));
+const bare = () => { const t0 = performance.now(); for (let i = 0; i < genomes.length; i++) { const w = new HumanoidWorld(ammo, settings); const tq = { leftThigh: 0, rightThigh: 0, leftShin: 0, rightShin: 0 }; for (let k = 0; k < 4 / dt; k++) { const p = 2 * Math.PI * k * dt; tq.leftThigh = 80 * Math.sin(p); tq.rightThigh = -tq.leftThigh; tq.leftShin = 80 * Math.cos(p); tq.rightShin = -tq.leftShin; w.applyTorques(tq); w.stepUnguarded(); } w.destroy(); } return (performance.now() - t0) / genomes.length; };
+const proj = () => { const t0 = performance.now(); for (const g of genomes) simulate(ammo, type, g, settings); return (performance.now() - t0) / genomes.length; };
+bare(); proj();
+const b1 = bare(), p = proj(), b2 = bare();
+console.log(`type ${type} dt 1/${Math.round(1/dt)}: bare ${(1000/b1).toFixed(1)} proj ${(1000/p).toFixed(1)} bare ${(1000/b2).toFixed(1)} ratio ${(((b1+b2)/2)/p).toFixed(2)}`);
