@@ -54,7 +54,7 @@ export const DEFAULT_SETTINGS: Readonly<SimulationSettings> = Object.freeze({
 /** The physics step for a new run of each type, s, with speculative limits: the largest of 1/60,
  *  1/80, 1/100, 1/120 s at which the hips stay within 0.05 rad of their limits over whole evaluations
  *  of random genomes at the largest torques (32 per type and knee; measured, README "Joint limits":
- *  worst 0.036 rad at 1/100 s, 0.058 at 1/80 s). Type 6's PD controllers were tuned at 1/120 s. */
+ *  worst 0.034 rad at 1/100 s, 0.058 at 1/80 s). Type 6's PD controllers were tuned at 1/120 s. */
 export const DEFAULT_DT: Readonly<Record<IndividualType, number>> = Object.freeze({
   1: 1 / 100,
   2: 1 / 100,

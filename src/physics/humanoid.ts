@@ -32,13 +32,12 @@ const SPECULATIVE_OFFSET = 1e-3;
 const SOLVER_ERP = 0.2;
 /** Speculative limits: a step in which a limited joint may move more than this (rad) is split in
  *  LIMIT_SUBSTEPS (chosen, measured: README "Joint limits"). */
-const FAST_STEP = 0.1;
+const FAST_STEP = 0.2;
 
 /** Hinge axis in world: −X, so that a positive angle or torque swings the child segment forward. */
 const PITCH_AXIS: Point = [-1, 0, 0];
 /** Joint frame: Bullet's hinge turns about the frame's Z; this rotation takes Z to −X. */
 const JOINT_FRAME: Quat = axisAngle([0, 1, 0], -Math.PI / 2);
-
 
 export interface HumanoidOptions {
   knee: KneeMode;

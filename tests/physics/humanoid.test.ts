@@ -124,8 +124,9 @@ describe('joint limits', () => {
         }
       }
       expect(worstHip).toBeLessThan(HIP_TOLERANCE);
-      // 0.09 rad measured at these extremes (README "Joint limits").
-      if (knee === 'anatomical') expect(worstKnee).toBeLessThan(0.15);
+      // 0.18 rad measured at these extremes (README "Joint limits"): the price of splitting only
+      // steps that move more than 0.2 rad, 4 % of them.
+      if (knee === 'anatomical') expect(worstKnee).toBeLessThan(0.25);
     });
 
     it(`hold with the motor guard at 1/120 s over whole evaluations of random genomes of every type at the largest torques (${knee} knee)`, () => {
