@@ -1,28 +1,57 @@
-// npm run experiment -- --config NAME [--types 1,2] [--seeds 1,2] [--evaluations N] [--workers W]
-//   [--out-dir runs] [--list]
+// npm run experiment -- --config NAME [--shard I/N] [--runs DIR] [--types 1,2] [--seeds 1,2]
+//   [--evaluations N] [--workers W] [--save-every G] [--status] [--list]
 // Runs every type × seed of a named configuration (src/core/experiments.ts), one evolve file each in
-// OUT/NAME/; resumable: a finished run is skipped, an interrupted one continues from its file.
-// Then replays each best walker for 30 s and writes OUT/NAME/summary.json.
-import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
+// DIR/NAME/ (DIR: runs; --out-dir is its older name). --shard I/N runs only the I-th of N shards: the
+// runs in their stated order (sweepRuns), dealt round-robin, so N processes on N machines sharing DIR
+// run the sweep once between them. Resumable: a finished run is skipped, an interrupted or killed one
+// continues from its file (saved every G generations, default 10, and on SIGINT or SIGTERM).
+// Each finished run's 30 s replay is kept beside it (typeT-seedS.summary.json); whichever process
+// finds every run of the sweep finished writes DIR/NAME/summary.json from them. --status lists which
+// runs are done, partial and missing, and runs nothing.
+import { existsSync, mkdirSync, readFileSync, renameSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { createRun, generationsDone, type EvolutionRun } from '../core/evolution.ts';
-import { EXPERIMENTS, runFileName } from '../core/experiments.ts';
+import { EXPERIMENTS, parseShard, runFileName, shardRuns, sweepRuns, type ExperimentConfig, type Shard, type SweepRun } from '../core/experiments.ts';
 import { parseIndividualType } from '../core/genome.ts';
+import type { IndividualType } from '../core/types.ts';
 import { loadAmmoNode } from '../physics/ammo-node.ts';
-import { REPLAY_SECONDS, replayWalker } from '../physics/replay.ts';
+import type { AmmoModule } from '../physics/ammo.ts';
+import { REPLAY_SECONDS, replayWalker, type ReplaySummary } from '../physics/replay.ts';
 import { EvaluatorPool } from '../../workers/pool.ts';
 import { defaultWorkerCount, spawnNodeWorker } from '../../workers/spawn-node.ts';
 import { UsageError, numberOption, parseOptions, runMain } from './cli.ts';
-import { evolveTo, formatDuration, readRun, writeRun } from './run-file.ts';
+import { evolveTo, formatDuration, readRun, readRunWorkers, writeRun } from './run-file.ts';
+
+/** One run's line of summary.json (the report reads this shape, src/report/runs.ts). */
+interface SummaryEntry {
+  type: IndividualType;
+  seed: number;
+  fitness: number;
+  evaluations: number;
+  generations: number;
+  wallSeconds: number | null;
+  workers: number | null;
+  replay: ReplaySummary;
+}
+
+type RunState =
+  | { status: 'done'; run: EvolutionRun }
+  | { status: 'partial'; run: EvolutionRun }
+  | { status: 'missing' }
+  | { status: 'unreadable'; reason: string };
 
 runMain('experiment', async () => {
   const args = parseOptions(process.argv.slice(2), {
     config: { type: 'string' },
+    shard: { type: 'string' },
+    runs: { type: 'string' },
+    'out-dir': { type: 'string' },
     types: { type: 'string' },
     seeds: { type: 'string' },
     evaluations: { type: 'string' },
     workers: { type: 'string' },
-    'out-dir': { type: 'string' },
+    'save-every': { type: 'string' },
+    status: { type: 'boolean' },
     list: { type: 'boolean' },
   });
   if (args.list || !args.config) {
@@ -33,33 +62,66 @@ runMain('experiment', async () => {
   }
   const config = EXPERIMENTS[args.config];
   if (!config) throw new UsageError(`unknown config '${args.config}'; one of ${Object.keys(EXPERIMENTS).join(', ')}`);
+  const shard: Shard | null = args.shard === undefined ? null : parseShard(args.shard);
+  if (args.runs !== undefined && args['out-dir'] !== undefined) throw new UsageError('give --runs or its older name --out-dir, not both');
   const list = (value: string | undefined, name: string) =>
     value?.split(',').map((v) => numberOption(v, name, (n) => Number.isInteger(n) && n >= 0)!);
   const types = list(args.types, 'types')?.map((t) => parseIndividualType(t)) ?? config.types;
   const seeds = list(args.seeds, 'seeds') ?? config.seeds;
   const budget = numberOption(args.evaluations, 'evaluations', (n) => Number.isInteger(n) && n > 0) ?? config.evaluations;
   const workers = numberOption(args.workers, 'workers', (n) => Number.isInteger(n) && n > 0) ?? defaultWorkerCount();
-  const directory = join(args['out-dir'] ?? 'runs', config.name);
+  const saveEvery = numberOption(args['save-every'], 'save-every', (n) => Number.isInteger(n) && n > 0) ?? 10;
+  const directory = join(args.runs ?? args['out-dir'] ?? 'runs', config.name);
+  const sweep = sweepRuns(types, seeds);
+  const mine = shard ? shardRuns(sweep, shard) : sweep;
+  const pathOf = (r: SweepRun) => join(directory, runFileName(r.type, r.seed));
+  const stateOf = (r: SweepRun): RunState => {
+    const path = pathOf(r);
+    if (!existsSync(path)) return { status: 'missing' };
+    try {
+      const run = readRun(path);
+      return { status: run.state.evaluations >= budget ? 'done' : 'partial', run };
+    } catch (error) {
+      return { status: 'unreadable', reason: error instanceof Error ? error.message : String(error) };
+    }
+  };
+
+  if (args.status) {
+    printStatus(config, directory, sweep, mine, shard, stateOf, budget);
+    return;
+  }
+
   mkdirSync(directory, { recursive: true });
+  const label = `${config.name}${shard ? ` shard ${shard.index}/${shard.count}` : ''}`;
+  if (mine.length === 0) process.stdout.write(`${label}: no runs (the sweep has ${sweep.length}, fewer than ${shard!.count} shards)\n`);
+  else if (shard) process.stdout.write(`${label}: ${mine.length} of ${sweep.length} runs: ${mine.map((r) => `type ${r.type} seed ${r.seed}`).join(', ')}\n`);
 
   const pool = new EvaluatorPool(spawnNodeWorker, { size: workers });
   let current: { path: string; run: EvolutionRun } | null = null;
-  process.once('SIGINT', () => {
+  // Ctrl-C, and the SIGTERM with which Slurm and Kubernetes stop a task: save what the run has.
+  const stop = (signal: NodeJS.Signals, code: number) => {
     if (current) writeRun(current.path, current.run, workers);
-    process.stderr.write(`\nexperiment: interrupted; progress saved in ${directory} (run again to resume)\n`);
+    process.stderr.write(`\nexperiment: ${signal}; progress saved in ${directory} (run again to resume)\n`);
     pool.terminate();
-    process.exit(130);
-  });
+    process.exit(code);
+  };
+  process.once('SIGINT', () => stop('SIGINT', 130));
+  process.once('SIGTERM', () => stop('SIGTERM', 143));
+  let ammo: AmmoModule | null = null;
   try {
-    for (const type of types) {
-      for (const seed of seeds) {
-        const path = join(directory, runFileName(type, seed));
-        let run = existsSync(path)
-          ? readRun(path)
-          : createRun({ type, seed, optimizer: config.optimizer, optimizerSettings: config.optimizerSettings, simulation: config.simulation });
-        if (run.state.evaluations >= budget) {
-          process.stdout.write(`${config.name} type ${type} seed ${seed}: done (${run.state.evaluations} evaluations)\n`);
-          continue;
+    for (const r of mine) {
+      const path = pathOf(r);
+      const found = stateOf(r);
+      if (found.status === 'unreadable') throw new UsageError(`${found.reason}; move it away to start that run again`);
+      let run =
+        found.status === 'missing'
+          ? createRun({ type: r.type, seed: r.seed, optimizer: config.optimizer, optimizerSettings: config.optimizerSettings, simulation: config.simulation })
+          : found.run;
+      if (found.status === 'done') {
+        process.stdout.write(`${config.name} type ${r.type} seed ${r.seed}: done (${run.state.evaluations} evaluations)\n`);
+      } else {
+        if (found.status === 'partial') {
+          process.stdout.write(`${config.name} type ${r.type} seed ${r.seed}: resuming at generation ${generationsDone(run)} (${run.state.evaluations} evaluations)\n`);
         }
         current = { path, run };
         run = await evolveTo(
@@ -68,44 +130,115 @@ runMain('experiment', async () => {
           Number.MAX_SAFE_INTEGER,
           (progress) => {
             current = { path, run: progress.run };
-            if (generationsDone(progress.run) % 10 === 0) writeRun(path, progress.run, workers);
+            if (generationsDone(progress.run) % saveEvery === 0) writeRun(path, progress.run, workers);
           },
           () => current!.run.state.evaluations >= budget,
         );
         writeRun(path, run, workers);
+        current = null;
         const record = run.history.at(-1)!;
         process.stdout.write(
-          `${config.name} type ${type} seed ${seed}: best F ${record.best.toFixed(4)} after ${run.state.evaluations} evaluations, ` +
+          `${config.name} type ${r.type} seed ${r.seed}: best F ${record.best.toFixed(4)} after ${run.state.evaluations} evaluations, ` +
             `${generationsDone(run)} generations, ${formatDuration(record.elapsed ?? 0)} with ${workers} worker(s)\n`,
         );
+      }
+      // The run's 30 s replay, beside it, for summary.json (whichever shard writes that).
+      if (run.best && !readEntry(directory, run)) {
+        ammo ??= await loadAmmoNode();
+        const { summary: replay } = replayWalker(ammo, r.type, run.best.genes, run.settings.simulation);
+        const entry: SummaryEntry = {
+          type: r.type,
+          seed: r.seed,
+          fitness: run.best.fitness,
+          evaluations: run.state.evaluations,
+          generations: generationsDone(run),
+          wallSeconds: run.history.at(-1)?.elapsed ?? null,
+          workers: readRunWorkers(path),
+          replay,
+        };
+        writeAtomically(entryPath(directory, r), `${JSON.stringify(entry, null, 2)}\n`);
       }
     }
   } finally {
     pool.terminate();
   }
 
-  const ammo = await loadAmmoNode();
-  const summary = [];
-  for (const type of types) {
-    for (const seed of seeds) {
-      const run = readRun(join(directory, runFileName(type, seed)));
-      if (!run.best) continue;
-      const { summary: replay } = replayWalker(ammo, type, run.best.genes, run.settings.simulation);
-      summary.push({
-        type,
-        seed,
-        fitness: run.best.fitness,
-        evaluations: run.state.evaluations,
-        generations: generationsDone(run),
-        wallSeconds: run.history.at(-1)?.elapsed ?? null,
-        workers,
-        replay,
-      });
-      process.stdout.write(
-        `type ${type} seed ${seed}: F ${run.best.fitness.toFixed(4)}; ${REPLAY_SECONDS} s replay: ${replay.distance.toFixed(1)} m, ${replay.steps} steps ` +
-          `(${replay.alternatingSteps} alternating), ${replay.fallTime === null ? 'no fall' : `fell at ${replay.fallTime.toFixed(1)} s`}, ${replay.gait}\n`,
-      );
-    }
+  // summary.json: written once every run of the sweep is done and has its replay, by whichever
+  // process sees that (they write the same bytes, so two shards finishing together do no harm).
+  const entries: SummaryEntry[] = [];
+  const waiting: SweepRun[] = [];
+  for (const r of sweep) {
+    const found = stateOf(r);
+    const entry = found.status === 'done' ? readEntry(directory, found.run) : null;
+    if (entry) entries.push(entry);
+    else waiting.push(r);
   }
-  writeFileSync(join(directory, 'summary.json'), `${JSON.stringify({ config, summary }, null, 2)}\n`);
+  if (waiting.length > 0) {
+    process.stdout.write(
+      `${directory}/summary.json: waiting for ${waiting.length} of ${sweep.length} runs (${waiting.map((r) => `type ${r.type} seed ${r.seed}`).join(', ')}); ` +
+        `\`npm run experiment -- --config ${config.name} --status\` lists them\n`,
+    );
+    return;
+  }
+  for (const { type, seed, fitness, replay } of entries) {
+    process.stdout.write(
+      `type ${type} seed ${seed}: F ${fitness.toFixed(4)}; ${REPLAY_SECONDS} s replay: ${replay.distance.toFixed(1)} m, ${replay.steps} steps ` +
+        `(${replay.alternatingSteps} alternating), ${replay.fallTime === null ? 'no fall' : `fell at ${replay.fallTime.toFixed(1)} s`}, ${replay.gait}\n`,
+    );
+  }
+  writeAtomically(join(directory, 'summary.json'), `${JSON.stringify({ config, summary: entries }, null, 2)}\n`);
+  process.stdout.write(`wrote ${directory}/summary.json (${entries.length} runs)\n`);
 });
+
+function entryPath(directory: string, r: SweepRun): string {
+  return join(directory, runFileName(r.type, r.seed).replace(/\.json$/, '.summary.json'));
+}
+
+/** The run's saved replay entry, if there is one and it describes this very run (same evaluations and best). */
+function readEntry(directory: string, run: EvolutionRun): SummaryEntry | null {
+  const path = entryPath(directory, run.settings);
+  if (!existsSync(path)) return null;
+  try {
+    const entry = JSON.parse(readFileSync(path, 'utf8')) as SummaryEntry;
+    return entry.evaluations === run.state.evaluations && entry.fitness === run.best?.fitness ? entry : null;
+  } catch {
+    return null;
+  }
+}
+
+/** Writes through a file of this process's own, renamed into place: readers never see half a file. */
+function writeAtomically(path: string, text: string): void {
+  const temporary = `${path}.${process.pid}.tmp`;
+  writeFileSync(temporary, text);
+  renameSync(temporary, path);
+}
+
+function printStatus(
+  config: ExperimentConfig,
+  directory: string,
+  sweep: SweepRun[],
+  listed: SweepRun[],
+  shard: Shard | null,
+  stateOf: (r: SweepRun) => RunState,
+  budget: number,
+): void {
+  const states = listed.map((r) => ({ r, state: stateOf(r) }));
+  const count = (status: RunState['status']) => states.filter((s) => s.state.status === status).length;
+  const unreadable = count('unreadable');
+  const scope = shard ? `shard ${shard.index}/${shard.count}: ${listed.length} of ${sweep.length} runs` : `${sweep.length} runs`;
+  process.stdout.write(
+    `${config.name} in ${directory}: ${scope}; ${count('done')} done, ${count('partial')} partial, ${count('missing')} missing` +
+      `${unreadable > 0 ? `, ${unreadable} unreadable` : ''} (budget ${budget} evaluations)\n`,
+  );
+  for (const { r, state } of states) {
+    const name = `type ${r.type} seed ${r.seed}`.padEnd(16);
+    const k = sweep.indexOf(r);
+    const where = shard ? '' : `run ${String(k).padStart(3)}  `;
+    let detail = '';
+    if (state.status === 'done' || state.status === 'partial') {
+      const best = state.run.best ? `, best F ${state.run.best.fitness.toFixed(4)}` : '';
+      detail = `${state.run.state.evaluations}/${budget} evaluations, ${generationsDone(state.run)} generations${best}`;
+    } else if (state.status === 'unreadable') detail = state.reason;
+    process.stdout.write(`  ${where}${name}${state.status.padEnd(11)}${detail}\n`);
+  }
+}

@@ -30,7 +30,7 @@ runMain('report', async () => {
   const runsDirectory = args.runs ?? 'runs';
   const outDirectory = args.out ?? 'docs/results';
   const includePartial = args['include-partial'] ?? false;
-  const names = args.configs?.split(',').map((s) => s.trim()) ?? Object.keys(EXPERIMENTS);
+  const names = args.configs?.split(',').map((s) => s.trim()) ?? Object.keys(EXPERIMENTS).filter((n) => !EXPERIMENTS[n]!.forTests);
   for (const name of names) {
     if (!EXPERIMENTS[name]) throw new UsageError(`unknown config '${name}'; one of ${Object.keys(EXPERIMENTS).join(', ')}`);
   }

@@ -33,6 +33,16 @@ export function readRun(path: string): EvolutionRun {
   return { version: RUN_FORMAT_VERSION, settings, state: file.state, history: file.history, best: file.best ?? null };
 }
 
+/** The worker count a run file was last written with (not part of determinism), or null. */
+export function readRunWorkers(path: string): number | null {
+  try {
+    const workers = JSON.parse(readFileSync(path, 'utf8'))?.settings?.workers;
+    return typeof workers === 'number' ? workers : null;
+  } catch {
+    return null;
+  }
+}
+
 export function formatDuration(seconds: number): string {
   if (!Number.isFinite(seconds)) return '?';
   const s = Math.round(seconds);

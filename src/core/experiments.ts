@@ -14,6 +14,8 @@ export interface ExperimentConfig {
   simulation: SimulationSettings;
   /** Stop each run after this many evaluations (the same budget for every optimiser). */
   evaluations: number;
+  /** A config for the tests only: the report leaves it out unless it is named with --configs. */
+  forTests?: boolean;
 }
 
 const THESIS_TYPES: IndividualType[] = [1, 2, 3, 4, 5];
@@ -84,6 +86,18 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     simulation: WALK_SIMULATION,
     evaluations: 2_400,
   },
+  smoke: {
+    name: 'smoke',
+    description: 'A few seconds per run, for the sharding and cluster tests: GA, population 8, 25 generations, 2 s evaluations, thesis fitness.',
+    types: [1, 3],
+    seeds: [1, 2],
+    optimizer: 'ga',
+    optimizerSettings: { populationSize: 8 },
+    simulation: resolveSettings({ seconds: 2 }),
+    // 8 in the first generation, then 7 a generation (the elite is not evaluated again): 25 generations.
+    evaluations: 176,
+    forTests: true,
+  },
   'compare-cmaes': {
     name: 'compare-cmaes',
     description: 'CMA-ES on every type under the walk fitness, for the GA / CMA-ES comparison.',
@@ -98,4 +112,42 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
 
 export function runFileName(type: IndividualType, seed: number): string {
   return `type${type}-seed${seed}.json`;
+}
+
+/** One run of a sweep: a type and a seed of a configuration. */
+export interface SweepRun {
+  type: IndividualType;
+  seed: number;
+}
+
+/**
+ * The runs of a sweep in their stated order, the one every shard and `--status` use: type by type
+ * in the order given, and within a type its seeds in the order given. Duplicates are dropped.
+ */
+export function sweepRuns(types: readonly IndividualType[], seeds: readonly number[]): SweepRun[] {
+  const runs: SweepRun[] = [];
+  for (const type of new Set(types)) for (const seed of new Set(seeds)) runs.push({ type, seed });
+  return runs;
+}
+
+/** The I-th of N shards of a sweep, 0 <= index < count (as Slurm's array task id and Kubernetes' completion index count). */
+export interface Shard {
+  index: number;
+  count: number;
+}
+
+/** Parses "I/N"; throws a RangeError with a one-line message for anything else. */
+export function parseShard(text: string): Shard {
+  const match = /^\s*(\d+)\s*\/\s*(\d+)\s*$/.exec(text);
+  if (!match) throw new RangeError(`--shard must be I/N with whole numbers, 0 <= I < N (e.g. 0/4), got '${text}'`);
+  const index = Number(match[1]);
+  const count = Number(match[2]);
+  if (count < 1 || !Number.isSafeInteger(count)) throw new RangeError(`--shard ${text}: the shard count N must be at least 1`);
+  if (index >= count) throw new RangeError(`--shard ${text}: the shard index I must be below N (0 to ${count - 1})`);
+  return { index, count };
+}
+
+/** The runs of one shard: dealt round-robin, run k of the stated order to shard k mod N. */
+export function shardRuns<T>(runs: readonly T[], shard: Shard): T[] {
+  return runs.filter((_, k) => k % shard.count === shard.index);
 }
