@@ -1,0 +1,75 @@
+// `npm run experiment` in shards: the shards' union equals the unsharded run bit for bit, --status
+// tells what is done, and bad --shard or --config values fail in one line.
+import { execFile } from 'node:child_process';
+import { existsSync, mkdtempSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { promisify } from 'node:util';
+import { beforeAll, describe, expect, it } from 'vitest';
+import { sweepFiles } from '../deploy/sweep-files.ts';
+
+const run = promisify(execFile);
+const experiment = (...args: string[]) => run('npx', ['tsx', 'src/cli/experiment.ts', ...args], { encoding: 'utf8' });
+
+async function failure(...args: string[]): Promise<{ code: number; stderr: string }> {
+  try {
+    await experiment(...args);
+  } catch (error) {
+    const e = error as { code: number; stderr: string };
+    return { code: e.code, stderr: e.stderr };
+  }
+  throw new Error(`experiment ${args.join(' ')} succeeded`);
+}
+
+describe('npm run experiment -- --shard', () => {
+  const root = mkdtempSync(join(tmpdir(), 'walker-experiment-'));
+  const whole = join(root, 'whole');
+  const sharded = join(root, 'sharded');
+
+  beforeAll(async () => {
+    await experiment('--config', 'smoke', '--runs', whole, '--workers', '1');
+  }, 120_000);
+
+  it('two shards, one after the other, write what the unsharded run writes; --status follows them', async () => {
+    const shard1 = await experiment('--config', 'smoke', '--runs', sharded, '--shard', '1/2', '--workers', '1');
+    // Runs 1 and 3 of the stated order (type 1 seed 2, type 3 seed 2); summary.json waits for shard 0.
+    expect(shard1.stdout).toContain('smoke shard 1/2: 2 of 4 runs: type 1 seed 2, type 3 seed 2');
+    expect(shard1.stdout).toContain('waiting for 2 of 4 runs (type 1 seed 1, type 3 seed 1)');
+    expect(existsSync(join(sharded, 'smoke', 'summary.json'))).toBe(false);
+    const status = await experiment('--config', 'smoke', '--runs', sharded, '--status');
+    expect(status.stdout.split('\n')[0]).toContain('4 runs; 2 done, 0 partial, 2 missing');
+    expect(status.stdout).toMatch(/run {3}0 {2}type 1 seed 1 +missing/);
+    expect(status.stdout).toMatch(/run {3}1 {2}type 1 seed 2 +done +176\/176 evaluations, 25 generations/);
+
+    const shard0 = await experiment('--config', 'smoke', '--runs', sharded, '--shard', '0/2', '--workers', '2');
+    expect(shard0.stdout).toContain('wrote');
+    expect(sweepFiles(join(sharded, 'smoke'))).toEqual(sweepFiles(join(whole, 'smoke')));
+    expect(Object.keys(sweepFiles(join(whole, 'smoke')))).toHaveLength(9);
+
+    // Run again, every run is done: nothing is rerun and the files stay the same.
+    const again = await experiment('--config', 'smoke', '--runs', sharded, '--shard', '0/2');
+    expect(again.stdout).toContain('smoke type 1 seed 1: done (176 evaluations)');
+    expect(sweepFiles(join(sharded, 'smoke'))).toEqual(sweepFiles(join(whole, 'smoke')));
+    const done = await experiment('--config', 'smoke', '--runs', sharded, '--status', '--shard', '1/2');
+    expect(done.stdout.split('\n')[0]).toContain('shard 1/2: 2 of 4 runs; 2 done, 0 partial, 0 missing');
+  }, 180_000);
+
+  it.each([
+    [['--shard', '3/2'], 'experiment: --shard 3/2: the shard index I must be below N (0 to 1)'],
+    [['--shard', 'x/y'], "experiment: --shard must be I/N with whole numbers, 0 <= I < N (e.g. 0/4), got 'x/y'"],
+    [['--shard', '0/0'], 'experiment: --shard 0/0: the shard count N must be at least 1'],
+  ])('%j fails in one line and writes nothing', async (args, message) => {
+    const runs = join(root, 'bad');
+    const { code, stderr } = await failure('--config', 'smoke', '--runs', runs, ...args);
+    expect(code).toBe(1);
+    expect(stderr).toBe(`${message}\n`);
+    expect(existsSync(runs)).toBe(false);
+  });
+
+  it('an unknown config fails in one line naming the known ones', async () => {
+    const { code, stderr } = await failure('--config', 'nope', '--shard', '0/2');
+    expect(code).toBe(1);
+    expect(stderr.trimEnd().split('\n')).toHaveLength(1);
+    expect(stderr).toMatch(/^experiment: unknown config 'nope'; one of thesis, walk, .*smoke/);
+  });
+});
