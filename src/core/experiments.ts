@@ -36,6 +36,16 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     simulation: resolveSettings({}),
     evaluations: 49_001,
   },
+  'thesis-30-seeds': {
+    name: 'thesis-30-seeds',
+    description: "The thesis's configuration with 30 seeds per type (150 runs): a sweep for a cluster (deploy/slurm, deploy/kubernetes).",
+    types: THESIS_TYPES,
+    seeds: Array.from({ length: 30 }, (_, i) => i + 1),
+    optimizer: 'ga',
+    optimizerSettings: {},
+    simulation: resolveSettings({}),
+    evaluations: 49_001,
+  },
   walk: {
     name: 'walk',
     description: 'Type 6 (stance/swing state machine), CMA-ES, anatomical knee, stop at a fall, gait term in F, 10 s evaluations.',
