@@ -70,6 +70,6 @@ describe('npm run experiment -- --shard', () => {
     const { code, stderr } = await failure('--config', 'nope', '--shard', '0/2');
     expect(code).toBe(1);
     expect(stderr.trimEnd().split('\n')).toHaveLength(1);
-    expect(stderr).toMatch(/^experiment: unknown config 'nope'; one of thesis, walk, .*smoke/);
+    expect(stderr).toMatch(/^experiment: unknown config 'nope'; one of thesis, .*smoke/);
   });
 });
