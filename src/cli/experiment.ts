@@ -11,28 +11,16 @@
 import { existsSync, mkdirSync, readFileSync, renameSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { createRun, generationsDone, type EvolutionRun } from '../core/evolution.ts';
-import { EXPERIMENTS, parseShard, runFileName, shardRuns, sweepRuns, type ExperimentConfig, type Shard, type SweepRun } from '../core/experiments.ts';
+import { EXPERIMENTS, parseShard, runEntryFileName, runFileName, shardRuns, sweepRuns, type ExperimentConfig, type Shard, type SweepRun } from '../core/experiments.ts';
 import { parseIndividualType } from '../core/genome.ts';
-import type { IndividualType } from '../core/types.ts';
 import { loadAmmoNode } from '../physics/ammo-node.ts';
 import type { AmmoModule } from '../physics/ammo.ts';
-import { REPLAY_SECONDS, replayWalker, type ReplaySummary } from '../physics/replay.ts';
+import { REPLAY_SECONDS, replayWalker } from '../physics/replay.ts';
+import type { SummaryEntry } from '../report/runs.ts';
 import { EvaluatorPool } from '../../workers/pool.ts';
 import { defaultWorkerCount, spawnNodeWorker } from '../../workers/spawn-node.ts';
 import { UsageError, numberOption, parseOptions, runMain } from './cli.ts';
 import { evolveTo, formatDuration, readRun, readRunWorkers, writeRun } from './run-file.ts';
-
-/** One run's line of summary.json (the report reads this shape, src/report/runs.ts). */
-interface SummaryEntry {
-  type: IndividualType;
-  seed: number;
-  fitness: number;
-  evaluations: number;
-  generations: number;
-  wallSeconds: number | null;
-  workers: number | null;
-  replay: ReplaySummary;
-}
 
 type RunState =
   | { status: 'done'; run: EvolutionRun }
@@ -153,7 +141,7 @@ runMain('experiment', async () => {
           evaluations: run.state.evaluations,
           generations: generationsDone(run),
           wallSeconds: run.history.at(-1)?.elapsed ?? null,
-          workers: readRunWorkers(path),
+          workers: readRunWorkers(path) ?? workers,
           replay,
         };
         writeAtomically(entryPath(directory, r), `${JSON.stringify(entry, null, 2)}\n`);
@@ -191,7 +179,7 @@ runMain('experiment', async () => {
 });
 
 function entryPath(directory: string, r: SweepRun): string {
-  return join(directory, runFileName(r.type, r.seed).replace(/\.json$/, '.summary.json'));
+  return join(directory, runEntryFileName(r.type, r.seed));
 }
 
 /** The run's saved replay entry, if there is one and it describes this very run (same evaluations and best). */

@@ -124,6 +124,11 @@ export function runFileName(type: IndividualType, seed: number): string {
   return `type${type}-seed${seed}.json`;
 }
 
+/** The finished run's 30 s replay entry, kept beside its run file for summary.json. */
+export function runEntryFileName(type: IndividualType, seed: number): string {
+  return `type${type}-seed${seed}.summary.json`;
+}
+
 /** One run of a sweep: a type and a seed of a configuration. */
 export interface SweepRun {
   type: IndividualType;

@@ -1,9 +1,9 @@
-// Reads one configuration's run files and summary.json, tolerating files that are missing, still
+// Reads one configuration's run files and summary.json (or the runs' own replay entries), tolerating files that are missing, still
 // being written or not run files at all: each becomes a RunEntry with a status and a note.
 import { existsSync, readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import type { ExperimentConfig } from '../core/experiments.ts';
-import { runFileName } from '../core/experiments.ts';
+import { runEntryFileName, runFileName } from '../core/experiments.ts';
 import type { IndividualType } from '../core/types.ts';
 import { classifyRun, runFileProblem, type ConfigRuns, type RunEntry, type RunFile, type SummaryEntry } from './runs.ts';
 
@@ -25,6 +25,14 @@ function readSummary(directory: string): SummaryEntry[] | null {
   return Array.isArray(summary) ? (summary as SummaryEntry[]) : null;
 }
 
+/** The replay entry `npm run experiment` keeps beside a finished run (typeT-seedS.summary.json). */
+function readRunEntry(directory: string, type: IndividualType, seed: number): SummaryEntry | undefined {
+  const path = join(directory, runEntryFileName(type, seed));
+  if (!existsSync(path)) return undefined;
+  const { value } = readJson(path);
+  return typeof value === 'object' && value !== null ? (value as SummaryEntry) : undefined;
+}
+
 export function loadConfig(runsDirectory: string, config: ExperimentConfig): ConfigRuns {
   const directory = join(runsDirectory, config.name);
   const summary = existsSync(directory) ? readSummary(directory) : null;
@@ -41,7 +49,8 @@ export function loadConfig(runsDirectory: string, config: ExperimentConfig): Con
     .sort((a, b) => a.type - b.type || a.seed - b.seed)
     .map(({ type, seed }) => {
       const path = join(directory, runFileName(type, seed));
-      const entry = summary?.find((s) => s.type === type && s.seed === seed);
+      // summary.json, or while a sharded sweep is still running, the run's own replay entry.
+      const entry = summary?.find((s) => s.type === type && s.seed === seed) ?? readRunEntry(directory, type, seed);
       if (!existsSync(path)) return classifyRun(config.name, type, seed, undefined, config.evaluations, entry);
       const { value, error } = readJson(path);
       const problem = error ?? runFileProblem(value);

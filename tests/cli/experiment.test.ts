@@ -1,15 +1,17 @@
 // `npm run experiment` in shards: the shards' union equals the unsharded run bit for bit, --status
 // tells what is done, and bad --shard or --config values fail in one line.
-import { execFile } from 'node:child_process';
+import { execFile, spawn } from 'node:child_process';
 import { existsSync, mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { promisify } from 'node:util';
 import { beforeAll, describe, expect, it } from 'vitest';
-import { sweepFiles } from '../deploy/sweep-files.ts';
+import { EXPERIMENTS } from '../../src/core/experiments.ts';
+import { loadConfig } from '../../src/report/load.ts';
+import { generationsIn, sweepFiles } from '../deploy/sweep-files.ts';
 
 const run = promisify(execFile);
-const experiment = (...args: string[]) => run('npx', ['tsx', 'src/cli/experiment.ts', ...args], { encoding: 'utf8' });
+const experiment = (...args: string[]) => run('node', ['--import', 'tsx', 'src/cli/experiment.ts', ...args], { encoding: 'utf8' });
 
 async function failure(...args: string[]): Promise<{ code: number; stderr: string }> {
   try {
@@ -36,6 +38,10 @@ describe('npm run experiment -- --shard', () => {
     expect(shard1.stdout).toContain('smoke shard 1/2: 2 of 4 runs: type 1 seed 2, type 3 seed 2');
     expect(shard1.stdout).toContain('waiting for 2 of 4 runs (type 1 seed 1, type 3 seed 1)');
     expect(existsSync(join(sharded, 'smoke', 'summary.json'))).toBe(false);
+    // The report reads what is there: shard 1's runs complete, with their replays, before summary.json exists.
+    const partial = loadConfig(sharded, EXPERIMENTS.smoke!);
+    expect(partial.runs.map((r) => r.status)).toEqual(['missing', 'complete', 'missing', 'complete']);
+    expect(partial.runs[1]!.summary?.replay.seconds).toBe(30);
     const status = await experiment('--config', 'smoke', '--runs', sharded, '--status');
     expect(status.stdout.split('\n')[0]).toContain('4 runs; 2 done, 0 partial, 2 missing');
     expect(status.stdout).toMatch(/run {3}0 {2}type 1 seed 1 +missing/);
@@ -53,6 +59,30 @@ describe('npm run experiment -- --shard', () => {
     const done = await experiment('--config', 'smoke', '--runs', sharded, '--status', '--shard', '1/2');
     expect(done.stdout.split('\n')[0]).toContain('shard 1/2: 2 of 4 runs; 2 done, 0 partial, 0 missing');
   }, 180_000);
+
+  it('on SIGTERM (scancel, a pod stopped) saves the run it is in and exits 143; run again, it resumes', async () => {
+    const runs = join(root, 'terminated');
+    const first = join(runs, 'smoke', 'type1-seed1.json');
+    const child = spawn('node', ['--import', 'tsx', 'src/cli/experiment.ts', '--config', 'smoke', '--types', '1', '--seeds', '1', '--runs', runs, '--workers', '1', '--save-every', '5'], {
+      stdio: ['ignore', 'pipe', 'pipe'],
+    });
+    let stderr = '';
+    child.stderr.on('data', (chunk: Buffer) => (stderr += chunk.toString()));
+    const exited = new Promise<number | null>((resolve) => child.on('exit', (code) => resolve(code)));
+    // Mid-run: once the first run has saved generation 5.
+    while ((generationsIn(first) ?? 0) < 5) await new Promise((resolve) => setTimeout(resolve, 50));
+    child.kill('SIGTERM');
+    expect(await exited).toBe(143);
+    expect(stderr).toContain('experiment: SIGTERM; progress saved in');
+    const saved = generationsIn(first)!;
+    expect(saved).toBeGreaterThanOrEqual(5);
+    expect(saved).toBeLessThan(25);
+    const resumed = await experiment('--config', 'smoke', '--types', '1', '--seeds', '1', '--runs', runs, '--workers', '1');
+    expect(resumed.stdout).toContain(`smoke type 1 seed 1: resuming at generation ${saved} (`);
+    const [got, want] = [sweepFiles(join(runs, 'smoke')), sweepFiles(join(whole, 'smoke'))];
+    expect(got['type1-seed1.json']).toEqual(want['type1-seed1.json']);
+    expect(got['type1-seed1.summary.json']).toEqual(want['type1-seed1.summary.json']);
+  }, 120_000);
 
   it.each([
     [['--shard', '3/2'], 'experiment: --shard 3/2: the shard index I must be below N (0 to 1)'],
