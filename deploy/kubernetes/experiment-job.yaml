@@ -2,8 +2,8 @@
 # all pods writing to one ReadWriteMany volume; the last pod to finish writes summary.json there.
 #   kubectl apply -f deploy/kubernetes/experiment-job.yaml
 #   kubectl wait --for=condition=complete --timeout=24h job/walker-sweep
-# A pod that fails or is evicted is replaced with one of the same index (backoffLimitPerIndex), which
-# resumes that shard's runs from their files. To run another config or shard count, edit the
+# A pod that fails or is evicted is replaced with one of the same index (backoffLimitPerIndex, from
+# Kubernetes 1.29 on; older clusters: backoffLimit), which resumes that shard's runs from their files. To run another config or shard count, edit the
 # config in args, and completions, parallelism and SHARDS together (the repository's tests check
 # that they agree).
 apiVersion: v1
