@@ -93,7 +93,7 @@ describe('deploy/kubernetes/experiment-job.yaml', () => {
     const runs = mkdtempSync(join(tmpdir(), 'walker-k8s-'));
     for (const index of [0, (job().spec.completions as number) - 1]) {
       const args = expandedArgs(index).map((a) => (a === '/runs' ? runs : a));
-      const { stdout } = await run('npx', ['tsx', 'src/cli/experiment.ts', ...args, '--status'], { encoding: 'utf8' });
+      const { stdout } = await run('node', ['--import', 'tsx', 'src/cli/experiment.ts', ...args, '--status'], { encoding: 'utf8' });
       expect(stdout.split('\n')[0]).toContain(`shard ${index}/${job().spec.completions}: 5 of 150 runs; 0 done, 0 partial, 5 missing`);
     }
   });
