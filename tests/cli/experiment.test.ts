@@ -1,11 +1,11 @@
 // `npm run experiment` in shards: the shards' union equals the unsharded run bit for bit, --status
 // tells what is done, and bad --shard or --config values fail in one line.
 import { execFile, spawn } from 'node:child_process';
-import { existsSync, mkdtempSync } from 'node:fs';
+import { existsSync, mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { promisify } from 'node:util';
-import { beforeAll, describe, expect, it } from 'vitest';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { EXPERIMENTS } from '../../src/core/experiments.ts';
 import { loadConfig } from '../../src/report/load.ts';
 import { generationsIn, sweepFiles } from '../deploy/sweep-files.ts';
@@ -31,6 +31,7 @@ describe('npm run experiment -- --shard', () => {
   beforeAll(async () => {
     await experiment('--config', 'smoke', '--runs', whole, '--workers', '1');
   }, 120_000);
+  afterAll(() => rmSync(root, { recursive: true, force: true }));
 
   it('two shards, one after the other, write what the unsharded run writes; --status follows them', async () => {
     const shard1 = await experiment('--config', 'smoke', '--runs', sharded, '--shard', '1/2', '--workers', '1');

@@ -3,16 +3,18 @@
 // nor built: the manifest is checked against the fields an Indexed Job needs and against the
 // experiment CLI it starts, and the image's files are copied as the Dockerfile does and run.
 import { execFile } from 'node:child_process';
-import { cpSync, existsSync, mkdtempSync, readFileSync, symlinkSync } from 'node:fs';
+import { cpSync, existsSync, mkdtempSync, readFileSync, rmSync, symlinkSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { basename, join, resolve } from 'node:path';
 import { promisify } from 'node:util';
-import { describe, expect, it } from 'vitest';
+import { afterAll, describe, expect, it } from 'vitest';
 import { parseAllDocuments } from 'yaml';
 import { EXPERIMENTS } from '../../src/core/experiments.ts';
 
 const run = promisify(execFile);
 const directory = 'deploy/kubernetes';
+const scratch = mkdtempSync(join(tmpdir(), 'walker-k8s-'));
+afterAll(() => rmSync(scratch, { recursive: true, force: true }));
 
 interface Container {
   name: string;
@@ -90,7 +92,7 @@ describe('deploy/kubernetes/experiment-job.yaml', () => {
     const dockerfile = readFileSync(join(directory, 'Dockerfile'), 'utf8');
     const tag = /docker build -f deploy\/kubernetes\/Dockerfile -t (\S+) \./.exec(dockerfile)?.[1];
     expect(container().image).toBe(tag);
-    const runs = mkdtempSync(join(tmpdir(), 'walker-k8s-'));
+    const runs = join(scratch, 'runs');
     for (const index of [0, (job().spec.completions as number) - 1]) {
       const args = expandedArgs(index).map((a) => (a === '/runs' ? runs : a));
       const { stdout } = await run('node', ['--import', 'tsx', 'src/cli/experiment.ts', ...args, '--status'], { encoding: 'utf8' });
@@ -102,7 +104,7 @@ describe('deploy/kubernetes/experiment-job.yaml', () => {
 describe('deploy/kubernetes/Dockerfile', () => {
   it('copies what the experiment needs: its files, laid out as the image has them, run a small sweep', async () => {
     const dockerfile = readFileSync(join(directory, 'Dockerfile'), 'utf8');
-    const image = mkdtempSync(join(tmpdir(), 'walker-image-'));
+    const image = join(scratch, 'image');
     const copies = [...dockerfile.matchAll(/^COPY (.+)$/gm)].map((m) => m[1]!.trim().split(/\s+/));
     expect(copies.length).toBeGreaterThan(0);
     for (const parts of copies) {

@@ -3,7 +3,7 @@
 // (SIGKILL, mid-run) and resubmitted alone. Run by `npm run test:slurm`, which starts the cluster
 // around it and stops it afterwards, whatever the outcome.
 import { execFile } from 'node:child_process';
-import { mkdtempSync, readFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { promisify } from 'node:util';
@@ -50,6 +50,7 @@ describe('the smoke sweep as a Slurm job array', () => {
 
   afterAll(async () => {
     for (const job of submitted) await command('scancel', job).catch(() => undefined);
+    rmSync(root, { recursive: true, force: true });
   });
 
   it('three array tasks write, between them, exactly what the unsharded run writes', async () => {
