@@ -75,7 +75,7 @@ runMain('report', async () => {
   const startHeights: { ga?: number; cmaes?: number } = {};
   for (const [key, name] of [['ga', 'compare-ga'], ['cmaes', 'compare-cmaes']] as const) {
     const c = configs.find((x) => x.config === name);
-    if (!c || !c.runs.some((r) => usable(r, includePartial))) continue;
+    if (!c?.runs.some((r) => usable(r, includePartial))) continue;
     ammo ??= await loadAmmoNode();
     startHeights[key] = startHeight(ammo, EXPERIMENTS[name]!.simulation);
   }

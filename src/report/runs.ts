@@ -110,6 +110,6 @@ export function bestRunPerType(config: ConfigRuns, includePartial = false): RunE
 
 /** Whether a run goes into the charts: complete, or readable with a best walker when partial runs are wanted. */
 export function usable(entry: RunEntry, includePartial: boolean): boolean {
-  if (!entry.run || !entry.run.best || entry.run.history.length === 0) return false;
+  if (!entry.run?.best || entry.run.history.length === 0) return false;
   return entry.status === 'complete' || (includePartial && entry.status === 'partial');
 }

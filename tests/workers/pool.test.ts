@@ -56,7 +56,10 @@ describe('the evaluator pool', () => {
     const spawnTracked = (): WorkerHandle => {
       const handle = spawnNodeWorker();
       let failure: ((reason: string) => void) | undefined;
-      const kill = () => (handle.terminate(), failure?.('killed by the test'));
+      const kill = () => {
+        handle.terminate();
+        failure?.('killed by the test');
+      };
       const tracked: WorkerHandle = {
         post: (request) => {
           handle.post(request);
