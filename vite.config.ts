@@ -19,7 +19,8 @@ export default defineConfig({
   },
   test: {
     include: ['tests/**/*.test.ts'],
-    exclude: ['tests/e2e/**'],
+    // tests/e2e: the browser (vitest.e2e.config.ts); *.slow.test.ts: on demand (vitest.slow.config.ts).
+    exclude: ['tests/e2e/**', 'tests/**/*.slow.test.ts'],
     testTimeout: 60_000,
     hookTimeout: 60_000,
   },

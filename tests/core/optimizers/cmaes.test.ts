@@ -1,4 +1,6 @@
 import { describe, expect, it } from 'vitest';
+// The CMA-ES's parameters, bounds, restarts and ask/tell contract; its convergence on the benchmarks is
+// in cmaes-benchmarks.slow.test.ts (`npm run test:slow`).
 import {
   candidateGenome,
   cmaes,
@@ -9,56 +11,7 @@ import {
 } from '../../../src/core/optimizers/cmaes.ts';
 import type { CmaesSettings, CmaesState } from '../../../src/core/optimizers/cmaes.ts';
 import type { Bounds } from '../../../src/core/optimizers/optimizer.ts';
-
-// Benchmarks are minimised; the optimiser maximises F = −f.
-const sphere = (x: readonly number[]) => x.reduce((s, v, i) => s + (v - 0.1 * (i + 1)) ** 2, 0); // optimum off-centre
-const rosenbrock = (x: readonly number[]) => {
-  let s = 0;
-  for (let i = 0; i < x.length - 1; i++) s += 100 * (x[i + 1]! - x[i]! ** 2) ** 2 + (1 - x[i]!) ** 2;
-  return s;
-};
-const rastrigin = (x: readonly number[]) =>
-  10 * x.length + x.reduce((s, v) => s + v * v - 10 * Math.cos(2 * Math.PI * v), 0);
-
-const box = (n: number, half: number): Bounds => ({ min: new Array(n).fill(-half), max: new Array(n).fill(half) });
-
-function deepFreeze<T>(value: T): T {
-  if (value && typeof value === 'object') {
-    Object.values(value).forEach(deepFreeze);
-    Object.freeze(value);
-  }
-  return value;
-}
-
-/** ask/tell until `done` or `maxEvaluations`; states are frozen to prove that nothing is mutated. */
-function run(
-  state: CmaesState,
-  fitness: (genes: number[]) => number,
-  until: { generations?: number; maxEvaluations?: number; done?: (s: CmaesState) => boolean },
-  onAsk?: (genomes: number[][]) => void,
-): CmaesState {
-  let current = deepFreeze(state);
-  const stopAt = current.generation + (until.generations ?? Infinity);
-  while (current.generation < stopAt && current.evaluations < (until.maxEvaluations ?? Infinity)) {
-    if (until.done?.(current)) break;
-    const asked = cmaes.ask(current);
-    onAsk?.(asked.genomes);
-    current = deepFreeze(cmaes.tell(asked.state, asked.genomes.map(fitness)));
-  }
-  return current;
-}
-
-/** Evaluations until the best f falls below `target`, or Infinity. */
-function evaluationsToTarget(f: (x: number[]) => number, bounds: Bounds, target: number, seed: number, maxEvaluations: number) {
-  const end = run(cmaes.init(bounds, {}, seed), (g) => -f(g), {
-    maxEvaluations,
-    done: (s) => s.best !== null && -s.best.fitness < target,
-  });
-  return end.best !== null && -end.best.fitness < target ? end.evaluations : Infinity;
-}
-
-const median = (values: number[]) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)]!;
-const seeds = (count: number) => Array.from({ length: count }, (_, i) => i + 1);
+import { box, rastrigin, run, sphere } from './cmaes-fixtures.ts';
 
 describe('strategy parameters (tutorial Table 1)', () => {
   it('match the known values for n = 10: λ = 10, μ = 5, w_1 ≈ 0.456, μ_eff ≈ 3.17', () => {
@@ -112,36 +65,6 @@ describe('bounds', () => {
     // Measured: f within 1e-10 of the optimum after ~5,000 evaluations (5 seeds, 4,720–5,650).
     expect(-end.best!.fitness - f(clamped)).toBeLessThan(1e-10);
     end.best!.genes.forEach((gene, i) => expect(Math.abs(gene - clamped[i]!)).toBeLessThan(1e-5));
-  });
-});
-
-// Evaluations to target, measured with this implementation over seeds 1..100 (Rastrigin 1..50):
-//   sphere 10-D to f < 1e-8:       median 1,580, max 2,820
-//   sphere 30-D to f < 1e-8:       median 4,480, max 4,914 (seeds 1..20)
-//   Rosenbrock 10-D to f < 1e-8:   median 5,570, max 24,490 (7 runs in 100 restart from the local optimum)
-//   Rastrigin 10-D to f < 1e-5:    median 88,000, max 160,000, 3–6 IPOP restarts
-// For reference, Hansen reports ~1,500 (sphere 10-D, λ = 10) and ~6,000 (Rosenbrock 10-D) for CMA-ES.
-describe('benchmarks, F = −f, genes in [−5, 5] (Rastrigin [−5.12, 5.12])', () => {
-  it('sphere 10-D reaches 1e-8 in under 3,500 evaluations (median under 1,800)', () => {
-    const evaluations = seeds(10).map((seed) => evaluationsToTarget(sphere, box(10, 5), 1e-8, seed, 10_000));
-    evaluations.forEach((e) => expect(e).toBeLessThan(3500));
-    expect(median(evaluations)).toBeLessThan(1800);
-  });
-
-  it('sphere 30-D reaches 1e-8 in under 6,000 evaluations', () => {
-    const evaluations = seeds(2).map((seed) => evaluationsToTarget(sphere, box(30, 5), 1e-8, seed, 10_000));
-    evaluations.forEach((e) => expect(e).toBeLessThan(6000));
-  });
-
-  it('Rosenbrock 10-D reaches 1e-8 in under 30,000 evaluations (median under 7,000)', () => {
-    const evaluations = seeds(10).map((seed) => evaluationsToTarget(rosenbrock, box(10, 5), 1e-8, seed, 40_000));
-    evaluations.forEach((e) => expect(e).toBeLessThan(30_000));
-    expect(median(evaluations)).toBeLessThan(7000);
-  });
-
-  it('Rastrigin 10-D reaches 1e-5 (the global optimum) with IPOP restarts in under 250,000 evaluations', () => {
-    const evaluations = seeds(2).map((seed) => evaluationsToTarget(rastrigin, box(10, 5.12), 1e-5, seed, 300_000));
-    evaluations.forEach((e) => expect(e).toBeLessThan(250_000));
   });
 });
 
