@@ -27,6 +27,7 @@ import {
   type Material,
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { median } from '../core/statistics.ts';
 import { BODY_SHAPES, POSE_BODY_ORDER, POSE_BODIES, POSE_STRIDE, poseFrameCount, type ShapePlacement } from './body-geometry.ts';
 
 /** Replay speeds offered, × real time. */
@@ -203,9 +204,9 @@ export class WalkerView {
     if (!this.options.adaptiveResolution || this.scaleStep === RESOLUTION_SCALES.length - 1) return;
     this.recentFrames.push(frameMs);
     if (this.recentFrames.length < FRAME_WINDOW) return;
-    const sorted = [...this.recentFrames].sort((a, b) => a - b);
+    const medianFrameMs = median(this.recentFrames);
     this.recentFrames.length = 0;
-    if (sorted[sorted.length >> 1]! > SLOW_FRAME_MS) {
+    if (medianFrameMs > SLOW_FRAME_MS) {
       this.scaleStep++;
       this.renderer.setPixelRatio(this.pixelRatio());
       this.resize();

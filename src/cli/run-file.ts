@@ -2,6 +2,7 @@
 // and the loop that advances a run through a worker pool.
 import { existsSync, readFileSync, renameSync, writeFileSync } from 'node:fs';
 import { RUN_FORMAT_VERSION, evolveGeneration, generationsDone, type EvolutionRun, type EvolutionSettings } from '../core/evolution.ts';
+import { formatDuration } from '../core/format.ts';
 import type { EvaluatorPool } from '../../workers/pool.ts';
 import { UsageError } from './cli.ts';
 
@@ -33,11 +34,8 @@ export function readRun(path: string): EvolutionRun {
   return { version: RUN_FORMAT_VERSION, settings, state: file.state, history: file.history, best: file.best ?? null };
 }
 
-export function formatDuration(seconds: number): string {
-  if (!Number.isFinite(seconds)) return '?';
-  const s = Math.round(seconds);
-  return s >= 3600 ? `${Math.floor(s / 3600)}h${String(Math.floor((s % 3600) / 60)).padStart(2, '0')}m` : `${Math.floor(s / 60)}m${String(s % 60).padStart(2, '0')}s`;
-}
+/** The one duration format (src/core/format.ts), re-exported for the tools that import it from here. */
+export { formatDuration };
 
 export interface Progress {
   run: EvolutionRun;

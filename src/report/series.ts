@@ -1,6 +1,7 @@
 // Series extraction from run histories, and medians over seeds. Pure.
 import { classifyGait } from '../core/diagnostics.ts';
 import type { EvolutionRecord } from '../core/evolution.ts';
+import { median } from '../core/statistics.ts';
 
 export interface Point {
   x: number;
@@ -37,13 +38,6 @@ export function bestSoFarSeries(history: readonly EvolutionRecord[], axis: Axis)
 /** The population's mean F per generation. */
 export function meanSeries(history: readonly EvolutionRecord[]): Point[] {
   return history.map((h) => ({ x: h.generation, y: h.mean }));
-}
-
-export function median(values: readonly number[]): number {
-  if (values.length === 0) return NaN;
-  const sorted = [...values].sort((a, b) => a - b);
-  const mid = sorted.length >> 1;
-  return sorted.length % 2 === 1 ? sorted[mid]! : (sorted[mid - 1]! + sorted[mid]!) / 2;
 }
 
 /** The value of a step function (points sorted by x, each value held until the next point) at x;

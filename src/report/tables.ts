@@ -1,6 +1,8 @@
 // The results tables as Markdown. Pure.
 import { finalFitness, type ConfigRuns, type ReplaySummary, type RunEntry } from './runs.ts';
-import { firstWalkingGait, median, whenFinalBestFound } from './series.ts';
+import { formatDuration } from '../core/format.ts';
+import { median } from '../core/statistics.ts';
+import { firstWalkingGait, whenFinalBestFound } from './series.ts';
 
 /** Where a row's 30 s replay comes from: summary.json, or the report's own replay (pelvis figure). */
 export type ReplayLookup = (entry: RunEntry) => { replay: ReplaySummary; source: 'summary' | 'report' } | undefined;
@@ -14,14 +16,6 @@ export function replayLookup(own: ReadonlyMap<string, ReplaySummary>): ReplayLoo
     const replay = own.get(runKey(entry));
     return replay ? { replay, source: 'report' } : undefined;
   };
-}
-
-export function formatSeconds(seconds: number | null | undefined): string {
-  if (seconds === null || seconds === undefined || !Number.isFinite(seconds)) return '–';
-  if (seconds < 60) return `${seconds.toFixed(0)} s`;
-  const s = Math.round(seconds);
-  if (s < 3600) return `${Math.floor(s / 60)}m${String(s % 60).padStart(2, '0')}s`;
-  return `${Math.floor(s / 3600)}h${String(Math.floor((s % 3600) / 60)).padStart(2, '0')}m`;
 }
 
 const num = (value: number | null | undefined, digits: number): string =>
@@ -64,7 +58,7 @@ export function configTable(config: ConfigRuns, lookup: ReplayLookup): string {
         run ? num(finalFitness(run), 4) : '–',
         run ? String(run.state.evaluations) : '–',
         run ? String(run.history.length) : '–',
-        formatSeconds(last?.elapsed),
+        formatDuration(last?.elapsed),
         run?.settings.workers !== undefined ? String(run.settings.workers) : '–',
         num(r?.fitness, 4),
         num(r?.distance, 2),
@@ -118,12 +112,12 @@ export function compareTables(ga: ConfigRuns, cmaes: ConfigRuns, lookup: ReplayL
           String(e.seed),
           num(finalFitness(e.run!), 4),
           first.known ? (first.at ? String(first.at.evaluations) : 'never') : '?',
-          first.at ? formatSeconds(first.at.elapsed) : first.known ? '–' : '?',
+          first.at ? formatDuration(first.at.elapsed) : first.known ? '–' : '?',
           gait,
           replay ? (replay.replay.gait === 'walking' ? 'yes' : 'no') : '?',
           final ? String(final.evaluations) : '–',
-          formatSeconds(final?.elapsed),
-          formatSeconds(e.run!.history.at(-1)?.elapsed),
+          formatDuration(final?.elapsed),
+          formatDuration(e.run!.history.at(-1)?.elapsed),
           e.run!.settings.workers !== undefined ? String(e.run!.settings.workers) : '–',
         ]);
       }
@@ -137,10 +131,10 @@ export function compareTables(ga: ConfigRuns, cmaes: ConfigRuns, lookup: ReplayL
         String(runs.length),
         known.length === 0 ? '?' : `${walked.length} of ${known.length}`,
         walked.length > 0 ? String(median(walked.map((r) => r.first.at!.evaluations))) : '–',
-        walked.length > 0 ? formatSeconds(median(defined(walked.map((r) => r.first.at!.elapsed)))) : '–',
+        walked.length > 0 ? formatDuration(median(defined(walked.map((r) => r.first.at!.elapsed)))) : '–',
         replayed.length === 0 ? '?' : replayed.length === runs.length ? `${walking30.length} of ${runs.length}` : `${walking30.length} of ${replayed.length} replayed`,
         num(median(runs.map((e) => finalFitness(e.run!))), 4),
-        formatSeconds(median(defined(runs.map((e) => e.run!.history.at(-1)?.elapsed)))),
+        formatDuration(median(defined(runs.map((e) => e.run!.history.at(-1)?.elapsed)))),
       ]);
     }
   }

@@ -7,14 +7,13 @@ import {
   bestSoFar,
   bestSoFarSeries,
   firstWalkingGait,
-  median,
   medianByIndex,
   medianStepSeries,
   stepValueAt,
   thin,
   whenFinalBestFound,
 } from '../../src/report/series.ts';
-import { compareTables, configTable, formatSeconds, replayLookup, runKey } from '../../src/report/tables.ts';
+import { compareTables, configTable, replayLookup, runKey } from '../../src/report/tables.ts';
 
 const MODULES = { H: 1, V: 1, D: 1, S: 1, PA: 1 };
 
@@ -91,10 +90,7 @@ describe('series', () => {
     ]);
   });
 
-  it('takes medians and step values', () => {
-    expect(median([3, 1, 2])).toBe(2);
-    expect(median([4, 1, 2, 3])).toBe(2.5);
-    expect(median([])).toBeNaN();
+  it('takes step values', () => {
     const steps = [{ x: 0, y: 1 }, { x: 10, y: 2 }, { x: 20, y: 3 }];
     expect(stepValueAt(steps, -1)).toBeUndefined();
     expect(stepValueAt(steps, 0)).toBe(1);
@@ -222,13 +218,6 @@ describe('charts', () => {
 });
 
 describe('tables', () => {
-  it('formats wall time', () => {
-    expect(formatSeconds(42.4)).toBe('42 s');
-    expect(formatSeconds(125)).toBe('2m05s');
-    expect(formatSeconds(3725)).toBe('1h02m');
-    expect(formatSeconds(undefined)).toBe('–');
-  });
-
   it('writes a row per run, replays from summary.json or the report (†)', () => {
     const a = runFile(6, 1, Array(24).fill(0.5));
     const b = runFile(6, 2, Array(24).fill(0.6));
