@@ -3,7 +3,7 @@
 import { createRequire } from 'node:module';
 import { dirname, join } from 'node:path';
 import type { Browser, Page } from 'playwright-core';
-import { launchChromium } from '../cli/chromium.ts';
+import { launchChromium } from '../headless/chromium.ts';
 import type { FigureSpec } from './charts.ts';
 
 

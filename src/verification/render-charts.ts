@@ -5,7 +5,7 @@
 import { mkdirSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { parseArgs } from 'node:util';
-import { DEFAULT_CHROMIUM_PATH, launchChromium } from '../cli/chromium.ts';
+import { DEFAULT_CHROMIUM_PATH, launchChromium } from '../headless/chromium.ts';
 import { createServer } from 'vite';
 
 

@@ -1,7 +1,7 @@
 // Headless Chromium for the page's tests and benchmark (Debian's chromium; never `playwright install`).
 import type { Page } from 'playwright-core';
 
-export { launchChromium } from '../../src/cli/chromium.ts';
+export { launchChromium } from '../../src/headless/chromium.ts';
 
 /** Collects the page's uncaught errors and console errors, for a test to assert there were none. */
 export function recordErrors(page: Page): string[] {

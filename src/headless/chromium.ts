@@ -1,5 +1,7 @@
-// Headless Chromium for the page's tests, the chart renderers and the page benchmark: Debian's
-// chromium driven by playwright-core (never `playwright install`: no browser is downloaded here).
+// Headless Chromium for the page's tests, the chart renderers (src/report/render.ts,
+// src/verification/render-charts.ts) and the page benchmark: Debian's chromium driven by playwright-core
+// (never `playwright install`: no browser is downloaded here). Node only; a layer beside the others,
+// so that nothing needs to import from src/cli/.
 import { chromium, type Browser } from 'playwright-core';
 
 export const DEFAULT_CHROMIUM_PATH = '/usr/bin/chromium';
