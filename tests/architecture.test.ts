@@ -1,0 +1,95 @@
+// The import graph runs one way (README "How it is built"): core ← physics ← verification, report,
+// app, cli. This reads every source file's imports and checks each against the layers it may use.
+import { readdirSync, readFileSync } from 'node:fs';
+import { dirname, join, relative, resolve } from 'node:path';
+import { describe, expect, it } from 'vitest';
+
+const ROOT = resolve(import.meta.dirname, '..');
+
+/** Each layer and the layers its files may import (besides packages, checked below). */
+const MAY_IMPORT: Record<string, readonly string[]> = {
+  'src/core': ['src/core'],
+  'src/physics': ['src/core', 'src/physics'],
+  'src/headless': ['src/headless'],
+  'src/verification': ['src/core', 'src/physics', 'src/verification', 'src/headless'],
+  'src/report': ['src/core', 'src/physics', 'src/report', 'src/headless'],
+  'src/app': ['src/core', 'src/physics', 'src/verification', 'src/app', 'workers'],
+  'src/cli': ['src/core', 'src/physics', 'src/verification', 'src/report', 'src/headless', 'src/cli', 'workers'],
+  workers: ['src/core', 'src/physics', 'workers'],
+};
+
+/** Packages only some layers may import: ammo.js behind src/physics, three.js in the page. */
+const PACKAGE_OWNERS: Record<string, readonly string[]> = {
+  'ammojs-typed': ['src/physics'],
+  three: ['src/app'],
+  'playwright-core': ['src/headless'],
+  vite: ['src/verification', 'src/cli'],
+};
+
+function sourceFiles(dir: string): string[] {
+  return readdirSync(join(ROOT, dir), { withFileTypes: true }).flatMap((entry) => {
+    const path = join(dir, entry.name);
+    if (entry.isDirectory()) return sourceFiles(path);
+    return /\.(ts|mjs)$/.test(entry.name) ? [path] : [];
+  });
+}
+
+/** Static imports, re-exports, dynamic imports and `new URL('…', import.meta.url)` (worker scripts);
+ *  with `valuesOnly`, not `import type` (which leaves nothing in the built code). */
+function importsOf(file: string, valuesOnly = false): string[] {
+  const text = readFileSync(join(ROOT, file), 'utf8');
+  const patterns = [
+    valuesOnly ? /^\s*(?:import|export)\s(?!type\s)[^'"]*?\sfrom\s+'([^']+)'/gm : /^\s*(?:import|export)\s[^'"]*?\sfrom\s+'([^']+)'/gm,
+    /^\s*import\s+'([^']+)'/gm,
+    /\bimport\(\s*'([^']+)'\s*\)/g,
+    /new URL\(\s*'([^']+)'\s*,\s*import\.meta\.url\s*\)/g,
+  ];
+  return patterns.flatMap((pattern) => [...text.matchAll(pattern)].map((match) => match[1]!));
+}
+
+function layerOf(path: string): string | undefined {
+  return Object.keys(MAY_IMPORT).find((layer) => path === layer || path.startsWith(`${layer}/`));
+}
+
+const FILES = [...sourceFiles('src'), ...sourceFiles('workers')];
+
+describe('import graph', () => {
+  it('finds the source files and their imports', () => {
+    expect(FILES.length).toBeGreaterThan(50);
+    expect(importsOf('src/physics/simulate.ts')).toContain('../core/fitness.ts');
+    for (const file of FILES) expect(layerOf(file), file).toBeDefined();
+  });
+
+  it('imports only from the layers below (and its own)', () => {
+    const wrong: string[] = [];
+    for (const file of FILES) {
+      const layer = layerOf(file)!;
+      for (const specifier of importsOf(file).filter((s) => s.startsWith('.'))) {
+        const target = relative(ROOT, resolve(ROOT, dirname(file), specifier));
+        const targetLayer = layerOf(target);
+        if (!targetLayer || !MAY_IMPORT[layer]!.includes(targetLayer)) wrong.push(`${file} → ${target}`);
+      }
+    }
+    expect(wrong).toEqual([]);
+  });
+
+  it('keeps ammo.js behind src/physics, three.js in the page, Chromium in src/headless', () => {
+    const wrong: string[] = [];
+    for (const file of FILES) {
+      const layer = layerOf(file)!;
+      for (const specifier of importsOf(file, true)) {
+        const name = Object.keys(PACKAGE_OWNERS).find((p) => specifier === p || specifier.startsWith(`${p}/`));
+        if (name && !PACKAGE_OWNERS[name]!.includes(layer)) wrong.push(`${file} → ${specifier}`);
+      }
+    }
+    expect(wrong).toEqual([]);
+  });
+
+  it('keeps the core free of the DOM, workers and Node', () => {
+    const wrong = FILES.filter((file) => layerOf(file) === 'src/core').filter((file) => {
+      const text = readFileSync(join(ROOT, file), 'utf8');
+      return importsOf(file).some((s) => !s.startsWith('.')) || /\b(document|window|self\.postMessage|new Worker)\b/.test(text);
+    });
+    expect(wrong).toEqual([]);
+  });
+});
