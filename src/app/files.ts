@@ -1,7 +1,7 @@
 // What the page reads and writes as files: the presets gallery (public/presets.json), a genome as
 // JSON, and an evolution history as CSV. Pure: parse and format only, tolerant of what others wrote.
 import type { EvolutionRun, EvolutionSettings } from '../core/evolution.ts';
-import { parseIndividualType, validateGenes } from '../core/genome.ts';
+import { parseIndividualType, typeInfo, validateGenes } from '../core/genome.ts';
 import { DEFAULT_SETTINGS, resolveSettings, type SimulationSettings } from '../core/settings.ts';
 import type { Walk } from './share.ts';
 
@@ -68,10 +68,9 @@ export function parsePresets(data: unknown): { presets: Preset[]; skipped: strin
  *  form has them). */
 export type PresetSetup = Pick<EvolutionSettings, 'type' | 'optimizer' | 'simulation'>;
 
-/** The optimiser that found a type's presets: CMA-ES for the type-6 walker (the GA did not find a
- *  gait there), the GA for the thesis's types 1–5. */
+/** The optimiser that found a type's presets, from the type's entry (src/core/individual-types.ts). */
 export function presetOptimizer(type: Preset['type']): EvolutionSettings['optimizer'] {
-  return type === 6 ? 'cmaes' : 'ga';
+  return typeInfo(type).optimizer;
 }
 
 export function presetSetup(preset: Preset): PresetSetup {

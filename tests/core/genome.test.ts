@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { doubleCosineTorque, fourierTorque, genericTorque } from '../../src/core/actuators.ts';
 import {
   clampGenes,
-  createController,
+  createWalkerController,
   decodeGenome,
   GenomeError,
   parseIndividualType,
@@ -10,8 +10,10 @@ import {
   typeInfo,
   validateGenes,
 } from '../../src/core/genome.ts';
+import { createPeriodicController } from '../../src/core/controllers/periodic.ts';
 import { Random } from '../../src/core/random.ts';
-import { INDIVIDUAL_TYPES, THESIS_TYPES, type IndividualType } from '../../src/core/types.ts';
+import { sample } from './trace-fixtures.ts';
+import { INDIVIDUAL_TYPES, THESIS_TYPES, type IndividualType, type PhaseMode } from '../../src/core/types.ts';
 
 // SPEC §5, Tables 4 and 5, written out here independently of constants.ts.
 type Column = 'amplitude' | 'frequency' | 'phase' | 'constant';
@@ -70,7 +72,7 @@ describe('typeInfo', () => {
   });
 
   it('has the actuator and start function of Table 6', () => {
-    expect(THESIS_TYPES.map((t) => [typeInfo(t).actuator, typeInfo(t).hasStartFunction])).toEqual([
+    expect(THESIS_TYPES.map((t) => [typeInfo(t).controller, typeInfo(t).hasStartFunction])).toEqual([
       ['generic', false],
       ['generic', true],
       ['doubleCosine', true],
@@ -119,10 +121,27 @@ describe('typeInfo', () => {
         } else {
           expect(gene.segment).toBe(gene.name.split('.')[0]);
           expect(gene.group).toBe(gene.segment === 'thigh' ? 'Thigh actuator' : 'Shin actuator');
-          expect(gene.actuator).toBe(typeInfo(t).actuator);
+          expect(gene.actuator).toBe(typeInfo(t).controller);
         }
       }
     }
+  });
+
+  it('describes each type by data: its controller, defaults and a frozen gene table', () => {
+    for (const t of INDIVIDUAL_TYPES) {
+      const info = typeInfo(t);
+      expect(info.type).toBe(t);
+      expect(info.optimizer).toBe(t === 6 ? 'cmaes' : 'ga');
+      expect(Object.isFrozen(info) && Object.isFrozen(info.genes) && info.genes.every(Object.isFrozen)).toBe(true);
+      const mid = info.genes.map((g) => (g.min + g.max) / 2);
+      // Each entry's controller is the one createWalkerController builds.
+      const own = info.createController(mid, 'seed').torquesAt(0.8, sample({ t: 0.8 }));
+      const built = createWalkerController(t, mid, 'seed').torquesAt(0.8, sample({ t: 0.8 }));
+      expect({ ...built }).toEqual({ ...own });
+      expect(Object.values(own).every(Number.isFinite)).toBe(true);
+    }
+    expect(typeInfo(6).controller).toBe('stateMachine');
+    expect(() => decodeGenome(6, typeInfo(6).genes.map((g) => g.min))).toThrow(new GenomeError('type 6 has no periodic actuators'));
   });
 
   it('has unique gene names and is memoised', () => {
@@ -212,7 +231,11 @@ describe('randomGenes and clampGenes', () => {
   });
 });
 
-describe('createController', () => {
+/** The periodic controller of a thesis type's genes, checked and decoded. */
+const createController = (type: IndividualType, genes: readonly unknown[], phaseMode: PhaseMode) =>
+  createPeriodicController(decodeGenome(type, genes), phaseMode);
+
+describe('the periodic controller', () => {
   it('runs each segment\'s own start function before 0.7 s, the cyclic actuator after (type 2)', () => {
     const genes = genesWith(2, {
       'start.leftThigh.a1': 10,

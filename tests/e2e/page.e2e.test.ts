@@ -4,6 +4,8 @@
 import { fileURLToPath } from 'node:url';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser, BrowserContext, Page } from 'playwright-core';
+import { presetOptimizer } from '../../src/app/files.ts';
+import type { IndividualType } from '../../src/core/types.ts';
 import { canvasColourCount, launchChromium, recordErrors, useThesisGa } from './browser.ts';
 import { serveStatic, type StaticServer } from './static-server.ts';
 
@@ -46,7 +48,7 @@ async function currentFitness(page: Page): Promise<string> {
 
 /** The first entry of the gallery the page serves, as written. */
 function firstPreset(page: Page): Promise<{
-  type: number;
+  type: IndividualType;
   settings: { seconds: number; knee: string; torqueMode: string; phaseMode: string; stopAtFall: boolean; gaitReward: boolean };
 }> {
   return page.evaluate(async () => (await (await fetch('./presets.json')).json())[0]);
@@ -74,7 +76,7 @@ describe('the walker page', () => {
       // The evolution form is set up as that preset was evolved: Start would evolve the same way.
       const preset = await firstPreset(page);
       expect(await page.inputValue('#type')).toBe(String(preset.type));
-      expect(await page.inputValue('#optimizer')).toBe(preset.type === 6 ? 'cmaes' : 'ga');
+      expect(await page.inputValue('#optimizer')).toBe(presetOptimizer(preset.type));
       expect(Number(await page.inputValue('#seconds'))).toBe(preset.settings.seconds);
       expect(await page.inputValue('#knee')).toBe(preset.settings.knee);
       expect(await page.inputValue('#torque-mode')).toBe(preset.settings.torqueMode);
@@ -85,7 +87,7 @@ describe('the walker page', () => {
       await page.reload();
       await currentFitness(page);
       expect(await page.textContent('#walker-source')).toMatch(/^Preset: /);
-      expect(await page.inputValue('#optimizer')).toBe(preset.type === 6 ? 'cmaes' : 'ga');
+      expect(await page.inputValue('#optimizer')).toBe(presetOptimizer(preset.type));
       expect(Number(await page.inputValue('#seconds'))).toBe(preset.settings.seconds);
     } else {
       expect(await page.textContent('#walker-source')).toMatch(/random genome/);
@@ -101,7 +103,7 @@ describe('the walker page', () => {
     if ((await page.locator('#presets button').count()) > 0) {
       // Reopened on the preset of the first open: shown as it, the form set up as it was evolved.
       expect(await page.textContent('#walker-source')).toMatch(/^Preset: /);
-      expect(await page.inputValue('#optimizer')).toBe((await firstPreset(page)).type === 6 ? 'cmaes' : 'ga');
+      expect(await page.inputValue('#optimizer')).toBe(presetOptimizer((await firstPreset(page)).type));
     }
     await page.selectOption('#type', '3');
     await useThesisGa(page);

@@ -1,6 +1,6 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import { BODY, GRAVITY, JOINT_LIMITS } from '../../src/core/constants.ts';
-import { createController, randomGenes, typeInfo } from '../../src/core/genome.ts';
+import { createWalkerController, randomGenes, typeInfo } from '../../src/core/genome.ts';
 import { gaitFromTrace } from '../../src/core/diagnostics.ts';
 import { fitnessFromTrace } from '../../src/core/fitness.ts';
 import { Random } from '../../src/core/random.ts';
@@ -156,7 +156,7 @@ describe('simulate', () => {
       for (const phaseMode of ['seed', 'half-period'] as const) {
         const settings = resolveSettings({ phaseMode });
         const result = simulate(ammo, type, genes, settings, { trace: true });
-        const controller = createController(type, genes, phaseMode);
+        const controller = createWalkerController(type, genes, phaseMode);
         result.trace!.forEach((s, step) => {
           expect(s.torques).toEqual(controller.torquesAt(step * settings.dt));
         });

@@ -1,4 +1,4 @@
-// Type 6, beyond the thesis (its §8 asks for a walker that senses its feet; SPEC §7 "still open"):
+// Type 6, beyond the thesis (its §8 asks for a walker that senses its feet; docs/MODEL.md §8):
 // a stance/swing state machine in the spirit of SIMBICON (Yin, Loken, van de Panne 2007). Each leg
 // is either in stance or in swing; the stance switches to the other leg when the swing foot touches
 // down. Each half-cycle has an early and a late part with their own target angles; PD torques hold
@@ -6,38 +6,31 @@
 // stance foot (the balance feedback that lets a step catch a fall).
 import { FOOT_CONTACT } from '../constants.ts';
 import type { SegmentTorques, TraceSample } from '../types.ts';
+import type { GeneSpec, WalkerController } from './controller.ts';
 
 /** Largest torque the controller applies, N·m (chosen: the double cosine's largest thigh torque, 50 + 30). */
 export const STATE_MACHINE_TORQUE_LIMIT = 80;
 /** A half-cycle lasts at most this long, s, even without a touch-down (chosen). */
 export const STATE_MACHINE_MAX_HALF_CYCLE = 1.2;
 
-interface GeneDefinition {
-  name: string;
-  group: string;
-  segment: 'thigh' | 'shin';
-  min: number;
-  max: number;
-}
-
 /** Gene layout and ranges (chosen). Angles in rad: hip + = thigh forward; knee − = flexion. */
-export const STATE_MACHINE_GENES: readonly GeneDefinition[] = [
-  { name: 'sm.earlyDuration', group: 'Timing', segment: 'thigh', min: 0.05, max: 0.5 },
-  { name: 'sm.swingHip.early', group: 'Swing leg', segment: 'thigh', min: -0.3, max: 0.785 },
-  { name: 'sm.swingHip.late', group: 'Swing leg', segment: 'thigh', min: -0.3, max: 0.785 },
-  { name: 'sm.swingKnee.early', group: 'Swing leg', segment: 'shin', min: -2, max: 0 },
-  { name: 'sm.swingKnee.late', group: 'Swing leg', segment: 'shin', min: -2, max: 0 },
-  { name: 'sm.stanceHip.early', group: 'Stance leg', segment: 'thigh', min: -0.785, max: 0.3 },
-  { name: 'sm.stanceHip.late', group: 'Stance leg', segment: 'thigh', min: -0.785, max: 0.3 },
-  { name: 'sm.stanceKnee.early', group: 'Stance leg', segment: 'shin', min: -1, max: 0 },
-  { name: 'sm.stanceKnee.late', group: 'Stance leg', segment: 'shin', min: -1, max: 0 },
-  { name: 'sm.balance.distance', group: 'Balance', segment: 'thigh', min: -3, max: 3 },
-  { name: 'sm.balance.velocity', group: 'Balance', segment: 'thigh', min: -1.5, max: 1.5 },
-  { name: 'sm.hip.kp', group: 'Gains', segment: 'thigh', min: 20, max: 600 },
-  { name: 'sm.hip.kd', group: 'Gains', segment: 'thigh', min: 0, max: 60 },
-  { name: 'sm.stanceHip.gain', group: 'Gains', segment: 'thigh', min: 0, max: 1.5 },
-  { name: 'sm.knee.kp', group: 'Gains', segment: 'shin', min: 20, max: 400 },
-  { name: 'sm.knee.kd', group: 'Gains', segment: 'shin', min: 0, max: 40 },
+export const STATE_MACHINE_GENES: readonly GeneSpec[] = [
+  { name: 'sm.earlyDuration', actuator: 'stateMachine', group: 'Timing', segment: 'thigh', min: 0.05, max: 0.5 },
+  { name: 'sm.swingHip.early', actuator: 'stateMachine', group: 'Swing leg', segment: 'thigh', min: -0.3, max: 0.785 },
+  { name: 'sm.swingHip.late', actuator: 'stateMachine', group: 'Swing leg', segment: 'thigh', min: -0.3, max: 0.785 },
+  { name: 'sm.swingKnee.early', actuator: 'stateMachine', group: 'Swing leg', segment: 'shin', min: -2, max: 0 },
+  { name: 'sm.swingKnee.late', actuator: 'stateMachine', group: 'Swing leg', segment: 'shin', min: -2, max: 0 },
+  { name: 'sm.stanceHip.early', actuator: 'stateMachine', group: 'Stance leg', segment: 'thigh', min: -0.785, max: 0.3 },
+  { name: 'sm.stanceHip.late', actuator: 'stateMachine', group: 'Stance leg', segment: 'thigh', min: -0.785, max: 0.3 },
+  { name: 'sm.stanceKnee.early', actuator: 'stateMachine', group: 'Stance leg', segment: 'shin', min: -1, max: 0 },
+  { name: 'sm.stanceKnee.late', actuator: 'stateMachine', group: 'Stance leg', segment: 'shin', min: -1, max: 0 },
+  { name: 'sm.balance.distance', actuator: 'stateMachine', group: 'Balance', segment: 'thigh', min: -3, max: 3 },
+  { name: 'sm.balance.velocity', actuator: 'stateMachine', group: 'Balance', segment: 'thigh', min: -1.5, max: 1.5 },
+  { name: 'sm.hip.kp', actuator: 'stateMachine', group: 'Gains', segment: 'thigh', min: 20, max: 600 },
+  { name: 'sm.hip.kd', actuator: 'stateMachine', group: 'Gains', segment: 'thigh', min: 0, max: 60 },
+  { name: 'sm.stanceHip.gain', actuator: 'stateMachine', group: 'Gains', segment: 'thigh', min: 0, max: 1.5 },
+  { name: 'sm.knee.kp', actuator: 'stateMachine', group: 'Gains', segment: 'shin', min: 20, max: 400 },
+  { name: 'sm.knee.kd', actuator: 'stateMachine', group: 'Gains', segment: 'shin', min: 0, max: 40 },
 ];
 
 export interface StateMachineParams {
@@ -92,7 +85,7 @@ function pd(kp: number, kd: number, target: number, angle: number, rate: number)
  * The controller: call torquesAt once per physics step, in order, with the state at the step's
  * start. It keeps its phase and the previous joint angles (for the PD rates) between calls.
  */
-export function createStateMachineController(params: StateMachineParams) {
+export function createStateMachineController(params: StateMachineParams): WalkerController & { readonly phase: StateMachinePhase } {
   const torques: SegmentTorques = { leftThigh: 0, rightThigh: 0, leftShin: 0, rightShin: 0 };
   const phase: StateMachinePhase = { stance: 'left', elapsed: 0, switches: 0 };
   let lastT: number | null = null;

@@ -1,0 +1,27 @@
+// What every controller shares: the genes it reads and the call that turns a step's state into the
+// four segments' torques. Each individual type pairs a gene layout with one controller
+// (src/core/individual-types.ts); the controllers stand side by side in this folder.
+import type { ControllerKind, SegmentTorques, TraceSample } from '../types.ts';
+
+export type Segment = 'thigh' | 'shin';
+
+/** The four actuated segments, in the start function's gene order (docs/MODEL.md §5). */
+export type SegmentName = keyof SegmentTorques;
+
+/** One gene: where it sits, what it means, its range (thesis Table 4 or 5, or chosen for type 6). */
+export interface GeneSpec {
+  /** Unique and human readable: "start.leftThigh.a1", "thigh.w1", "shin.b3", "sm.hip.kp". */
+  readonly name: string;
+  /** For grouping sliders: "Start function · left thigh", "Thigh actuator". */
+  readonly group: string;
+  readonly segment: Segment;
+  readonly actuator: 'startFunction' | ControllerKind;
+  readonly min: number;
+  readonly max: number;
+}
+
+/** What the simulation asks of any controller: torques for the step starting at t, s, given the state then. */
+export interface WalkerController {
+  /** Called once per physics step, in order. Returns a reused object: copy it before the next call. */
+  torquesAt(t: number, state?: TraceSample): SegmentTorques;
+}

@@ -1,0 +1,71 @@
+// The individual types, each described by data: its genes, its controller and its defaults. Types 1–5
+// are the thesis's Table 6 (phase sync on for all); type 6 is beyond it (docs/MODEL.md §8). A new type
+// is one entry here (and its number in IndividualType): the genome, the page, the CLI and the
+// optimisers read everything from this table.
+import type { GeneSpec, WalkerController } from './controllers/controller.ts';
+import { createPeriodicController, decodePeriodic, periodicGenes } from './controllers/periodic.ts';
+import { STATE_MACHINE_GENES, createStateMachineController, decodeStateMachine } from './controllers/state-machine.ts';
+import type { OptimizerKind } from './optimizers/optimizer.ts';
+import type { ActuatorKind, ControllerKind, IndividualType, PhaseMode } from './types.ts';
+
+export interface IndividualTypeSpec {
+  readonly type: IndividualType;
+  /** E.g. "Type 3: double cosine, with start function". */
+  readonly label: string;
+  /** How the genes become torques: one of the thesis's periodic actuators, or type 6's state machine. */
+  readonly controller: ControllerKind;
+  /** The thesis's start function (the first 0.7 s, a generic actuator per segment). */
+  readonly hasStartFunction: boolean;
+  /** In genome order. */
+  readonly genes: readonly GeneSpec[];
+  readonly geneCount: number;
+  /** The optimiser that found the type's gallery walkers, which the page sets up when one is shown:
+   *  the GA for the thesis's types, CMA-ES for type 6 (the GA found no gait there; docs/RESULTS.md). */
+  readonly optimizer: OptimizerKind;
+  /** The controller for genes already checked against `genes` (see validateGenes). */
+  createController(genes: readonly number[], phaseMode: PhaseMode): WalkerController;
+}
+
+const ACTUATOR_LABELS: Record<ActuatorKind, string> = {
+  generic: 'generic',
+  doubleCosine: 'double cosine',
+  fourier2: 'Fourier order 2',
+  fourier9: 'Fourier order 9',
+};
+
+function frozen(spec: Omit<IndividualTypeSpec, 'geneCount'>): IndividualTypeSpec {
+  const genes = Object.freeze(spec.genes.map((gene) => Object.freeze({ ...gene })));
+  return Object.freeze({ ...spec, genes, geneCount: genes.length });
+}
+
+/** A thesis type: one periodic actuator for the thighs and one for the shins (Table 6). */
+function periodicType(type: IndividualType, actuator: ActuatorKind, hasStartFunction: boolean): IndividualTypeSpec {
+  return frozen({
+    type,
+    label: `Type ${type}: ${ACTUATOR_LABELS[actuator]}, ${hasStartFunction ? 'with' : 'without'} start function`,
+    controller: actuator,
+    hasStartFunction,
+    genes: periodicGenes(actuator, hasStartFunction),
+    optimizer: 'ga',
+    createController: (genes, phaseMode) => createPeriodicController(decodePeriodic(type, actuator, hasStartFunction, genes), phaseMode),
+  });
+}
+
+export const INDIVIDUAL_TYPE_SPECS: Readonly<Record<IndividualType, IndividualTypeSpec>> = Object.freeze({
+  1: periodicType(1, 'generic', false),
+  2: periodicType(2, 'generic', true),
+  3: periodicType(3, 'doubleCosine', true),
+  4: periodicType(4, 'fourier2', true),
+  5: periodicType(5, 'fourier9', true),
+  6: frozen({
+    type: 6,
+    label: 'Type 6: stance/swing state machine with foot contact (beyond the thesis)',
+    controller: 'stateMachine',
+    hasStartFunction: false,
+    genes: STATE_MACHINE_GENES,
+    optimizer: 'cmaes',
+    // The phase offset is the thesis's periodic notion: the state machine switches legs at touch-down.
+    createController: (genes) => createStateMachineController(decodeStateMachine(genes)),
+  }),
+});
+
