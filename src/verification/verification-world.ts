@@ -2,7 +2,7 @@
 // at y = 0 and free rigid bodies. Every ammo object it creates is owned and freed by `release()`.
 import type { AmmoModule } from '../physics/ammo.ts';
 import type { Vec3 } from '../core/types.ts';
-import { AmmoOwner } from './ammo-owner.ts';
+import { AmmoOwner } from '../physics/ammo-owner.ts';
 
 type Ammo = AmmoModule;
 type RigidBody = InstanceType<Ammo['btRigidBody']>;

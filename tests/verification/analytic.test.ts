@@ -8,7 +8,6 @@ import {
   slidingStopTime,
   speculativeContactFinalVelocity,
 } from '../../src/verification/analytic.ts';
-import { AmmoOwner } from '../../src/verification/ammo-owner.ts';
 import type { AmmoModule } from '../../src/physics/ammo.ts';
 
 describe('thesis eq. 4 with the stop', () => {
@@ -42,21 +41,5 @@ describe("Bullet's speculative contact rule", () => {
 
   it('loses e below B/((1 + e)·Δt)', () => {
     expect(restitutionLossSpeed(0.03, 0.5, 0.001)).toBeCloseTo(20, 9);
-  });
-});
-
-describe('AmmoOwner', () => {
-  it('undoes everything in reverse order, once', () => {
-    const log: string[] = [];
-    const fakeAmmo = { destroy: (object: { name: string }) => log.push(`destroy ${object.name}`) } as unknown as AmmoModule;
-    const owner = new AmmoOwner(fakeAmmo);
-    owner.own({ name: 'world' });
-    owner.own({ name: 'body' });
-    owner.onRelease(() => log.push('remove body'));
-    expect(owner.pending).toBe(3);
-    owner.release();
-    owner.release();
-    expect(log).toEqual(['remove body', 'destroy body', 'destroy world']);
-    expect(owner.pending).toBe(0);
   });
 });
