@@ -8,7 +8,6 @@ import {
   slidingStopTime,
   speculativeContactFinalVelocity,
 } from '../../src/verification/analytic.ts';
-import type { AmmoModule } from '../../src/physics/ammo.ts';
 
 describe('thesis eq. 4 with the stop', () => {
   it('stops at v_i/(μ_d·g) after v_i²/(2·μ_d·g) and stays there', () => {
