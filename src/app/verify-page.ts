@@ -13,11 +13,16 @@ import {
 import { loadAmmoBrowser } from '../physics/ammo-browser.ts';
 import type { AmmoModule } from '../physics/ammo.ts';
 import { fixed, formatVelocity } from '../verification/format.ts';
-import { FRICTION_THESIS_CASES, runFrictionCase, type FrictionResult } from '../verification/friction.ts';
-import { restitutionLossSpeed, slidingPosition } from '../verification/analytic.ts';
-import { RESTITUTION_THESIS_CASES, runRestitutionCase, type RestitutionSettings } from '../verification/restitution.ts';
-import { findRestitutionLossSpeed, measureContactBreakingThreshold } from '../verification/restitution-threshold.ts';
-import { THESIS_FRICTION, THESIS_RESTITUTION, thesisTable1Row } from '../verification/thesis-reference.ts';
+import { slidingPosition } from '../verification/analytic.ts';
+import type { FrictionResult } from '../verification/friction.ts';
+import {
+  runFrictionVerification,
+  runRestitutionVerification,
+  type RestitutionComparison,
+  type RestitutionVerification,
+} from '../verification/report.ts';
+import { DEFAULT_RESTITUTION_SETTINGS, type RestitutionSettings } from '../verification/restitution.ts';
+import { THESIS_FRICTION } from '../verification/thesis-reference.ts';
 
 Chart.register(LineController, LineElement, PointElement, LinearScale, Legend, Tooltip);
 
@@ -171,23 +176,18 @@ function showFriction(results: FrictionResult[]): void {
   );
 }
 
-function showRestitution(ammo: AmmoModule, overrides: Partial<RestitutionSettings>): void {
-  const rows = RESTITUTION_THESIS_CASES.map((restitutionCase) => {
-    const result = runRestitutionCase(ammo, restitutionCase, overrides);
-    const thesis = thesisTable1Row(restitutionCase.initialVelocity, restitutionCase.restitution);
-    const outcome = result.bounced ? 'kept' : 'lost';
-    return [
-      { text: `${restitutionCase.initialVelocity}`, className: 'left' },
-      `${restitutionCase.restitution}`,
-      { text: formatVelocity(result.finalVelocity), className: 'split' },
-      { text: fixed(result.measuredRestitution, 4), className: outcome },
-      fixed(result.relativeError, 3),
-      { text: thesis ? `${thesis.finalVelocity}` : '—', className: 'split' },
-      thesis ? `${thesis.measuredRestitution}` : '—',
-      thesis ? `${thesis.relativeError}` : '—',
-      { text: fixed(result.firstContactGap === undefined ? undefined : result.firstContactGap * 1000, 1), className: 'split' },
-    ];
-  });
+function showRestitution(comparisons: readonly RestitutionComparison[]): void {
+  const rows = comparisons.map(({ result, thesis }) => [
+    { text: `${result.restitutionCase.initialVelocity}`, className: 'left' },
+    `${result.restitutionCase.restitution}`,
+    { text: formatVelocity(result.finalVelocity), className: 'split' },
+    { text: fixed(result.measuredRestitution, 4), className: result.bounced ? 'kept' : 'lost' },
+    fixed(result.relativeError, 3),
+    { text: thesis ? `${thesis.finalVelocity}` : '—', className: 'split' },
+    thesis ? `${thesis.measuredRestitution}` : '—',
+    thesis ? `${thesis.relativeError}` : '—',
+    { text: fixed(result.firstContactGap === undefined ? undefined : result.firstContactGap * 1000, 1), className: 'split' },
+  ]);
   byId('restitution-table').replaceChildren(
     table(
       [
@@ -214,19 +214,14 @@ function showRestitution(ammo: AmmoModule, overrides: Partial<RestitutionSetting
   );
 }
 
-function showLossSpeeds(ammo: AmmoModule, overrides: Partial<RestitutionSettings>): void {
-  const timeStep = overrides.timeStep ?? THESIS_RESTITUTION.timeStep;
-  const threshold = measureContactBreakingThreshold(ammo, overrides.sphereRadius ?? THESIS_RESTITUTION.sphereRadius);
-  const rows = THESIS_RESTITUTION.restitutions.map((e) => {
-    const found = findRestitutionLossSpeed(ammo, e, { timeStep, overrides });
-    return [
-      { text: `${e}`, className: 'left' },
-      found.status === 'found' ? fixed(found.lossSpeed, 2) : found.status,
-      restitutionLossSpeed(threshold, e, timeStep).toFixed(2),
-    ];
-  });
-  const panel = byId('loss-speed');
-  panel.replaceChildren(
+function showLossSpeeds(verification: RestitutionVerification, timeStep: number): void {
+  const rows = verification.lossSpeeds.map(({ search: result, modelSpeed }) => [
+    { text: `${result.search.restitution}`, className: 'left' },
+    result.status === 'found' ? fixed(result.lossSpeed, 2) : result.status,
+    modelSpeed.toFixed(2),
+  ]);
+  const threshold = verification.contactBreakingThreshold;
+  byId('loss-speed').replaceChildren(
     element('p', `Below this speed the sphere loses e from every start position (bisection over v_i, Δt = ${timeStep} s):`),
     table([[{ text: 'e', className: 'left' }, { text: 'loss speed (m/s)' }, { text: 'B/((1+e)·Δt) (m/s)' }]], rows),
     element(
@@ -236,6 +231,13 @@ function showLossSpeeds(ammo: AmmoModule, overrides: Partial<RestitutionSettings
         'A sphere started touching the ground keeps e at any speed.',
     ),
   );
+}
+
+/** The restitution experiment with the form's settings, shown: the same flow as `npm run verify`. */
+function showRestitutionExperiment(ammo: AmmoModule, overrides: Partial<RestitutionSettings>): void {
+  const verification = runRestitutionVerification(ammo, { restitution: overrides });
+  showRestitution(verification.restitution);
+  showLossSpeeds(verification, overrides.timeStep ?? DEFAULT_RESTITUTION_SETTINGS.timeStep);
 }
 
 function readRestitutionForm(form: HTMLFormElement): Partial<RestitutionSettings> {
@@ -254,15 +256,11 @@ async function main(): Promise<void> {
   status.textContent = 'Running the friction experiment…';
   await nextFrame();
   const started = performance.now();
-  showFriction(FRICTION_THESIS_CASES.map((frictionCase) => runFrictionCase(ammo, frictionCase)));
+  showFriction(runFrictionVerification(ammo));
   status.textContent = 'Running the restitution experiment…';
   await nextFrame();
   const form = byId('restitution-form') as HTMLFormElement;
-  const runRestitution = (): void => {
-    const overrides = readRestitutionForm(form);
-    showRestitution(ammo, overrides);
-    showLossSpeeds(ammo, overrides);
-  };
+  const runRestitution = (): void => showRestitutionExperiment(ammo, readRestitutionForm(form));
   runRestitution();
   status.textContent = `Done in ${((performance.now() - started) / 1000).toFixed(1)} s.`;
   document.body.dataset.state = 'ready';

@@ -46,8 +46,18 @@ export interface VerificationOptions {
   findLossSpeeds?: boolean;
 }
 
-export function runVerification(ammo: AmmoModule, options: VerificationOptions = {}): VerificationReport {
-  const friction = FRICTION_THESIS_CASES.map((frictionCase) => runFrictionCase(ammo, frictionCase, options.friction));
+/** The friction experiment: every thesis case (thesis §2.1.2.2, Figs. 2–4). */
+export function runFrictionVerification(ammo: AmmoModule, settings?: Partial<FrictionSettings>): FrictionResult[] {
+  return FRICTION_THESIS_CASES.map((frictionCase) => runFrictionCase(ammo, frictionCase, settings));
+}
+
+export type RestitutionVerification = Pick<VerificationReport, 'restitution' | 'contactBreakingThreshold' | 'lossSpeeds'>;
+
+/** The restitution experiment: every thesis case beside Table 1, and the speeds below which e is lost. */
+export function runRestitutionVerification(
+  ammo: AmmoModule,
+  options: Pick<VerificationOptions, 'restitution' | 'findLossSpeeds'> = {},
+): RestitutionVerification {
   const restitution = RESTITUTION_THESIS_CASES.map((restitutionCase) => ({
     result: runRestitutionCase(ammo, restitutionCase, options.restitution),
     thesis: thesisTable1Row(restitutionCase.initialVelocity, restitutionCase.restitution),
@@ -62,5 +72,10 @@ export function runVerification(ammo: AmmoModule, options: VerificationOptions =
           search: findRestitutionLossSpeed(ammo, e, { timeStep, overrides: options.restitution }),
           modelSpeed: restitutionLossSpeed(contactBreakingThreshold, e, timeStep),
         }));
-  return { friction, restitution, contactBreakingThreshold, lossSpeeds };
+  return { restitution, contactBreakingThreshold, lossSpeeds };
+}
+
+/** Both experiments, as the command line and the page present them. */
+export function runVerification(ammo: AmmoModule, options: VerificationOptions = {}): VerificationReport {
+  return { friction: runFrictionVerification(ammo, options.friction), ...runRestitutionVerification(ammo, options) };
 }
