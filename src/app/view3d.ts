@@ -28,6 +28,7 @@ import {
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { median } from '../core/statistics.ts';
+import { disposeSceneResources } from './scene-resources.ts';
 import { BODY_SHAPES, POSE_BODY_ORDER, POSE_BODIES, POSE_STRIDE, poseFrameCount, type ShapePlacement } from './body-geometry.ts';
 
 /** Replay speeds offered, × real time. */
@@ -97,6 +98,7 @@ export class WalkerView {
   private frameRequest = 0;
   private readonly focus = new Vector3(0, 0.9, 0);
   private disposed = false;
+  private readonly resizeObserver: ResizeObserver;
   /** Called on every animation frame with the replay clock (main.ts throttles what it does with it). */
   onFrame: ((clock: Readonly<ReplayClock>) => void) | null = null;
   followCamera = true;
@@ -151,7 +153,8 @@ export class WalkerView {
     this.controls.listenToKeyEvents(this.canvas);
     this.canvas.tabIndex = 0;
 
-    new ResizeObserver(() => this.resize()).observe(container);
+    this.resizeObserver = new ResizeObserver(() => this.resize());
+    this.resizeObserver.observe(container);
     this.resize();
     this.frameRequest = requestAnimationFrame(this.animate);
   }
@@ -182,11 +185,19 @@ export class WalkerView {
     this.clock.time = Math.min(Math.max(0, time), this.clock.duration);
   }
 
+  /** Stops drawing and frees what the view holds: its observer, its GPU resources (geometries,
+   *  materials, textures, the shadow map), its WebGL context and its canvas. Safe to call twice. */
   dispose(): void {
+    if (this.disposed) return;
     this.disposed = true;
     cancelAnimationFrame(this.frameRequest);
+    this.resizeObserver.disconnect();
     this.controls.dispose();
+    disposeSceneResources(this.scene);
+    this.sun.shadow.dispose();
     this.renderer.dispose();
+    this.renderer.forceContextLoss();
+    this.canvas.remove();
   }
 
   /** The drawing-buffer scale now in use (1: full resolution). */
