@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { FALL_HEIGHT_FRACTION, FOOT_CONTACT } from '../../src/core/constants.ts';
 import { GaitAccumulator, classifyGait, gaitFromTrace } from '../../src/core/diagnostics.ts';
 import type { TraceSample } from '../../src/core/types.ts';
-import { DT, H0, REFERENCE, sample } from './trace-fixtures.ts';
+import { DT, H0, LEFT_X, REFERENCE, sample } from './trace-fixtures.ts';
 
 /** Foot clearance, m, for a trace whose feet follow a script of 'ground' | 'air' per sample. */
 const clearanceOf = (state: 'ground' | 'air'): number => (state === 'ground' ? 0 : 0.05);
@@ -113,7 +113,7 @@ describe('GaitAccumulator', () => {
 describe('flight, slip and the gait class', () => {
   it('counts time with both feet up, and foot travel while in contact', () => {
     const trace = [0, 1, 2, 3].map((k) =>
-      sample({ t: (k + 1) * DT, leftFoot: [-0.1, 0.04, 0.01 * k], rightFootClearance: k >= 2 ? 0.05 : 0, leftFootClearance: k === 3 ? 0.05 : 0 }),
+      sample({ t: (k + 1) * DT, leftFoot: [LEFT_X, 0.04, 0.01 * k], rightFootClearance: k >= 2 ? 0.05 : 0, leftFootClearance: k === 3 ? 0.05 : 0 }),
     );
     const d = gaitFromTrace(trace, REFERENCE);
     // Left foot slides 1 cm per sample while down (samples 0→1→2), then lifts.

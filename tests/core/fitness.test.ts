@@ -9,7 +9,7 @@ import {
   symmetryTerm,
 } from '../../src/core/fitness.ts';
 import type { TraceSample } from '../../src/core/types.ts';
-import { DT, H0, REFERENCE, sample } from './trace-fixtures.ts';
+import { DT, H0, LEFT_X, REFERENCE, RIGHT_X, sample } from './trace-fixtures.ts';
 
 describe('fitness terms (eqs. 16–20)', () => {
   it('standing still at h0 with symmetric feet: H = 1, V = e^(−5·0.49), D = e^(−5), S = 1, PA = 1', () => {
@@ -41,19 +41,19 @@ describe('fitness terms (eqs. 16–20)', () => {
 
   it('S measures mirror symmetry about the pelvis in Z and in X', () => {
     // One foot 0.2 ahead, the other 0.2 behind the pelvis: still symmetric.
-    expect(symmetryTerm(sample({ pelvis: [0, H0, 1], leftFoot: [-0.1, 0, 1.2], rightFoot: [0.1, 0, 0.8] }))).toBe(1);
+    expect(symmetryTerm(sample({ pelvis: [0, H0, 1], leftFoot: [LEFT_X, 0, 1.2], rightFoot: [RIGHT_X, 0, 0.8] }))).toBe(1);
     // Both 0.2 ahead: lf_z + rf_z = 0.4; X still symmetric.
-    const ahead = sample({ leftFoot: [-0.1, 0, 0.2], rightFoot: [0.1, 0, 0.2] });
+    const ahead = sample({ leftFoot: [LEFT_X, 0, 0.2], rightFoot: [RIGHT_X, 0, 0.2] });
     expect(symmetryTerm(ahead)).toBeCloseTo(0.5 * (Math.exp(-5 * 0.16) + 1), 14);
     // Both feet at +0.1 in X: lf_x + rf_x = 0.2.
-    const sideways = sample({ leftFoot: [0.1, 0, 0], rightFoot: [0.1, 0, 0] });
+    const sideways = sample({ leftFoot: [LEFT_X, 0, 0], rightFoot: [LEFT_X, 0, 0] });
     expect(symmetryTerm(sideways)).toBeCloseTo(0.5 * (1 + Math.exp(-5 * 0.04)), 14);
   });
 
   it('PA: each foot\'s height against its start height; 0 when a foot is above the pelvis', () => {
-    const lifted = sample({ leftFoot: [-0.1, 0.34, 0] });
+    const lifted = sample({ leftFoot: [LEFT_X, 0.34, 0] });
     expect(feetDownTerm(lifted, REFERENCE)).toBeCloseTo(0.5 * (Math.exp(-5 * 0.09) + 1), 14);
-    expect(feetDownTerm(sample({ rightFoot: [0.1, H0 + 0.01, 0] }), REFERENCE)).toBe(0);
+    expect(feetDownTerm(sample({ rightFoot: [RIGHT_X, H0 + 0.01, 0] }), REFERENCE)).toBe(0);
     expect(feetDownTerm(sample({ pelvis: [0, 0.03, 0] }), REFERENCE)).toBe(0);
   });
 });
@@ -68,8 +68,8 @@ function movingTrace(): TraceSample[] {
       t,
       pelvis: [0.01 * Math.sin(3 * t), H0 - 0.05 * Math.abs(Math.sin(6 * t)), z],
       pelvisVelocity: [0.03 * Math.cos(3 * t), -0.3 * Math.cos(6 * t), 0.7 + 0.1 * Math.sin(6 * t)],
-      leftFoot: [-0.1, 0.04 + Math.max(0, swing), z + swing],
-      rightFoot: [0.1, 0.04 + Math.max(0, -swing), z - swing * 0.9],
+      leftFoot: [LEFT_X, 0.04 + Math.max(0, swing), z + swing],
+      rightFoot: [RIGHT_X, 0.04 + Math.max(0, -swing), z - swing * 0.9],
     });
   });
 }

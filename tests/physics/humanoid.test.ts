@@ -49,6 +49,18 @@ describe('the humanoid at rest', () => {
     expect(ref.rightFootHeight).toBeCloseTo(BODY.foot.radius, 6);
   });
 
+  it('puts the left foot at +X and the right at −X, mirror images about the pelvis (README "Axes and signs")', () => {
+    const world = new HumanoidWorld(ammo, DEFAULT_SETTINGS);
+    try {
+      const start = world.emptySample();
+      world.sample(start, 0);
+      expect(start.leftFoot[0] - start.pelvis[0]).toBeGreaterThan(0.05);
+      expect(start.rightFoot[0] - start.pelvis[0]).toBeCloseTo(-(start.leftFoot[0] - start.pelvis[0]), 6);
+    } finally {
+      world.destroy();
+    }
+  });
+
   // The thesis's knee is free (−π..π), so with zero torque the straight stance is an equilibrium
   // but an unstable one: an inverted pendulum about the knees, with the pelvis (which cannot turn)
   // carried on both thighs. Linearised: θ'' = λ²θ, λ² = g·(m_p + m_t)·L / (m_p·L² + 2·I_knee).
