@@ -29,18 +29,22 @@ describe('determinism and memory', () => {
     expect(second.diagnostics).toEqual(first.diagnostics);
   });
 
-  it('keeps wasm memory flat over 2,000 evaluations', () => {
+  it('keeps wasm memory flat over 2,000 evaluations of every type', () => {
     const rng = new Random(5);
     const settings = resolveSettings({ seconds: 1 });
     const heapBytes = () => (ammo as unknown as { HEAP8: Int8Array }).HEAP8.buffer.byteLength;
+    const typeAt = (i: number) => INDIVIDUAL_TYPES[i % INDIVIDUAL_TYPES.length]!;
     // Warm up, so that the allocator's first growth is not counted.
-    for (let i = 0; i < 50; i++) simulate(ammo, INDIVIDUAL_TYPES[i % 5]!, randomGenes(INDIVIDUAL_TYPES[i % 5]!, rng), settings);
+    for (let i = 0; i < 60; i++) simulate(ammo, typeAt(i), randomGenes(typeAt(i), rng), settings);
     const before = heapBytes();
+    const evaluated = new Map<number, number>();
     for (let i = 0; i < 2000; i++) {
-      const type = INDIVIDUAL_TYPES[i % 5]!;
-      simulate(ammo, type, randomGenes(type, rng), settings, { trace: i % 100 === 0 });
+      const type = typeAt(i);
+      simulate(ammo, type, randomGenes(type, rng), settings, { trace: i % 100 === 0, posesEvery: i % 7 === 0 ? 4 : undefined });
+      evaluated.set(type, (evaluated.get(type) ?? 0) + 1);
     }
-    // A leaked world is about 3.5 MiB (SPEC §11): 2,000 of them would be gigabytes.
+    expect([...evaluated.keys()].sort()).toEqual([...INDIVIDUAL_TYPES]);
+    // A leaked world is about 3.5 MiB (docs/MODEL.md §11): 2,000 of them would be gigabytes.
     expect(heapBytes() - before).toBeLessThanOrEqual(1 << 20);
   });
 });

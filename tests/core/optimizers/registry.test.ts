@@ -45,7 +45,9 @@ describe('runOptimizer', () => {
       }
       expect(JSON.stringify(viaRun)).toBe(JSON.stringify(plain));
       expect(records).toEqual(plain.history);
-      expect(viaRun.best!.fitness).toBeGreaterThan(plain.history[0]!.best! - 1e-12);
+      // Each F went to its own genome: the best's F is its genes' F, the largest of every generation.
+      expect(viaRun.best!.fitness).toBe(peak(viaRun.best!.genes));
+      expect(viaRun.best!.fitness).toBe(Math.max(...records.map((record) => record.best!)));
 
       const resumed = await runOptimizer(anyOptimizer, JSON.parse(saved[2]!) as AnyOptimizerState, evaluateOutOfOrder, 5);
       expect(JSON.stringify(resumed)).toBe(JSON.stringify(viaRun));
