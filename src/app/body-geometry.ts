@@ -1,11 +1,10 @@
 // Where each drawn shape sits inside the five simulated bodies: the physics' own layout
 // (src/physics/body-layout.ts), so the picture is the simulated geometry. Pure math.
 import { BODY } from '../core/constants.ts';
-import { SHIN_FOOT } from '../physics/body-layout.ts';
+import { POSE_BODIES, POSE_BODY_ORDER, POSE_STRIDE, SHIN_FOOT, type BodyName } from '../physics/body-layout.ts';
 import { rotate, type Point, type Quat } from '../physics/rotation.ts';
-import { POSE_BODIES, POSE_STRIDE } from '../physics/simulate.ts';
 
-export { POSE_BODIES, POSE_STRIDE };
+export { POSE_BODIES, POSE_BODY_ORDER, POSE_STRIDE, type BodyName };
 
 /** A shape in its body's frame: a capsule along local Y (the foot: along Z) or a sphere. */
 export interface ShapePlacement {
@@ -18,11 +17,6 @@ export interface ShapePlacement {
   /** Rotation in the body frame [x, y, z, w]. */
   rotation: Quat;
 }
-
-export type BodyName = 'pelvis' | 'leftThigh' | 'rightThigh' | 'leftShin' | 'rightShin';
-
-/** The order of bodies in a pose frame (src/physics/simulate.ts POSE_BODIES). */
-export const POSE_BODY_ORDER: readonly BodyName[] = ['pelvis', 'leftThigh', 'rightThigh', 'leftShin', 'rightShin'];
 
 const IDENTITY: Quat = [0, 0, 0, 1];
 

@@ -1,14 +1,22 @@
-// Where the humanoid's shapes sit, from BODY (SPEC §2): the start pose's joint heights and the
+// Where the humanoid's shapes sit, from BODY (docs/MODEL.md §2): the start pose's joint heights and the
 // shin+foot body (one rigid body at their common centre of mass, turned to its principal axes).
 // Pure math: the physics builds from it and the page draws from it, so both agree exactly.
 import { BODY } from '../core/constants.ts';
 import { capsuleInertia, principalFrame, type PrincipalFrame } from './inertia.ts';
 import { axisAngle, rotate, type Point, type Quat } from './rotation.ts';
 
-/** Start pose heights, m (chosen, SPEC §2): the ankle sits so the shin's end just clears the foot's top. */
+/** Start pose heights, m (chosen, docs/MODEL.md §2): the ankle sits so the shin's end just clears the foot's top. */
 export const ANKLE_HEIGHT = BODY.foot.radius + BODY.shin.radius;
 export const KNEE_HEIGHT = ANKLE_HEIGHT + BODY.shin.length;
 export const HIP_HEIGHT = KNEE_HEIGHT + BODY.thigh.length;
+
+/** The five rigid bodies, in the order of a pose frame (each shin carries its foot). */
+export const POSE_BODY_ORDER = ['pelvis', 'leftThigh', 'rightThigh', 'leftShin', 'rightShin'] as const;
+export type BodyName = (typeof POSE_BODY_ORDER)[number];
+/** Bodies per pose frame. */
+export const POSE_BODIES = POSE_BODY_ORDER.length;
+/** Floats per body per pose frame: position x, y, z and rotation x, y, z, w. */
+export const POSE_STRIDE = 7;
 
 export interface ShinFootLayout {
   /** Mass, centre (relative to the ankle, m), principal rotation about X and moments. */
