@@ -1,8 +1,11 @@
-// The fitness of thesis §6.2 (SPEC §6): five modules, each the mean over the evaluation's physics steps
-// of a term in [0, 1], multiplied into F (eq. 15). Each term is one function of one sample.
+// The fitness of thesis §6.2 (docs/MODEL.md §6): five modules, each the mean over the evaluation's
+// physics steps of a term in [0, 1], multiplied into F (eq. 15). Each term is one function of one
+// sample. Beyond the thesis, and only when the settings ask: F scaled by the fraction of the
+// evaluation survived, and by a gait term (evaluationFitness).
 
 import { FITNESS } from './constants.ts';
-import type { FitnessModules, TraceReference, TraceSample, Vec3 } from './types.ts';
+import type { SimulationSettings } from './settings.ts';
+import type { FitnessModules, GaitDiagnostics, TraceReference, TraceSample, Vec3 } from './types.ts';
 
 const C = FITNESS.sharpness;
 
@@ -57,7 +60,7 @@ function vecIsFinite(v: Vec3): boolean {
   return Number.isFinite(v[0]) && Number.isFinite(v[1]) && Number.isFinite(v[2]);
 }
 
-/** True when every number the physics put in the sample is finite (SPEC §6: otherwise F = 0). */
+/** True when every number the physics put in the sample is finite (otherwise F = 0; docs/MODEL.md §6). */
 export function sampleIsFinite(sample: TraceSample): boolean {
   const { torques: q, joints: j } = sample;
   return (
@@ -147,4 +150,29 @@ export function fitnessFromTrace(
   const accumulator = new FitnessAccumulator(ref);
   for (const sample of trace) accumulator.add(sample);
   return { modules: accumulator.modules(), fitness: accumulator.fitness() };
+}
+
+/**
+ * The gait term (beyond the thesis; docs/MODEL.md §6): alternating touch-downs against
+ * FITNESS.targetCadence over the whole evaluation of `seconds` s (capped at 1), times
+ * exp(−slip / distance) for feet that slide while down (slip, distance in m; the distance counts at
+ * least 1 m). In [0, 1].
+ */
+export function gaitTerm(diagnostics: GaitDiagnostics, seconds: number): number {
+  const cadence = Math.min(1, diagnostics.alternatingSteps / (FITNESS.targetCadence * seconds));
+  return cadence * Math.exp(-diagnostics.stanceSlip / Math.max(1, Math.abs(diagnostics.distance)));
+}
+
+/**
+ * The F an evaluation reports: the thesis's F (eq. 15, `thesisFitness`), times the fraction of its
+ * steps taken (`survived`, in [0, 1]) when `stopAtFall` ended it at a fall, times the gait term with
+ * `gaitReward`. With neither setting it is the thesis's F unchanged.
+ */
+export function evaluationFitness(
+  thesisFitness: number,
+  survived: number,
+  diagnostics: GaitDiagnostics,
+  settings: Pick<SimulationSettings, 'seconds' | 'stopAtFall' | 'gaitReward'>,
+): number {
+  return thesisFitness * (settings.stopAtFall ? survived : 1) * (settings.gaitReward ? gaitTerm(diagnostics, settings.seconds) : 1);
 }

@@ -1,14 +1,16 @@
 import { describe, expect, it } from 'vitest';
 import {
   directionTerm,
+  evaluationFitness,
   feetDownTerm,
   FitnessAccumulator,
   fitnessFromTrace,
+  gaitTerm,
   heightTerm,
   speedTerm,
   symmetryTerm,
 } from '../../src/core/fitness.ts';
-import type { TraceSample } from '../../src/core/types.ts';
+import type { GaitDiagnostics, TraceSample } from '../../src/core/types.ts';
 import { DT, H0, LEFT_X, REFERENCE, RIGHT_X, sample } from './trace-fixtures.ts';
 
 describe('fitness terms (eqs. 16–20)', () => {
@@ -123,5 +125,44 @@ describe('FitnessAccumulator', () => {
   it('gives F = 0 and zero modules with no samples', () => {
     const empty = fitnessFromTrace([], REFERENCE);
     expect(empty).toEqual({ modules: { H: 0, V: 0, D: 0, S: 0, PA: 0 }, fitness: 0 });
+  });
+});
+
+describe('F beyond the thesis', () => {
+  const diagnostics = (alternatingSteps: number, stanceSlip: number, distance: number): GaitDiagnostics => ({
+    distance,
+    meanSpeed: 0,
+    steps: alternatingSteps,
+    leftTouchdowns: 0,
+    rightTouchdowns: 0,
+    alternatingSteps,
+    airborneFootFraction: 0,
+    flightFraction: 0,
+    stanceSlip,
+    fallTime: null,
+    minPelvisHeight: H0,
+    duration: 10,
+    samples: 1200,
+    nonFinite: false,
+  });
+
+  it('gait term: alternating steps against 1.5 per second, capped at 1, times exp(−slip/distance)', () => {
+    expect(gaitTerm(diagnostics(15, 0, 8), 10)).toBe(1);
+    expect(gaitTerm(diagnostics(30, 0, 8), 10)).toBe(1);
+    expect(gaitTerm(diagnostics(6, 0, 8), 10)).toBeCloseTo(0.4, 14);
+    expect(gaitTerm(diagnostics(15, 2, 8), 10)).toBeCloseTo(Math.exp(-0.25), 14);
+    // A distance under 1 m counts as 1 m, and a backward walk by its length.
+    expect(gaitTerm(diagnostics(15, 0.5, 0.1), 10)).toBeCloseTo(Math.exp(-0.5), 14);
+    expect(gaitTerm(diagnostics(15, 2, -4), 10)).toBeCloseTo(Math.exp(-0.5), 14);
+    expect(gaitTerm(diagnostics(0, 0, 8), 10)).toBe(0);
+  });
+
+  it('scales the thesis F by the fraction survived and by the gait term only when asked', () => {
+    const gait = diagnostics(6, 0, 8);
+    const settings = { seconds: 10, stopAtFall: false, gaitReward: false };
+    expect(evaluationFitness(0.5, 0.25, gait, settings)).toBe(0.5);
+    expect(evaluationFitness(0.5, 0.25, gait, { ...settings, stopAtFall: true })).toBe(0.125);
+    expect(evaluationFitness(0.5, 0.25, gait, { ...settings, gaitReward: true })).toBeCloseTo(0.2, 14);
+    expect(evaluationFitness(0.5, 0.25, gait, { ...settings, stopAtFall: true, gaitReward: true })).toBeCloseTo(0.05, 14);
   });
 });
