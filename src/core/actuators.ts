@@ -1,4 +1,4 @@
-// The actuators of thesis §4 (SPEC §3): periodic torques, N·m, as functions of time t, s.
+// The actuators of thesis §4 (docs/MODEL.md §3): periodic torques, N·m, as functions of time t, s.
 // Each equation is one function named after it; they allocate nothing (they run every physics step).
 
 const TWO_PI = 2 * Math.PI;
@@ -91,7 +91,7 @@ export function fourierTorque(p: FourierParams, t: number): number {
   return torque;
 }
 
-/** Fundamental period of the generic actuator, s: that of its first term, 2π/ω1 (SPEC §4). */
+/** Fundamental period of the generic actuator, s: that of its first term, 2π/ω1 (docs/MODEL.md §4). */
 export function genericPeriod(p: Pick<GenericParams, 'w1'>): number {
   return TWO_PI / p.w1;
 }
@@ -114,7 +114,7 @@ export function actuatorTorque(actuator: Actuator, t: number): number {
   }
 }
 
-/** Fundamental period of any actuator, s (SPEC §4: generic 2π/ω1, double cosine P, Fourier 2π/ω). */
+/** Fundamental period of any actuator, s (docs/MODEL.md §4: generic 2π/ω1, double cosine P, Fourier 2π/ω). */
 export function fundamentalPeriod(actuator: Actuator): number {
   switch (actuator.kind) {
     case 'generic':

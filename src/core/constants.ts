@@ -1,10 +1,10 @@
 // Every physical constant and gene range of the model, each with its source: a thesis table or
-// equation, or "chosen" where the thesis gives none (SPEC.md §2–6). Nothing else defines these.
+// equation, or "chosen" where the thesis gives none (docs/MODEL.md §2–6). Nothing else defines these.
 
-/** Gravity, m/s² (thesis uses g = 10; SPEC §1). */
+/** Gravity, m/s² (thesis uses g = 10; docs/MODEL.md §1). */
 export const GRAVITY = 10;
 
-/** Body segments (thesis Table 2 for lengths and masses; radii chosen, SPEC §2). */
+/** Body segments (thesis Table 2 for lengths and masses; radii chosen, docs/MODEL.md §2). */
 export const BODY = {
   pelvis: {
     /** Sphere radius, m (Table 2 length 0.08655 taken as radius). */
@@ -42,16 +42,16 @@ export const BODY = {
   },
 } as const;
 
-/** Joint limits of the relative angle, rad (thesis Fig. 7 / §3; SPEC §2). */
+/** Joint limits of the relative angle, rad (thesis Fig. 7 / §3; docs/MODEL.md §2). */
 export const JOINT_LIMITS = {
   hip: { low: -Math.PI / 4, high: Math.PI / 4 },
   knee: { low: -Math.PI, high: Math.PI },
-  /** Anatomical knee option (beyond the thesis, SPEC §7): flexion only, 0 = straight. */
+  /** Anatomical knee option (beyond the thesis, docs/MODEL.md §2.3): flexion only, 0 = straight. */
   anatomicalKnee: { low: 0, high: 2.6 },
   ankle: { low: 0, high: 0 },
 } as const;
 
-/** Contact properties (SPEC §2: effective foot–ground friction 0.75, restitution 0; chosen). */
+/** Contact properties (docs/MODEL.md §2: effective foot–ground friction 0.75, restitution 0; chosen). */
 export const CONTACT = {
   /** Bullet multiplies the two bodies' coefficients: the ground is 1, so bodies carry the effective value. */
   groundFriction: 1,
@@ -77,7 +77,7 @@ export const START_FUNCTION_DURATION = 0.7;
 /** Seed phase offset Δ of the right leg, s (thesis eq. 14 writes π/2). */
 export const SEED_PHASE_OFFSET = Math.PI / 2;
 
-/** A fall: pelvis below this fraction of its start height (SPEC §6, chosen). */
+/** A fall: pelvis below this fraction of its start height (docs/MODEL.md §6, chosen). */
 export const FALL_HEIGHT_FRACTION = 0.5;
 
 /**

@@ -1,5 +1,5 @@
-// Gait diagnostics beside the fitness (SPEC §6, beyond the thesis): distance, speed, steps, falls.
-// They tell a walk from a slide or a fall, which F alone does not (SPEC §7 findings).
+// Gait diagnostics beside the fitness (docs/MODEL.md §6, beyond the thesis): distance, speed, steps, falls.
+// They tell a walk from a slide or a fall, which F alone does not (docs/MODEL.md §12).
 
 import { FALL_HEIGHT_FRACTION, FOOT_CONTACT } from './constants.ts';
 import { sampleIsFinite } from './fitness.ts';
@@ -133,7 +133,7 @@ export function gaitFromTrace(trace: readonly TraceSample[], ref: TraceReference
 
 export type GaitClass = 'walking' | 'sliding' | 'shuffling' | 'hopping' | 'kneeling' | 'standing' | 'fallen';
 
-/** Thresholds that tell gaits apart (chosen; SPEC §7 and issue "make it walk"). */
+/** Thresholds that tell gaits apart (chosen; docs/MODEL.md §6, docs/RESULTS.md). */
 export const GAIT_CLASSES = {
   /** Below this distance, m, over the evaluation the walker stands (or rocks) in place. */
   standingDistance: 0.5,

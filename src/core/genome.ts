@@ -5,7 +5,7 @@
 import { GENE_RANGE_TOLERANCE } from './constants.ts';
 import type { WalkerController } from './controllers/controller.ts';
 import { decodePeriodic, type DecodedGenome } from './controllers/periodic.ts';
-import { INDIVIDUAL_TYPE_SPECS, type IndividualTypeSpec } from './individual-types.ts';
+import { INDIVIDUAL_TYPE_TABLE, type IndividualTypeSpec } from './individual-types.ts';
 import type { Random } from './random.ts';
 import { INDIVIDUAL_TYPES } from './types.ts';
 import type { IndividualType, PhaseMode } from './types.ts';
@@ -23,7 +23,7 @@ export type TypeInfo = IndividualTypeSpec;
 
 /** The gene layout of an individual type (frozen). */
 export function typeInfo(type: IndividualType): TypeInfo {
-  return INDIVIDUAL_TYPE_SPECS[parseIndividualType(type)];
+  return INDIVIDUAL_TYPE_TABLE[parseIndividualType(type)];
 }
 
 /** A short, one-line rendering of an unexpected value for error messages. */

@@ -51,7 +51,7 @@ function periodicType(type: IndividualType, actuator: ActuatorKind, hasStartFunc
   });
 }
 
-export const INDIVIDUAL_TYPE_SPECS: Readonly<Record<IndividualType, IndividualTypeSpec>> = Object.freeze({
+export const INDIVIDUAL_TYPE_TABLE: Readonly<Record<IndividualType, IndividualTypeSpec>> = Object.freeze({
   1: periodicType(1, 'generic', false),
   2: periodicType(2, 'generic', true),
   3: periodicType(3, 'doubleCosine', true),

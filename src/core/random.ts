@@ -1,4 +1,4 @@
-// The one seeded random generator of the project (SPEC §7, reproducibility): every random draw of an
+// The one seeded random generator of the project (docs/MODEL.md §7.3): every random draw of an
 // optimiser run comes from a Random, whose state is plain data so that a run can be saved and resumed.
 
 const UINT32_RANGE = 4294967296; // 2^32

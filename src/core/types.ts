@@ -3,7 +3,7 @@
 export type Vec3 = [number, number, number];
 
 /** Individual types: 1–5 of thesis Table 6; 6 is beyond the thesis (a stance/swing state machine
- *  that senses its feet, src/core/controllers/state-machine.ts). */
+ *  that senses its feet). Each is one entry of src/core/individual-types.ts. */
 export type IndividualType = 1 | 2 | 3 | 4 | 5 | 6;
 /** The thesis's five types (Table 6). */
 export type ThesisType = 1 | 2 | 3 | 4 | 5;

@@ -1,5 +1,5 @@
 // Is a step of Δt really a step of Δt? `stepSimulation(dt)` with default arguments steps by 1/60 s
-// (SPEC §11); this measures what the verification world's `step` does.
+// (docs/MODEL.md §11); this measures what the verification world's `step` does.
 import type { AmmoModule } from '../physics/ammo.ts';
 import { VerificationWorld } from './verification-world.ts';
 

@@ -88,7 +88,7 @@ export class VerificationWorld {
 
   /**
    * One physics step of exactly `timeStep` seconds. `stepSimulation(dt)` with its default
-   * arguments would step by a fixed 1/60 s instead (SPEC §11); maxSubSteps = 0 steps by dt.
+   * arguments would step by a fixed 1/60 s instead (docs/MODEL.md §11); maxSubSteps = 0 steps by dt.
    */
   step(timeStep: number): void {
     this.world.stepSimulation(timeStep, 0);

@@ -15,7 +15,7 @@ import { Random } from '../../src/core/random.ts';
 import { sample } from './trace-fixtures.ts';
 import { INDIVIDUAL_TYPES, THESIS_TYPES, type IndividualType, type PhaseMode } from '../../src/core/types.ts';
 
-// SPEC §5, Tables 4 and 5, written out here independently of constants.ts.
+// docs/MODEL.md §5, Tables 4 and 5, written out here independently of constants.ts.
 type Column = 'amplitude' | 'frequency' | 'phase' | 'constant';
 const TABLE: Record<string, { thigh: number; shin: number; frequency: [number, number]; constant: number }> = {
   startFunction: { thigh: 30, shin: 60, frequency: [0.01, 10], constant: 10 },
@@ -66,7 +66,7 @@ function genesWith(type: IndividualType, values: Record<string, number>): number
 }
 
 describe('typeInfo', () => {
-  it('has the gene counts of SPEC §5 (types 1–5: 12, 36, 34, 38, 66)', () => {
+  it('has the gene counts of docs/MODEL.md §5 (types 1–5: 12, 36, 34, 38, 66)', () => {
     expect(INDIVIDUAL_TYPES.map((t) => typeInfo(t).geneCount)).toEqual([12, 36, 34, 38, 66, 16]);
     for (const t of INDIVIDUAL_TYPES) expect(typeInfo(t).genes).toHaveLength(typeInfo(t).geneCount);
   });
@@ -81,7 +81,7 @@ describe('typeInfo', () => {
     ]);
   });
 
-  it('lays the genes out as SPEC §5: start function L/R thigh, L/R shin, then thigh and shin actuators', () => {
+  it('lays the genes out as docs/MODEL.md §5: start function L/R thigh, L/R shin, then thigh and shin actuators', () => {
     expect(typeInfo(1).genes.map((g) => g.name)).toEqual([
       ...GENERIC_NAMES.map((g) => `thigh.${g}`),
       ...GENERIC_NAMES.map((g) => `shin.${g}`),

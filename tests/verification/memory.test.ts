@@ -1,4 +1,4 @@
-// Every run frees what it creates: a leaked world costs about 3.5 MiB (SPEC §11), so hundreds of
+// Every run frees what it creates: a leaked world costs about 3.5 MiB (docs/MODEL.md §11), so hundreds of
 // runs would grow the wasm heap; with everything freed it stays the same size.
 import { beforeAll, expect, it } from 'vitest';
 import { loadAmmoNode } from '../../src/physics/ammo-node.ts';

@@ -1,4 +1,4 @@
-// A step of Δt must be a step of Δt: stepSimulation's default arguments step by 1/60 s (SPEC §11).
+// A step of Δt must be a step of Δt: stepSimulation's default arguments step by 1/60 s (docs/MODEL.md §11).
 import { beforeAll, describe, expect, it } from 'vitest';
 import { loadAmmoNode } from '../../src/physics/ammo-node.ts';
 import type { AmmoModule } from '../../src/physics/ammo.ts';

@@ -6,7 +6,7 @@
 // exact resumption needs an injectable seeded generator and a JSON-safe state anyway.
 //
 // Search space: each gene is normalised to [0, 1] over its range, so one σ fits genes of different
-// scales (SPEC §5's ranges go from 0.01..10 to ±60). The strategy works in Rⁿ; a candidate u is
+// scales (docs/MODEL.md §5's ranges go from 0.01..10 to ±60). The strategy works in Rⁿ; a candidate u is
 // evaluated at the genome of reflect(u), its mirror image in [0, 1]ⁿ (period 2), and the update uses
 // u itself: the strategy optimises F∘reflect, exactly as the tutorial's.
 // Why reflection, not resampling or clamping with a penalty: F∘reflect is continuous, so an optimum on

@@ -1,4 +1,4 @@
-// The thesis's genetic algorithm (thesis §6.3, SPEC §7) as a pure ask/tell optimiser: roulette
+// The thesis's genetic algorithm (thesis §6.3, docs/MODEL.md §7.1) as a pure ask/tell optimiser: roulette
 // selection, elitism, uniform crossover, per-gene uniform mutation. Every operator is also exported
 // as a pure function of an explicit Random, so that it can be tested by statistics.
 import { Random } from '../random.ts';
@@ -190,7 +190,7 @@ export const geneticAlgorithm: Optimizer<GaState, GaSettings> = {
     };
   },
 
-  /** Only the members whose F is unknown: elites keep theirs, since an evaluation is deterministic (SPEC §7). */
+  /** Only the members whose F is unknown: elites keep theirs, since an evaluation is deterministic (docs/MODEL.md §7.3). */
   ask(state) {
     return { genomes: unevaluated(state).map((member) => [...member.genes]), state };
   },

@@ -1,6 +1,6 @@
 // The ask/tell interface shared by every optimiser (evosax style, STYLE.md): an optimiser is three pure
 // functions over plain, JSON-safe state; all randomness comes from the state's own generator, so a run
-// depends only on its seed and settings and can be saved and resumed exactly (SPEC §7).
+// depends only on its seed and settings and can be saved and resumed exactly (docs/MODEL.md §7.3).
 
 /** Per-gene search range, inclusive: gene i stays within [min[i], max[i]]. */
 export interface Bounds {

@@ -159,7 +159,7 @@ describe('eliteIndices', () => {
 });
 
 describe('geneticAlgorithm', () => {
-  it('has the thesis defaults (SPEC §7)', () => {
+  it('has the thesis defaults (docs/MODEL.md §7.1)', () => {
     expect(GA_DEFAULTS).toEqual({
       populationSize: 50,
       crossoverRate: 0.9,
