@@ -12,7 +12,7 @@ import {
 } from 'chart.js';
 import { loadAmmoBrowser } from '../physics/ammo-browser.ts';
 import type { AmmoModule } from '../physics/ammo.ts';
-import { fixed, formatVelocity } from '../verification/format.ts';
+import { fixed, frictionRows, restitutionRows } from '../verification/format.ts';
 import { slidingPosition } from '../verification/analytic.ts';
 import type { FrictionResult } from '../verification/friction.ts';
 import {
@@ -47,25 +47,45 @@ interface Cell {
   className?: string;
 }
 
-/** A table from header rows and body rows; a cell is a string or a {text, className}. */
-function table(headerRows: Array<Array<Cell & { span?: number }>>, rows: Array<Array<string | Cell>>): HTMLTableElement {
+/** Columns under one heading; the first group (the case's columns) has no heading. */
+interface ColumnGroup {
+  label: string;
+  columns: readonly string[];
+}
+
+/**
+ * A table of column groups: a heading row over the groups (when there are several), a row of column
+ * names, then the body. The first column is left-aligned and a rule (class "split") opens each group
+ * after the first, in every row. A body cell is a string or a {text, className}.
+ */
+function groupedTable(groups: readonly ColumnGroup[], rows: readonly (readonly (string | Cell)[])[]): HTMLTableElement {
+  const splits = new Set<number>();
+  let column = 0;
+  for (const [g, group] of groups.entries()) {
+    if (g > 0) splits.add(column);
+    column += group.columns.length;
+  }
+  const classOf = (index: number, own?: string) =>
+    [own, index === 0 ? 'left' : '', splits.has(index) ? 'split' : ''].filter(Boolean).join(' ') || undefined;
   const result = element('table');
   const head = result.createTHead();
-  for (const headerRow of headerRows) {
+  if (groups.length > 1) {
     const tr = head.insertRow();
-    for (const cell of headerRow) {
-      const th = element('th', cell.text, cell.className);
-      if (cell.span) th.colSpan = cell.span;
+    for (const [g, group] of groups.entries()) {
+      const th = element('th', group.label, g > 0 ? 'group split' : undefined);
+      th.colSpan = group.columns.length;
       tr.append(th);
     }
   }
+  const names = head.insertRow();
+  groups.flatMap((group) => group.columns).forEach((name, index) => names.append(element('th', name, classOf(index))));
   const body = result.createTBody();
   for (const row of rows) {
     const tr = body.insertRow();
-    for (const cell of row) {
+    row.forEach((cell, index) => {
       const { text, className } = typeof cell === 'string' ? { text: cell, className: undefined } : cell;
-      tr.append(element('td', text, className));
-    }
+      tr.append(element('td', text, classOf(index, className)));
+    });
   }
   return result;
 }
@@ -141,89 +161,42 @@ function showFriction(results: FrictionResult[]): void {
       results.filter((result) => result.frictionCase.initialSpeed === speed),
     );
   }
-  const rows = results.map((result) => [
-    { text: `${result.frictionCase.initialSpeed}`, className: 'left' },
-    result.frictionCase.friction.toFixed(2),
-    { text: fixed(result.stopTime, 3), className: 'split' },
-    result.analyticStopTime.toFixed(3),
-    { text: result.stopDistance.toFixed(4), className: 'split' },
-    result.analyticStopDistance.toFixed(4),
-    (result.stopDistance - result.analyticStopDistance).toFixed(4),
-    { text: result.maxGap.toFixed(4), className: 'split' },
-  ]);
-  byId('friction-table').replaceChildren(
-    table(
-      [
-        [
-          { text: '', span: 2 },
-          { text: 'stop time (s)', span: 2, className: 'group split' },
-          { text: 'stop distance (m)', span: 3, className: 'group split' },
-          { text: 'samples', className: 'group split' },
-        ],
-        [
-          { text: 'v_i (m/s)', className: 'left' },
-          { text: 'μ_d' },
-          { text: 'simulated', className: 'split' },
-          { text: 'eq. 4' },
-          { text: 'simulated', className: 'split' },
-          { text: 'eq. 4' },
-          { text: 'difference' },
-          { text: 'max |x_sim − x_eq4| (m)', className: 'split' },
-        ],
-      ],
-      rows,
-    ),
-  );
+  const rows = frictionRows(results);
+  const groups: ColumnGroup[] = [
+    { label: '', columns: ['v_i (m/s)', 'μ_d'] },
+    { label: 'stop time (s)', columns: ['simulated', 'eq. 4'] },
+    { label: 'stop distance (m)', columns: ['simulated', 'eq. 4', 'difference'] },
+    { label: 'samples', columns: ['max |x_sim − x_eq4| (m)'] },
+  ];
+  byId('friction-table').replaceChildren(groupedTable(groups, rows));
 }
 
 function showRestitution(comparisons: readonly RestitutionComparison[]): void {
-  const rows = comparisons.map(({ result, thesis }) => [
-    { text: `${result.restitutionCase.initialVelocity}`, className: 'left' },
-    `${result.restitutionCase.restitution}`,
-    { text: formatVelocity(result.finalVelocity), className: 'split' },
-    { text: fixed(result.measuredRestitution, 4), className: result.bounced ? 'kept' : 'lost' },
-    fixed(result.relativeError, 3),
-    { text: thesis ? `${thesis.finalVelocity}` : '—', className: 'split' },
-    thesis ? `${thesis.measuredRestitution}` : '—',
-    thesis ? `${thesis.relativeError}` : '—',
-    { text: fixed(result.firstContactGap === undefined ? undefined : result.firstContactGap * 1000, 1), className: 'split' },
-  ]);
-  byId('restitution-table').replaceChildren(
-    table(
-      [
-        [
-          { text: '', span: 2 },
-          { text: 'ours', span: 3, className: 'group split' },
-          { text: 'thesis Table 1', span: 3, className: 'group split' },
-          { text: 'Bullet', className: 'group split' },
-        ],
-        [
-          { text: 'v_i (m/s)', className: 'left' },
-          { text: 'e' },
-          { text: 'v_f (m/s)', className: 'split' },
-          { text: 'e_meas' },
-          { text: 'ε_rel' },
-          { text: 'v_f (m/s)', className: 'split' },
-          { text: 'e_meas' },
-          { text: 'ε_rel' },
-          { text: 'contact gap (mm)', className: 'split' },
-        ],
-      ],
-      rows,
-    ),
-  );
+  // e_meas marked by whether the sphere kept its restitution or lost it.
+  const rows = restitutionRows(comparisons, 'mm').map((row, i): (string | Cell)[] => {
+    const marked: (string | Cell)[] = [...row];
+    marked[3] = { text: row[3]!, className: comparisons[i]!.result.bounced ? 'kept' : 'lost' };
+    return marked;
+  });
+  const groups: ColumnGroup[] = [
+    { label: '', columns: ['v_i (m/s)', 'e'] },
+    { label: 'ours', columns: ['v_f (m/s)', 'e_meas', 'ε_rel'] },
+    { label: 'thesis Table 1', columns: ['v_f (m/s)', 'e_meas', 'ε_rel'] },
+    { label: 'Bullet', columns: ['contact gap (mm)'] },
+  ];
+  byId('restitution-table').replaceChildren(groupedTable(groups, rows));
 }
 
 function showLossSpeeds(verification: RestitutionVerification, timeStep: number): void {
   const rows = verification.lossSpeeds.map(({ search: result, modelSpeed }) => [
-    { text: `${result.search.restitution}`, className: 'left' },
+    `${result.search.restitution}`,
     result.status === 'found' ? fixed(result.lossSpeed, 2) : result.status,
     modelSpeed.toFixed(2),
   ]);
   const threshold = verification.contactBreakingThreshold;
   byId('loss-speed').replaceChildren(
     element('p', `Below this speed the sphere loses e from every start position (bisection over v_i, Δt = ${timeStep} s):`),
-    table([[{ text: 'e', className: 'left' }, { text: 'loss speed (m/s)' }, { text: 'B/((1+e)·Δt) (m/s)' }]], rows),
+    groupedTable([{ label: '', columns: ['e', 'loss speed (m/s)', 'B/((1+e)·Δt) (m/s)'] }], rows),
     element(
       'p',
       `Why: Bullet finds the contact point up to B = ${(threshold * 1000).toFixed(1)} mm before the sphere touches, and ` +

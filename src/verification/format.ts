@@ -33,8 +33,9 @@ export function formatVelocity(value: number): string {
   return Math.abs(value) >= 0.001 || value === 0 ? fixed(value, 4) : value.toExponential(1);
 }
 
-export function formatFrictionTable(results: readonly FrictionResult[]): string {
-  const rows = results.map((result) => [
+/** The friction table's cells, one row per case, as the command line and the page show them. */
+export function frictionRows(results: readonly FrictionResult[]): string[][] {
+  return results.map((result) => [
     `${result.frictionCase.initialSpeed}`,
     result.frictionCase.friction.toFixed(2),
     fixed(result.stopTime, 3),
@@ -44,14 +45,19 @@ export function formatFrictionTable(results: readonly FrictionResult[]): string 
     (result.stopDistance - result.analyticStopDistance).toFixed(4),
     result.maxGap.toFixed(4),
   ]);
+}
+
+export function formatFrictionTable(results: readonly FrictionResult[]): string {
+  const rows = frictionRows(results);
   return formatTable(
     ['v_i m/s', 'μ_d', 't_stop sim s', 'analytic s', 'x_stop sim m', 'analytic m', 'Δx_stop m', 'max |Δx| m'],
     rows,
   );
 }
 
-export function formatRestitutionTable(comparisons: readonly RestitutionComparison[]): string {
-  const rows = comparisons.map(({ result, thesis }) => [
+/** The restitution table's cells, one row per case beside Table 1's; the contact gap in m or mm. */
+export function restitutionRows(comparisons: readonly RestitutionComparison[], gapUnit: 'm' | 'mm'): string[][] {
+  return comparisons.map(({ result, thesis }) => [
     `${result.restitutionCase.initialVelocity}`,
     `${result.restitutionCase.restitution}`,
     formatVelocity(result.finalVelocity),
@@ -60,8 +66,12 @@ export function formatRestitutionTable(comparisons: readonly RestitutionComparis
     thesis ? `${thesis.finalVelocity}` : '—',
     thesis ? `${thesis.measuredRestitution}` : '—',
     thesis ? `${thesis.relativeError}` : '—',
-    fixed(result.firstContactGap, 4),
+    gapUnit === 'm' ? fixed(result.firstContactGap, 4) : fixed(result.firstContactGap === undefined ? undefined : result.firstContactGap * 1000, 1),
   ]);
+}
+
+export function formatRestitutionTable(comparisons: readonly RestitutionComparison[]): string {
+  const rows = restitutionRows(comparisons, 'm');
   return formatTable(
     ['v_i m/s', 'e', 'v_f m/s', 'e_meas', 'ε_rel', '| thesis v_f', 'e_meas', 'ε_rel', '| contact gap m'],
     rows,
