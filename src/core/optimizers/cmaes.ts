@@ -16,16 +16,8 @@
 // evaluations but stalls 0.01–1.5 short of optima on the bounds; this version reaches them (tests).
 import { Random } from '../random.ts';
 import type { Bounds, GenerationRecord, Optimizer, OptimizerState } from './optimizer.ts';
-import {
-  better,
-  checkBounds,
-  checkFitnessCount,
-  requireChoice,
-  requireInRange,
-  requireInteger,
-  summarise,
-  withDefaults,
-} from './optimizer.ts';
+import { better, checkBounds, checkFitnessCount, initialStateFields, summarise } from './optimizer.ts';
+import { requireChoice, requireInRange, requireInteger, withDefaults } from './optimizer.ts';
 import { dot, identity, multiply, multiplyTransposed, norm, symmetricEigen } from './linalg.ts';
 
 export type InitialMean = 'random' | 'centre';
@@ -387,11 +379,7 @@ export const cmaes: Optimizer<CmaesState, CmaesSettings> = {
     const rng = new Random(seed);
     const run = freshRun(n, settings, rng);
     return {
-      kind: 'cmaes',
-      settings,
-      bounds: { min: [...bounds.min], max: [...bounds.max] },
-      generation: 0,
-      evaluations: 0,
+      ...initialStateFields('cmaes', settings, bounds),
       best: null,
       history: [],
       populationSize: Math.min(settings.populationSize ?? defaultPopulationSize(n), settings.maxPopulationSize),

@@ -3,16 +3,8 @@
 // as a pure function of an explicit Random, so that it can be tested by statistics.
 import { Random } from '../random.ts';
 import type { Bounds, GenerationRecord, Individual, Optimizer, OptimizerState } from './optimizer.ts';
-import {
-  better,
-  checkBounds,
-  checkFitnessCount,
-  requireChoice,
-  requireInRange,
-  requireInteger,
-  summarise,
-  withDefaults,
-} from './optimizer.ts';
+import { better, checkBounds, checkFitnessCount, initialStateFields, summarise } from './optimizer.ts';
+import { requireChoice, requireInRange, requireInteger, withDefaults } from './optimizer.ts';
 
 export type SelectionKind = 'roulette' | 'tournament';
 const SELECTION_KINDS: readonly SelectionKind[] = ['roulette', 'tournament'];
@@ -178,11 +170,7 @@ export const geneticAlgorithm: Optimizer<GaState, GaSettings> = {
       fitness: null,
     }));
     return {
-      kind: 'ga',
-      settings,
-      bounds: { min: [...bounds.min], max: [...bounds.max] },
-      generation: 0,
-      evaluations: 0,
+      ...initialStateFields('ga', settings, bounds),
       rng: rng.getState(),
       best: null,
       history: [],

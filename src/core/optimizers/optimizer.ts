@@ -109,6 +109,12 @@ export function checkBounds(bounds: Bounds): void {
 }
 
 /** Throws unless every told F matches an asked genome. */
+/** The fields every optimiser's state starts with: its kind and settings, a copy of the bounds, and
+ *  no generation or evaluation yet. */
+export function initialStateFields<K extends OptimizerKind, Settings>(kind: K, settings: Settings, bounds: Bounds) {
+  return { kind, settings, bounds: { min: [...bounds.min], max: [...bounds.max] }, generation: 0, evaluations: 0 };
+}
+
 export function checkFitnessCount(fitness: readonly number[], asked: number): void {
   if (fitness.length !== asked) {
     throw new RangeError(`tell got ${fitness.length} fitness values for ${asked} asked genomes`);
