@@ -1,4 +1,5 @@
 // The worker's loop body, host-agnostic: a pure function of a request, given ammo.js.
+import { emptyGaitDiagnostics } from '../src/core/diagnostics.ts';
 import type { AmmoModule } from '../src/physics/ammo.ts';
 import { simulate } from '../src/physics/simulate.ts';
 import type { Evaluation, WorkerRequest, WorkerResponse } from './protocol.ts';
@@ -13,7 +14,7 @@ export function handleRequest(ammo: AmmoModule, request: WorkerRequest): { respo
         const { fitness, modules, diagnostics } = simulate(ammo, request.type, genes, request.settings);
         return { fitness, modules, diagnostics };
       } catch (error) {
-        return { fitness: 0, modules: EMPTY_MODULES, diagnostics: emptyDiagnostics(), error: messageOf(error) };
+        return { fitness: 0, modules: EMPTY_MODULES, diagnostics: emptyGaitDiagnostics(), error: messageOf(error) };
       }
     });
     return { response: { op: 'evaluated', id: request.id, evaluations }, transfer: [] };
@@ -37,23 +38,4 @@ export async function respond(ammo: Promise<AmmoModule>, request: WorkerRequest)
 
 function messageOf(error: unknown): string {
   return error instanceof Error ? error.message : String(error);
-}
-
-function emptyDiagnostics(): Evaluation['diagnostics'] {
-  return {
-    distance: 0,
-    meanSpeed: 0,
-    steps: 0,
-    leftTouchdowns: 0,
-    rightTouchdowns: 0,
-    alternatingSteps: 0,
-    airborneFootFraction: 0,
-    flightFraction: 0,
-    stanceSlip: 0,
-    fallTime: null,
-    minPelvisHeight: 0,
-    duration: 0,
-    samples: 0,
-    nonFinite: false,
-  };
 }

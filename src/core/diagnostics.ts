@@ -124,6 +124,26 @@ export class GaitAccumulator {
   }
 }
 
+/** The diagnostics of no evaluation (a genome that could not be evaluated): every measure 0, no fall. */
+export function emptyGaitDiagnostics(): GaitDiagnostics {
+  return {
+    distance: 0,
+    meanSpeed: 0,
+    steps: 0,
+    leftTouchdowns: 0,
+    rightTouchdowns: 0,
+    alternatingSteps: 0,
+    airborneFootFraction: 0,
+    flightFraction: 0,
+    stanceSlip: 0,
+    fallTime: null,
+    minPelvisHeight: 0,
+    duration: 0,
+    samples: 0,
+    nonFinite: false,
+  };
+}
+
 /** The diagnostics of a recorded trace; identical to streaming the same samples. */
 export function gaitFromTrace(trace: readonly TraceSample[], ref: TraceReference): GaitDiagnostics {
   const accumulator = new GaitAccumulator(ref);

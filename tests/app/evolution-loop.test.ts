@@ -5,24 +5,10 @@ import { afterEach, describe, expect, it, vi } from 'vitest';
 import { EvolutionLoop, type LoopEvents, type LoopState } from '../../src/app/evolution-loop.ts';
 import { createRun, evolveGeneration, type EvolutionRun } from '../../src/core/evolution.ts';
 import { DEFAULT_SETTINGS } from '../../src/core/settings.ts';
-import type { Evaluation, GaitDiagnostics } from '../../src/core/types.ts';
+import { emptyGaitDiagnostics } from '../../src/core/diagnostics.ts';
+import type { Evaluation } from '../../src/core/types.ts';
 
-const DIAGNOSTICS: GaitDiagnostics = {
-  distance: 0,
-  meanSpeed: 0,
-  steps: 0,
-  leftTouchdowns: 0,
-  rightTouchdowns: 0,
-  alternatingSteps: 0,
-  airborneFootFraction: 0,
-  flightFraction: 0,
-  stanceSlip: 0,
-  fallTime: null,
-  minPelvisHeight: 0.9,
-  duration: 4,
-  samples: 480,
-  nonFinite: false,
-};
+const DIAGNOSTICS = { ...emptyGaitDiagnostics(), minPelvisHeight: 0.9, duration: 4, samples: 480 };
 
 /** F of a genome: a smooth peak in the first two genes (no physics). */
 function evaluation(genes: readonly number[]): Evaluation {

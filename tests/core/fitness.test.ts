@@ -10,6 +10,7 @@ import {
   speedTerm,
   symmetryTerm,
 } from '../../src/core/fitness.ts';
+import { emptyGaitDiagnostics } from '../../src/core/diagnostics.ts';
 import type { GaitDiagnostics, TraceSample } from '../../src/core/types.ts';
 import { DT, H0, LEFT_X, REFERENCE, RIGHT_X, sample } from './trace-fixtures.ts';
 
@@ -130,21 +131,13 @@ describe('FitnessAccumulator', () => {
 
 describe('F beyond the thesis', () => {
   const diagnostics = (alternatingSteps: number, stanceSlip: number, distance: number): GaitDiagnostics => ({
-    distance,
-    meanSpeed: 0,
+    ...emptyGaitDiagnostics(),
     steps: alternatingSteps,
-    leftTouchdowns: 0,
-    rightTouchdowns: 0,
     alternatingSteps,
-    airborneFootFraction: 0,
-    flightFraction: 0,
     stanceSlip,
-    fallTime: null,
-    minPelvisHeight: H0,
-    duration: 10,
-    samples: 1200,
-    nonFinite: false,
+    distance,
   });
+
 
   it('gait term: alternating steps against 1.5 per second, capped at 1, times exp(−slip/distance)', () => {
     expect(gaitTerm(diagnostics(15, 0, 8), 10)).toBe(1);
