@@ -13,10 +13,10 @@ export function recordErrors(page: Page): string[] {
   return errors;
 }
 
-/** Distinct colours in the 3D view's canvas (read back thanks to preserveDrawingBuffer). */
-export function canvasColourCount(page: Page): Promise<number> {
-  return page.evaluate(() => {
-    const source = document.querySelector<HTMLCanvasElement>('#view canvas');
+/** Distinct colours in a canvas (the 3D view's by default, read back thanks to preserveDrawingBuffer). */
+export function canvasColourCount(page: Page, selector = '#view canvas'): Promise<number> {
+  return page.evaluate((selector) => {
+    const source = document.querySelector<HTMLCanvasElement>(selector);
     if (!source) return 0;
     const copy = document.createElement('canvas');
     copy.width = source.width;
@@ -27,7 +27,7 @@ export function canvasColourCount(page: Page): Promise<number> {
     const colours = new Set<number>();
     for (let i = 0; i < pixels.length; i += 4 * 7) colours.add((pixels[i]! << 16) | (pixels[i + 1]! << 8) | pixels[i + 2]!);
     return colours.size;
-  });
+  }, selector);
 }
 
 /** Sets the evolution form to the thesis's GA with the thesis's model options, through the page's own

@@ -1,29 +1,16 @@
 // The built page (npm run build → dist/) in headless Chromium, served under a sub-path.
 // Short evaluations and a small population, set through the page's own controls: the machine is
 // shared and slow, so nothing here asserts a timing.
-import { fileURLToPath } from 'node:url';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import type { Browser, BrowserContext, Page } from 'playwright-core';
+import type { BrowserContext, Page } from 'playwright-core';
 import { presetOptimizer } from '../../src/app/files.ts';
 import type { IndividualType } from '../../src/core/types.ts';
-import { canvasColourCount, launchChromium, recordErrors, useThesisGa } from './browser.ts';
-import { serveStatic, type StaticServer } from './static-server.ts';
+import { canvasColourCount, recordErrors, useThesisGa } from './browser.ts';
+import { useBuiltPage } from './built-page.ts';
 
-const DIST = fileURLToPath(new URL('../../dist/', import.meta.url));
 const WAIT = { timeout: 90_000 };
 
-let server: StaticServer;
-let browser: Browser;
-
-beforeAll(async () => {
-  server = await serveStatic(DIST, '/walker/');
-  browser = await launchChromium();
-});
-
-afterAll(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const built = useBuiltPage();
 
 /** Errors other than the presets gallery being absent (public/presets.json comes later). */
 function unexpected(errors: string[]): string[] {
@@ -33,7 +20,7 @@ function unexpected(errors: string[]): string[] {
 async function openPage(context: BrowserContext, hash = ''): Promise<{ page: Page; errors: string[] }> {
   const page = await context.newPage();
   const errors = recordErrors(page);
-  await page.goto(`${server.url}${hash}`);
+  await page.goto(`${built.server.url}${hash}`);
   return { page, errors };
 }
 
@@ -61,7 +48,7 @@ function generation(page: Page): Promise<number> {
 describe('the walker page', () => {
   let context: BrowserContext;
   beforeAll(async () => {
-    context = await browser.newContext({ viewport: { width: 1366, height: 768 } });
+    context = await built.browser.newContext({ viewport: { width: 1366, height: 768 } });
   });
   afterAll(() => context?.close());
 
@@ -174,7 +161,7 @@ describe('the walker page', () => {
     // Nothing else is lost: the run of the first test is still there.
     expect(await generation(page)).toBeGreaterThanOrEqual(3);
 
-    await page.goto(`${server.url}#v7/whatever`);
+    await page.goto(`${built.server.url}#v7/whatever`);
     await page.waitForFunction(() => /version 'v7'/.test(document.querySelector('.notice.error')?.textContent ?? ''), null, WAIT);
     expect(unexpected(errors)).toEqual([]);
     await page.close();

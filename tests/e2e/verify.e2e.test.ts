@@ -1,29 +1,16 @@
 // verify.html, built, in headless Chromium: the thesis's friction and restitution experiments run in
 // the page and show the same numbers as `npm run verify` (one flow, src/verification/report.ts).
-import { fileURLToPath } from 'node:url';
-import type { Browser, Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { Page } from 'playwright-core';
+import { describe, expect, it } from 'vitest';
 import { loadAmmoNode } from '../../src/physics/ammo-node.ts';
 import { fixed } from '../../src/verification/format.ts';
 import { runRestitutionVerification } from '../../src/verification/report.ts';
-import { launchChromium, recordErrors } from './browser.ts';
-import { serveStatic, type StaticServer } from './static-server.ts';
+import { canvasColourCount, recordErrors } from './browser.ts';
+import { useBuiltPage } from './built-page.ts';
 
-const DIST = fileURLToPath(new URL('../../dist/', import.meta.url));
 const WAIT = { timeout: 150_000 };
 
-let server: StaticServer;
-let browser: Browser;
-
-beforeAll(async () => {
-  server = await serveStatic(DIST, '/walker/');
-  browser = await launchChromium();
-});
-
-afterAll(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const built = useBuiltPage();
 
 /** The text of every body cell of a table, row by row. */
 function tableCells(page: Page, selector: string): Promise<string[][]> {
@@ -32,32 +19,17 @@ function tableCells(page: Page, selector: string): Promise<string[][]> {
   );
 }
 
-/** Non-white pixels in a figure's chart canvas: whether a chart was drawn. */
-function drawnPixels(page: Page, figureId: string): Promise<number> {
-  return page.$eval(`#${figureId} canvas`, (canvas) => {
-    const source = canvas as HTMLCanvasElement;
-    const copy = document.createElement('canvas');
-    copy.width = source.width;
-    copy.height = source.height;
-    const context = copy.getContext('2d')!;
-    context.drawImage(source, 0, 0);
-    const pixels = context.getImageData(0, 0, copy.width, copy.height).data;
-    let count = 0;
-    for (let i = 0; i < pixels.length; i += 4) if (pixels[i + 3]! > 0 && pixels[i]! + pixels[i + 1]! + pixels[i + 2]! < 600) count++;
-    return count;
-  });
-}
-
 describe('verify.html', () => {
   it('runs both experiments, draws the friction charts and shows what npm run verify computes', async () => {
-    const page = await browser.newPage({ viewport: { width: 1366, height: 768 } });
+    const page = await built.browser.newPage({ viewport: { width: 1366, height: 768 } });
     const errors = recordErrors(page);
-    await page.goto(`${server.url}verify.html`);
+    await page.goto(`${built.server.url}verify.html`);
     await page.waitForSelector('body[data-state]', WAIT);
     expect(await page.getAttribute('body', 'data-state')).toBe('ready');
     expect(await page.textContent('#status')).toMatch(/^Done in /);
 
-    for (const id of ['friction-v10', 'friction-v3', 'friction-v1']) expect(await drawnPixels(page, id)).toBeGreaterThan(500);
+    // Each chart drawn: the three μ_d colours, grid and axes (a blank canvas reads as at most one colour).
+    for (const id of ['friction-v10', 'friction-v3', 'friction-v1']) expect(await canvasColourCount(page, `#${id} canvas`)).toBeGreaterThan(5);
     // 3 speeds × 3 friction coefficients; 5 speeds × 3 restitutions; one loss speed per restitution.
     expect(await tableCells(page, '#friction-table')).toHaveLength(9);
     const restitution = await tableCells(page, '#restitution-table');
