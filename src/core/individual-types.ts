@@ -1,7 +1,8 @@
 // The individual types, each described by data: its genes, its controller and its defaults. Types 1–5
 // are the thesis's Table 6 (phase sync on for all); type 6 is beyond it (docs/MODEL.md §8). A new type
-// is one entry here (and its number in IndividualType): the genome, the page, the CLI and the
-// optimisers read everything from this table.
+// is one entry here, and its number in IndividualType and INDIVIDUAL_TYPES (src/core/types.ts; the
+// compiler and tests/core/genome.test.ts check that they agree): the genome, the page, the CLI and
+// the optimisers read everything else from this table.
 import type { GeneSpec, WalkerController } from './controllers/controller.ts';
 import { createPeriodicController, decodePeriodic, periodicGenes } from './controllers/periodic.ts';
 import { STATE_MACHINE_GENES, createStateMachineController, decodeStateMachine } from './controllers/state-machine.ts';

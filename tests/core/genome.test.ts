@@ -11,6 +11,7 @@ import {
   validateGenes,
 } from '../../src/core/genome.ts';
 import { createPeriodicController } from '../../src/core/controllers/periodic.ts';
+import { INDIVIDUAL_TYPE_TABLE } from '../../src/core/individual-types.ts';
 import { Random } from '../../src/core/random.ts';
 import { sample } from './trace-fixtures.ts';
 import { INDIVIDUAL_TYPES, THESIS_TYPES, type IndividualType, type PhaseMode } from '../../src/core/types.ts';
@@ -140,6 +141,7 @@ describe('typeInfo', () => {
       expect({ ...built }).toEqual({ ...own });
       expect(Object.values(own).every(Number.isFinite)).toBe(true);
     }
+    expect(Object.keys(INDIVIDUAL_TYPE_TABLE).map(Number)).toEqual([...INDIVIDUAL_TYPES]);
     expect(typeInfo(6).controller).toBe('stateMachine');
     expect(() => decodeGenome(6, typeInfo(6).genes.map((g) => g.min))).toThrow(new GenomeError('type 6 has no periodic actuators'));
   });
