@@ -1,13 +1,13 @@
-// F composed in the core (src/core/fitness.ts evaluationFitness, gaitTerm) is the F that simulate()
-// reports, bit for bit, for every combination of the settings that change it.
+// F composed in the core (src/core/fitness.ts evaluationFitness, with its gaitTerm) is the F that
+// simulate() reports, bit for bit, for every combination of the settings that change it.
 import { beforeAll, describe, expect, it } from 'vitest';
-import { evaluationFitness, fitnessFromTrace, gaitTerm } from '../../src/core/fitness.ts';
+import { evaluationFitness, fitnessFromTrace } from '../../src/core/fitness.ts';
 import { randomGenes } from '../../src/core/genome.ts';
 import { Random } from '../../src/core/random.ts';
 import { resolveSettings } from '../../src/core/settings.ts';
 import { INDIVIDUAL_TYPES } from '../../src/core/types.ts';
 import type { AmmoModule } from '../../src/physics/ammo.ts';
-import { gaitTerm as simulationGaitTerm, simulate } from '../../src/physics/simulate.ts';
+import { simulate } from '../../src/physics/simulate.ts';
 import { ammoPromise } from './ammo.ts';
 
 let ammo: AmmoModule;
@@ -28,7 +28,6 @@ describe('F composed in the core', () => {
           const thesis = fitnessFromTrace(result.trace!, result.reference).fitness;
           const survived = result.diagnostics.samples / Math.round(settings.seconds / settings.dt);
           expect(evaluationFitness(thesis, survived, result.diagnostics, settings)).toBe(result.fitness);
-          expect(gaitTerm(result.diagnostics, settings.seconds)).toBe(simulationGaitTerm(result.diagnostics, settings.seconds));
           if (result.fitness !== thesis) scaled++;
         }
       }
