@@ -1,15 +1,18 @@
 import { describe, expect, it } from 'vitest';
 import {
   directionTerm,
+  evaluationFitness,
   feetDownTerm,
   FitnessAccumulator,
   fitnessFromTrace,
+  gaitTerm,
   heightTerm,
   speedTerm,
   symmetryTerm,
 } from '../../src/core/fitness.ts';
-import type { TraceSample } from '../../src/core/types.ts';
-import { DT, H0, REFERENCE, sample } from './trace-fixtures.ts';
+import { emptyGaitDiagnostics } from '../../src/core/diagnostics.ts';
+import type { GaitDiagnostics, TraceSample } from '../../src/core/types.ts';
+import { DT, H0, LEFT_X, REFERENCE, RIGHT_X, sample } from './trace-fixtures.ts';
 
 describe('fitness terms (eqs. 16–20)', () => {
   it('standing still at h0 with symmetric feet: H = 1, V = e^(−5·0.49), D = e^(−5), S = 1, PA = 1', () => {
@@ -41,19 +44,19 @@ describe('fitness terms (eqs. 16–20)', () => {
 
   it('S measures mirror symmetry about the pelvis in Z and in X', () => {
     // One foot 0.2 ahead, the other 0.2 behind the pelvis: still symmetric.
-    expect(symmetryTerm(sample({ pelvis: [0, H0, 1], leftFoot: [-0.1, 0, 1.2], rightFoot: [0.1, 0, 0.8] }))).toBe(1);
+    expect(symmetryTerm(sample({ pelvis: [0, H0, 1], leftFoot: [LEFT_X, 0, 1.2], rightFoot: [RIGHT_X, 0, 0.8] }))).toBe(1);
     // Both 0.2 ahead: lf_z + rf_z = 0.4; X still symmetric.
-    const ahead = sample({ leftFoot: [-0.1, 0, 0.2], rightFoot: [0.1, 0, 0.2] });
+    const ahead = sample({ leftFoot: [LEFT_X, 0, 0.2], rightFoot: [RIGHT_X, 0, 0.2] });
     expect(symmetryTerm(ahead)).toBeCloseTo(0.5 * (Math.exp(-5 * 0.16) + 1), 14);
     // Both feet at +0.1 in X: lf_x + rf_x = 0.2.
-    const sideways = sample({ leftFoot: [0.1, 0, 0], rightFoot: [0.1, 0, 0] });
+    const sideways = sample({ leftFoot: [LEFT_X, 0, 0], rightFoot: [LEFT_X, 0, 0] });
     expect(symmetryTerm(sideways)).toBeCloseTo(0.5 * (1 + Math.exp(-5 * 0.04)), 14);
   });
 
   it('PA: each foot\'s height against its start height; 0 when a foot is above the pelvis', () => {
-    const lifted = sample({ leftFoot: [-0.1, 0.34, 0] });
+    const lifted = sample({ leftFoot: [LEFT_X, 0.34, 0] });
     expect(feetDownTerm(lifted, REFERENCE)).toBeCloseTo(0.5 * (Math.exp(-5 * 0.09) + 1), 14);
-    expect(feetDownTerm(sample({ rightFoot: [0.1, H0 + 0.01, 0] }), REFERENCE)).toBe(0);
+    expect(feetDownTerm(sample({ rightFoot: [RIGHT_X, H0 + 0.01, 0] }), REFERENCE)).toBe(0);
     expect(feetDownTerm(sample({ pelvis: [0, 0.03, 0] }), REFERENCE)).toBe(0);
   });
 });
@@ -68,8 +71,8 @@ function movingTrace(): TraceSample[] {
       t,
       pelvis: [0.01 * Math.sin(3 * t), H0 - 0.05 * Math.abs(Math.sin(6 * t)), z],
       pelvisVelocity: [0.03 * Math.cos(3 * t), -0.3 * Math.cos(6 * t), 0.7 + 0.1 * Math.sin(6 * t)],
-      leftFoot: [-0.1, 0.04 + Math.max(0, swing), z + swing],
-      rightFoot: [0.1, 0.04 + Math.max(0, -swing), z - swing * 0.9],
+      leftFoot: [LEFT_X, 0.04 + Math.max(0, swing), z + swing],
+      rightFoot: [RIGHT_X, 0.04 + Math.max(0, -swing), z - swing * 0.9],
     });
   });
 }
@@ -123,5 +126,36 @@ describe('FitnessAccumulator', () => {
   it('gives F = 0 and zero modules with no samples', () => {
     const empty = fitnessFromTrace([], REFERENCE);
     expect(empty).toEqual({ modules: { H: 0, V: 0, D: 0, S: 0, PA: 0 }, fitness: 0 });
+  });
+});
+
+describe('F beyond the thesis', () => {
+  const diagnostics = (alternatingSteps: number, stanceSlip: number, distance: number): GaitDiagnostics => ({
+    ...emptyGaitDiagnostics(),
+    steps: alternatingSteps,
+    alternatingSteps,
+    stanceSlip,
+    distance,
+  });
+
+
+  it('gait term: alternating steps against 1.5 per second, capped at 1, times exp(−slip/distance)', () => {
+    expect(gaitTerm(diagnostics(15, 0, 8), 10)).toBe(1);
+    expect(gaitTerm(diagnostics(30, 0, 8), 10)).toBe(1);
+    expect(gaitTerm(diagnostics(6, 0, 8), 10)).toBeCloseTo(0.4, 14);
+    expect(gaitTerm(diagnostics(15, 2, 8), 10)).toBeCloseTo(Math.exp(-0.25), 14);
+    // A distance under 1 m counts as 1 m, and a backward walk by its length.
+    expect(gaitTerm(diagnostics(15, 0.5, 0.1), 10)).toBeCloseTo(Math.exp(-0.5), 14);
+    expect(gaitTerm(diagnostics(15, 2, -4), 10)).toBeCloseTo(Math.exp(-0.5), 14);
+    expect(gaitTerm(diagnostics(0, 0, 8), 10)).toBe(0);
+  });
+
+  it('scales the thesis F by the fraction survived and by the gait term only when asked', () => {
+    const gait = diagnostics(6, 0, 8);
+    const settings = { seconds: 10, stopAtFall: false, gaitReward: false };
+    expect(evaluationFitness(0.5, 0.25, gait, settings)).toBe(0.5);
+    expect(evaluationFitness(0.5, 0.25, gait, { ...settings, stopAtFall: true })).toBe(0.125);
+    expect(evaluationFitness(0.5, 0.25, gait, { ...settings, gaitReward: true })).toBeCloseTo(0.2, 14);
+    expect(evaluationFitness(0.5, 0.25, gait, { ...settings, stopAtFall: true, gaitReward: true })).toBeCloseTo(0.05, 14);
   });
 });

@@ -1,6 +1,6 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import { BODY, GRAVITY, JOINT_LIMITS } from '../../src/core/constants.ts';
-import { createController, randomGenes, typeInfo } from '../../src/core/genome.ts';
+import { createWalkerController, randomGenes, typeInfo } from '../../src/core/genome.ts';
 import { gaitFromTrace } from '../../src/core/diagnostics.ts';
 import { fitnessFromTrace } from '../../src/core/fitness.ts';
 import { Random } from '../../src/core/random.ts';
@@ -47,6 +47,18 @@ describe('the humanoid at rest', () => {
     expect(ref.pelvisHeight).toBeCloseTo(ankle + BODY.shin.length + BODY.thigh.length, 6);
     expect(ref.leftFootHeight).toBeCloseTo(BODY.foot.radius, 6);
     expect(ref.rightFootHeight).toBeCloseTo(BODY.foot.radius, 6);
+  });
+
+  it('puts the left foot at +X and the right at −X, mirror images about the pelvis (README "Axes and signs")', () => {
+    const world = new HumanoidWorld(ammo, DEFAULT_SETTINGS);
+    try {
+      const start = world.emptySample();
+      world.sample(start, 0);
+      expect(start.leftFoot[0] - start.pelvis[0]).toBeGreaterThan(0.05);
+      expect(start.rightFoot[0] - start.pelvis[0]).toBeCloseTo(-(start.leftFoot[0] - start.pelvis[0]), 6);
+    } finally {
+      world.destroy();
+    }
   });
 
   // The thesis's knee is free (−π..π), so with zero torque the straight stance is an equilibrium
@@ -212,7 +224,7 @@ describe('simulate', () => {
       for (const phaseMode of ['seed', 'half-period'] as const) {
         const settings = resolveSettings({ phaseMode });
         const result = simulate(ammo, type, genes, settings, { trace: true });
-        const controller = createController(type, genes, phaseMode);
+        const controller = createWalkerController(type, genes, phaseMode);
         result.trace!.forEach((s, step) => {
           expect(s.torques).toEqual(controller.torquesAt(step * settings.dt));
         });

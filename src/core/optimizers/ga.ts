@@ -1,18 +1,10 @@
-// The thesis's genetic algorithm (thesis §6.3, SPEC §7) as a pure ask/tell optimiser: roulette
+// The thesis's genetic algorithm (thesis §6.3, docs/MODEL.md §7.1) as a pure ask/tell optimiser: roulette
 // selection, elitism, uniform crossover, per-gene uniform mutation. Every operator is also exported
 // as a pure function of an explicit Random, so that it can be tested by statistics.
 import { Random } from '../random.ts';
 import type { Bounds, GenerationRecord, Individual, Optimizer, OptimizerState } from './optimizer.ts';
-import {
-  better,
-  checkBounds,
-  checkFitnessCount,
-  requireChoice,
-  requireInRange,
-  requireInteger,
-  summarise,
-  withDefaults,
-} from './optimizer.ts';
+import { better, checkBounds, checkFitnessCount, initialStateFields, summarise } from './optimizer.ts';
+import { requireChoice, requireInRange, requireInteger, withDefaults } from './optimizer.ts';
 
 export type SelectionKind = 'roulette' | 'tournament';
 const SELECTION_KINDS: readonly SelectionKind[] = ['roulette', 'tournament'];
@@ -178,11 +170,7 @@ export const geneticAlgorithm: Optimizer<GaState, GaSettings> = {
       fitness: null,
     }));
     return {
-      kind: 'ga',
-      settings,
-      bounds: { min: [...bounds.min], max: [...bounds.max] },
-      generation: 0,
-      evaluations: 0,
+      ...initialStateFields('ga', settings, bounds),
       rng: rng.getState(),
       best: null,
       history: [],
@@ -190,7 +178,7 @@ export const geneticAlgorithm: Optimizer<GaState, GaSettings> = {
     };
   },
 
-  /** Only the members whose F is unknown: elites keep theirs, since an evaluation is deterministic (SPEC §7). */
+  /** Only the members whose F is unknown: elites keep theirs, since an evaluation is deterministic (docs/MODEL.md §7.3). */
   ask(state) {
     return { genomes: unevaluated(state).map((member) => [...member.genes]), state };
   },

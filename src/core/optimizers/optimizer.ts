@@ -1,6 +1,6 @@
 // The ask/tell interface shared by every optimiser (evosax style, STYLE.md): an optimiser is three pure
 // functions over plain, JSON-safe state; all randomness comes from the state's own generator, so a run
-// depends only on its seed and settings and can be saved and resumed exactly (SPEC §7).
+// depends only on its seed and settings and can be saved and resumed exactly (docs/MODEL.md §7.3).
 
 /** Per-gene search range, inclusive: gene i stays within [min[i], max[i]]. */
 export interface Bounds {
@@ -109,6 +109,12 @@ export function checkBounds(bounds: Bounds): void {
 }
 
 /** Throws unless every told F matches an asked genome. */
+/** The fields every optimiser's state starts with: its kind and settings, a copy of the bounds, and
+ *  no generation or evaluation yet. */
+export function initialStateFields<K extends OptimizerKind, Settings>(kind: K, settings: Settings, bounds: Bounds) {
+  return { kind, settings, bounds: { min: [...bounds.min], max: [...bounds.max] }, generation: 0, evaluations: 0 };
+}
+
 export function checkFitnessCount(fitness: readonly number[], asked: number): void {
   if (fitness.length !== asked) {
     throw new RangeError(`tell got ${fitness.length} fitness values for ${asked} asked genomes`);
