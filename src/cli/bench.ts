@@ -15,13 +15,8 @@ import { HumanoidWorld } from '../physics/humanoid.ts';
 import { simulate } from '../physics/simulate.ts';
 import { EvaluatorPool } from '../../workers/pool.ts';
 import { defaultWorkerCount, spawnNodeWorker } from '../../workers/spawn-node.ts';
+import { median } from '../core/statistics.ts';
 import { numberOption, parseOptions, runMain } from './cli.ts';
-
-function median(values: number[]): number {
-  const sorted = [...values].sort((a, b) => a - b);
-  const mid = sorted.length >> 1;
-  return sorted.length % 2 ? sorted[mid]! : (sorted[mid - 1]! + sorted[mid]!) / 2;
-}
 
 /** Amplitude of the bare loop's torques, N·m: the thesis's largest (its Table 4). */
 const BARE_TORQUE = 80;
@@ -104,7 +99,7 @@ runMain('bench', async () => {
     );
   }
 
-  // Joint limits (SPEC §2): the worst overrun over whole evaluations of random genomes of every type,
+  // Joint limits (docs/MODEL.md §2.1): the worst overrun over whole evaluations of random genomes of every type,
   // half of them with every amplitude and constant at its range's edge (the largest torques).
   let hipOverrun = 0;
   let kneeOverrun = 0;

@@ -24,13 +24,13 @@ export interface SimulationSettings {
   seconds: number;
   torqueMode: TorqueMode;
   phaseMode: PhaseMode;
-  /** "thesis": knee free over −π..π; "anatomical": flexion only (beyond the thesis, SPEC §7). */
+  /** "thesis": knee free over −π..π; "anatomical": flexion only (beyond the thesis, docs/MODEL.md §2.3). */
   knee: KneeMode;
   /** End the evaluation at the first fall; fitness modules then average over the time survived
-   *  and are scaled by the fraction of the evaluation survived (beyond the thesis, SPEC §7). */
+   *  and are scaled by the fraction of the evaluation survived (beyond the thesis, docs/MODEL.md §6). */
   stopAtFall: boolean;
   /** Multiply F by the gait term: alternating touch-downs against a target cadence, capped at 1
-   *  (beyond the thesis, issue "make it walk"). */
+   *  (beyond the thesis, docs/MODEL.md §6). */
   gaitReward: boolean;
   limits: LimitMode;
   pelvis: PelvisMode;

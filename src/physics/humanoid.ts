@@ -1,11 +1,12 @@
-// The world and the humanoid of SPEC §2 in ammo.js: build, drive, read, free.
+// The world and the humanoid of docs/MODEL.md §2 in ammo.js: build, drive, read, free.
 // Seven segments in five rigid bodies: pelvis, two thighs, and each shin with its foot as one
-// compound body (the ankle is rigid, 0..0, so this is exact and cannot overrun; SPEC §2 table).
+// compound body (the ankle is rigid, 0..0, so this is exact and cannot overrun; docs/MODEL.md §2.1).
 import { BODY, CONTACT, GRAVITY, JOINT_LIMITS } from '../core/constants.ts';
 import type { KneeMode, LimitMode, PelvisMode } from '../core/settings.ts';
-import type { JointAngles, SegmentTorques, TorqueMode, TraceReference, TraceSample, Vec3 } from '../core/types.ts';
+import type { SegmentTorques, TorqueMode, TraceReference, TraceSample, Vec3 } from '../core/types.ts';
 import type { AmmoModule } from './ammo.ts';
-import { ANKLE_HEIGHT, HIP_HEIGHT, KNEE_HEIGHT, SHIN_FOOT } from './body-layout.ts';
+import { AmmoOwner } from './ammo-owner.ts';
+import { ANKLE_HEIGHT, HIP_HEIGHT, KNEE_HEIGHT, POSE_BODY_ORDER, POSE_STRIDE, SHIN_FOOT } from './body-layout.ts';
 import { capsuleInertia } from './inertia.ts';
 import { IDENTITY, axisAngle, conjugate, multiply, pitchOf, rotate, rotateInto, wrapAngle, type Point, type Quat } from './rotation.ts';
 
@@ -13,9 +14,9 @@ type Ammo = AmmoModule;
 type RigidBody = InstanceType<Ammo['btRigidBody']>;
 type Hinge = InstanceType<Ammo['btHingeConstraint']>;
 
-/** Bullet's DISABLE_DEACTIVATION: applyTorque does not wake a sleeping body (SPEC §11). */
+/** Bullet's DISABLE_DEACTIVATION: applyTorque does not wake a sleeping body (docs/MODEL.md §11). */
 const DISABLE_DEACTIVATION = 4;
-/** Hinge limit softness, bias, relaxation: all five arguments, or Bullet gives NaN (SPEC §11). */
+/** Hinge limit softness, bias, relaxation: all five arguments, or Bullet gives NaN (docs/MODEL.md §11). */
 const LIMIT_SOFTNESS = 0.9;
 const LIMIT_BIAS = 0.3;
 const LIMIT_RELAXATION = 1.0;
@@ -82,20 +83,6 @@ interface Segment {
   startPitch: number;
 }
 
-/** Frees ammo objects in reverse order of creation. */
-class AmmoOwner {
-  private readonly owned: unknown[] = [];
-  constructor(private readonly ammo: Ammo) {}
-  own<T>(object: T): T {
-    this.owned.push(object);
-    return object;
-  }
-  freeAll(): void {
-    for (let i = this.owned.length - 1; i >= 0; i--) this.ammo.destroy(this.owned[i]);
-    this.owned.length = 0;
-  }
-}
-
 /** One world with one humanoid. Create, step, read, then `destroy()`: it owns every ammo object. */
 export class HumanoidWorld {
   readonly reference: TraceReference;
@@ -132,12 +119,14 @@ export class HumanoidWorld {
     private readonly options: HumanoidOptions,
   ) {
     const A = ammo;
-    const owner = (this.owner = new AmmoOwner(ammo));
+    const owner = new AmmoOwner(ammo);
+    this.owner = owner;
     const config = owner.own(new A.btDefaultCollisionConfiguration());
     const dispatcher = owner.own(new A.btCollisionDispatcher(config));
     const broadphase = owner.own(new A.btDbvtBroadphase());
     const solver = owner.own(new A.btSequentialImpulseConstraintSolver());
-    const world = (this.world = owner.own(new A.btDiscreteDynamicsWorld(dispatcher, broadphase, solver, config)));
+    const world = owner.own(new A.btDiscreteDynamicsWorld(dispatcher, broadphase, solver, config));
+    this.world = world;
     this.scratch = owner.own(new A.btVector3(0, -(options.gravity ?? GRAVITY), 0));
     world.setGravity(this.scratch);
     world.getSolverInfo().set_m_numIterations(options.solverIterations);
@@ -149,7 +138,7 @@ export class HumanoidWorld {
 
     const { pelvis, thigh, shin, foot } = BODY;
     const pelvisShape = owner.own(new A.btSphereShape(pelvis.radius));
-    // Locked: zero inverse inertia and angular factor, the pelvis cannot rotate (SPEC §2).
+    // Locked: zero inverse inertia and angular factor, the pelvis cannot rotate (docs/MODEL.md §2).
     // Free: a solid sphere's inertia, turning in pitch like every other body.
     const pelvisInertia = (2 / 5) * pelvis.mass * pelvis.radius ** 2;
     const locked = options.pelvis === 'locked';
@@ -221,7 +210,7 @@ export class HumanoidWorld {
     Object.assign(this.torques, torques);
   }
 
-  /** Advances exactly one step of dt (SPEC §11: the default arguments would step 1/60 s). When a
+  /** Advances exactly one step of dt (docs/MODEL.md §11: the default arguments would step 1/60 s). When a
    *  limited joint may reach its limit, the step is split into substeps, each guarded (see limitGuard). */
   step(): void {
     if (this.options.limits === 'speculative') this.stepSpeculative();
@@ -330,14 +319,21 @@ export class HumanoidWorld {
 
   /** Poses for drawing: position and rotation [x,y,z,w] of each body, in a fixed order. */
   bodyPoses(out: Float64Array): void {
-    const bodies = [this.pelvis, this.leftThigh, this.rightThigh, this.leftShin, this.rightShin];
-    for (let i = 0; i < bodies.length; i++) {
-      const transform = bodies[i]!.body.getWorldTransform();
+    for (let i = 0; i < POSE_BODY_ORDER.length; i++) {
+      const transform = this[POSE_BODY_ORDER[i]!].body.getWorldTransform();
       const o = transform.getOrigin();
       const q = transform.getRotation();
-      out.set([o.x(), o.y(), o.z(), q.x(), q.y(), q.z(), q.w()], i * 7);
+      const at = i * POSE_STRIDE;
+      out[at] = o.x();
+      out[at + 1] = o.y();
+      out[at + 2] = o.z();
+      out[at + 3] = q.x();
+      out[at + 4] = q.y();
+      out[at + 5] = q.z();
+      out[at + 6] = q.w();
     }
   }
+
 
   /** Total angular momentum about the pitch axis (+ forward, as the joint angles) through the
    *  humanoid's centre of mass, kg·m²/s: each body's spin plus its orbit, Σ I·ω + m·(r − c) × v. */
@@ -409,7 +405,7 @@ export class HumanoidWorld {
     // Constraints and bodies leave the world before anything is freed.
     for (const hinge of [this.leftHip, this.rightHip, this.leftKnee, this.rightKnee]) this.world.removeConstraint(hinge);
     for (let i = this.bodies.length - 1; i >= 0; i--) this.world.removeRigidBody(this.bodies[i]!);
-    this.owner.freeAll();
+    this.owner.release();
   }
 
   /** The sagittal plane by Bullet's per-body factors: no sideways motion (linear X), no roll or
@@ -548,7 +544,7 @@ function nearLimit(joint: LimitedJoint, dt: number): boolean {
 }
 
 /** Bullet turns a limit on only once the joint is past it, so a fast joint overshoots by about one
- *  step of its angular velocity (SPEC §2). The guard predicts the coming (sub)step's angle from its
+ *  step of its angular velocity (docs/MODEL.md §2.1). The guard predicts the coming (sub)step's angle from its
  *  rate and the larger of the accelerations observed and due to the actuator torque; when it would
  *  pass a limit, the hinge's motor drives it to arrive exactly at the limit instead. */
 function limitGuard(joint: LimitedJoint, torque: number, dt: number): void {

@@ -1,18 +1,16 @@
 // One evaluation: genes → actuators → torques → physics → trace → fitness and diagnostics.
-// A fresh world per call, so the same input gives the same result bit for bit (SPEC §7).
-import { FALL_HEIGHT_FRACTION, FITNESS } from '../core/constants.ts';
+// A fresh world per call, so the same input gives the same result bit for bit (docs/MODEL.md §7.3).
+import { FALL_HEIGHT_FRACTION } from '../core/constants.ts';
 import { GaitAccumulator } from '../core/diagnostics.ts';
-import { FitnessAccumulator } from '../core/fitness.ts';
+import { FitnessAccumulator, evaluationFitness } from '../core/fitness.ts';
 import { createWalkerController } from '../core/genome.ts';
 import type { SimulationSettings } from '../core/settings.ts';
 import type { FitnessModules, GaitDiagnostics, IndividualType, TraceReference, TraceSample } from '../core/types.ts';
 import type { AmmoModule } from './ammo.ts';
+import { POSE_BODIES, POSE_STRIDE } from './body-layout.ts';
 import { HumanoidWorld } from './humanoid.ts';
 
-/** Floats per body per pose frame: position x, y, z and rotation x, y, z, w. */
-export const POSE_STRIDE = 7;
-/** Bodies per frame, in this order: pelvis, left thigh, right thigh, left shin+foot, right shin+foot. */
-export const POSE_BODIES = 5;
+export { POSE_BODIES, POSE_STRIDE };
 
 export interface SimulationOptions {
   /** Keep every step's sample (one per physics step: the samples the fitness reads). */
@@ -34,14 +32,6 @@ export interface SimulationResult {
   trace?: TraceSample[];
   /** Frames of POSE_BODIES × POSE_STRIDE floats; frame k is at time k·posesEvery·dt. */
   poses?: Float32Array;
-}
-
-/** The gait term: alternating touch-downs against FITNESS.targetCadence over the whole evaluation
- *  (capped at 1), times exp(−slip / distance) for feet that slide while down (slip, distance in m;
- *  the distance counts at least 1 m). */
-export function gaitTerm(diagnostics: GaitDiagnostics, seconds: number): number {
-  const cadence = Math.min(1, diagnostics.alternatingSteps / (FITNESS.targetCadence * seconds));
-  return cadence * Math.exp(-diagnostics.stanceSlip / Math.max(1, Math.abs(diagnostics.distance)));
 }
 
 /** Runs one evaluation. Genes and settings must be valid (see validateGenes, resolveSettings). */
@@ -99,7 +89,7 @@ export function simulate(
       type,
       genes: [...genes],
       settings,
-      fitness: fitness.fitness() * (settings.stopAtFall ? survived : 1) * (settings.gaitReward ? gaitTerm(diagnostics, settings.seconds) : 1),
+      fitness: evaluationFitness(fitness.fitness(), survived, diagnostics, settings),
       modules: fitness.modules(),
       diagnostics,
       reference,

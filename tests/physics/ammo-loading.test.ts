@@ -4,12 +4,16 @@ import { ammoPromise } from './ammo.ts';
 
 describe('loading ammo.js', () => {
   it("replaces exactly the imports that read the wall clock for Bullet's profiler", () => {
+    // Function expressions, as emscripten writes its imports: the silencer reads their source.
+    // biome-ignore lint/complexity/useArrowFunction: the source text is what is tested
     const clock = function () {
       return Date.now();
     };
+    // biome-ignore lint/complexity/useArrowFunction: the source text is what is tested
     const other = function () {
       return 42;
     };
+    // biome-ignore lint/complexity/useArrowFunction: the source text is what is tested
     const withArgument = function (a: number) {
       return Date.now() + a;
     };
