@@ -4,7 +4,7 @@ import type { EvolutionSettings } from '../core/evolution.ts';
 import { typeInfo } from '../core/genome.ts';
 import { GA_DEFAULTS, type GaSettings } from '../core/optimizers/ga.ts';
 import { CMAES_DEFAULTS, type CmaesSettings } from '../core/optimizers/cmaes.ts';
-import { DEFAULT_DT, DEFAULT_SETTINGS, resolveSettings, settingsForType, type SimulationSettings } from '../core/settings.ts';
+import { DEFAULT_SETTINGS, resolveSettings, settingsForType, type SimulationSettings } from '../core/settings.ts';
 import { INDIVIDUAL_TYPES, type IndividualType } from '../core/types.ts';
 import { parseIndividualType } from '../core/genome.ts';
 
@@ -54,6 +54,7 @@ export class EvolutionForm {
   /** Not on the form: kept from the settings last written, so that reading gives them back. */
   private solverIterations = DEFAULT_SETTINGS.solverIterations;
   private limits = DEFAULT_SETTINGS.limits;
+  private pelvis = DEFAULT_SETTINGS.pelvis;
   /** Fields that define a run: locked once it has generations. */
   private readonly runFields: (HTMLInputElement | HTMLSelectElement)[];
 
@@ -65,10 +66,11 @@ export class EvolutionForm {
       this.gaitReward,
     ];
     this.optimizer.addEventListener('change', () => this.showOptimizerFields());
-    // A new type starts at its own default step, with speculative limits.
+    // A new type starts from its own defaults (step, limits, and for type 7 its body), keeping the
+    // evaluation length, stop-at-fall and gait reward the user chose.
     this.type.addEventListener('change', () => {
-      this.stepsPerSecond.value = String(Number((1 / DEFAULT_DT[this.selectedType]).toPrecision(12)));
-      this.limits = 'speculative';
+      const keep = { seconds: Number(this.seconds.value) || undefined, stopAtFall: this.stopAtFall.checked, gaitReward: this.gaitReward.checked };
+      this.writeSimulation(settingsForType(this.selectedType, keep));
     });
     this.write({
       type: 3,
@@ -96,6 +98,7 @@ export class EvolutionForm {
           dt: 1 / hz,
           solverIterations: this.solverIterations,
           limits: this.limits,
+          pelvis: this.pelvis,
           torqueMode: this.torqueMode.value,
           phaseMode: this.phaseMode.value,
           knee: this.knee.value,
@@ -154,6 +157,7 @@ export class EvolutionForm {
     this.stepsPerSecond.value = String(Number((1 / s.dt).toPrecision(12)));
     this.solverIterations = s.solverIterations;
     this.limits = s.limits;
+    this.pelvis = s.pelvis;
     this.torqueMode.value = s.torqueMode;
     this.phaseMode.value = s.phaseMode;
     this.knee.value = s.knee;

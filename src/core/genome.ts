@@ -115,13 +115,13 @@ export function clampGenes(type: IndividualType, genes: readonly number[]): numb
  */
 export function decodeGenome(type: IndividualType, genes: readonly unknown[]): DecodedGenome {
   const info = typeInfo(type);
-  if (info.controller === 'stateMachine') throw new GenomeError(`type ${type} has no periodic actuators`);
+  if (info.controller === 'stateMachine' || info.controller === 'balance') throw new GenomeError(`type ${type} has no periodic actuators`);
   return decodePeriodic(type, info.controller, info.hasStartFunction, validateGenes(type, genes));
 }
 
 /**
  * The controller of any type, from its entry in src/core/individual-types.ts: the thesis's periodic
- * actuators (1–5) or the state machine (6).
+ * actuators (1–5) or a state machine (6, 7).
  * @throws GenomeError if the genes are invalid.
  */
 export function createWalkerController(type: IndividualType, genes: readonly unknown[], phaseMode: PhaseMode): WalkerController {

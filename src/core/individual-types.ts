@@ -3,10 +3,12 @@
 // is one entry here, and its number in IndividualType and INDIVIDUAL_TYPES (src/core/types.ts; the
 // compiler and tests/core/genome.test.ts check that they agree): the genome, the page, the CLI and
 // the optimisers read everything else from this table.
+import { BALANCE_GENES, createBalanceController, decodeBalance } from './controllers/balance.ts';
 import type { GeneSpec, WalkerController } from './controllers/controller.ts';
 import { createPeriodicController, decodePeriodic, periodicGenes } from './controllers/periodic.ts';
 import { STATE_MACHINE_GENES, createStateMachineController, decodeStateMachine } from './controllers/state-machine.ts';
 import type { OptimizerKind } from './optimizers/optimizer.ts';
+import type { SimulationSettings } from './settings.ts';
 import type { ActuatorKind, ControllerKind, IndividualType, PhaseMode } from './types.ts';
 
 export interface IndividualTypeSpec {
@@ -23,6 +25,12 @@ export interface IndividualTypeSpec {
   /** The optimiser that found the type's gallery walkers, which the page sets up when one is shown:
    *  the GA for the thesis's types, CMA-ES for type 6 (the GA found no gait there; docs/RESULTS.md). */
   readonly optimizer: OptimizerKind;
+  /** What a new run of the type simulates, over the thesis's settings (see settingsForType). dt:
+   *  the largest step at which the hips stay within 0.05 rad of their limits over whole evaluations
+   *  of random genomes at the largest torques, with speculative limits (32 per type and knee;
+   *  README "Joint limits": worst 0.034 rad at 1/100 s, 0.058 at 1/80 s); 1/120 s for the PD
+   *  controllers, tuned there. */
+  readonly simulation: Readonly<Partial<SimulationSettings>>;
   /** The controller for genes already checked against `genes` (see validateGenes). */
   createController(genes: readonly number[], phaseMode: PhaseMode): WalkerController;
 }
@@ -48,6 +56,7 @@ function periodicType(type: IndividualType, actuator: ActuatorKind, hasStartFunc
     hasStartFunction,
     genes: periodicGenes(actuator, hasStartFunction),
     optimizer: 'ga',
+    simulation: { dt: 1 / 100 },
     createController: (genes, phaseMode) => createPeriodicController(decodePeriodic(type, actuator, hasStartFunction, genes), phaseMode),
   });
 }
@@ -65,8 +74,20 @@ export const INDIVIDUAL_TYPE_TABLE: Readonly<Record<IndividualType, IndividualTy
     hasStartFunction: false,
     genes: STATE_MACHINE_GENES,
     optimizer: 'cmaes',
+    simulation: { dt: 1 / 120 },
     // The phase offset is the thesis's periodic notion: the state machine switches legs at touch-down.
     createController: (genes) => createStateMachineController(decodeStateMachine(genes)),
+  }),
+  7: frozen({
+    type: 7,
+    label: 'Type 7: balancing state machine for a free pelvis (beyond the thesis)',
+    controller: 'balance',
+    hasStartFunction: false,
+    genes: BALANCE_GENES,
+    optimizer: 'cmaes',
+    // Made for a pelvis that turns, internal torques and knees that bend one way.
+    simulation: { dt: 1 / 120, pelvis: 'free', torqueMode: 'joint', knee: 'anatomical' },
+    createController: (genes) => createBalanceController(decodeBalance(genes)),
   }),
 });
 

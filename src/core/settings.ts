@@ -1,5 +1,6 @@
 // Simulation settings: plain data shared by the CLI, the workers and the page.
-import type { IndividualType, PhaseMode, TorqueMode } from './types.ts';
+import { INDIVIDUAL_TYPE_TABLE } from './individual-types.ts';
+import { INDIVIDUAL_TYPES, type IndividualType, type PhaseMode, type TorqueMode } from './types.ts';
 
 export type KneeMode = 'thesis' | 'anatomical';
 
@@ -51,22 +52,16 @@ export const DEFAULT_SETTINGS: Readonly<SimulationSettings> = Object.freeze({
   pelvis: 'locked',
 });
 
-/** The physics step for a new run of each type, s, with speculative limits: the largest of 1/60,
- *  1/80, 1/100, 1/120 s at which the hips stay within 0.05 rad of their limits over whole evaluations
- *  of random genomes at the largest torques (32 per type and knee; measured, README "Joint limits":
- *  worst 0.034 rad at 1/100 s, 0.058 at 1/80 s). Type 6's PD controllers were tuned at 1/120 s. */
-export const DEFAULT_DT: Readonly<Record<IndividualType, number>> = Object.freeze({
-  1: 1 / 100,
-  2: 1 / 100,
-  3: 1 / 100,
-  4: 1 / 100,
-  5: 1 / 100,
-  6: 1 / 120,
-});
+/** The physics step of a new run of each type, s (its entry in src/core/individual-types.ts). */
+export const DEFAULT_DT: Readonly<Record<IndividualType, number>> = Object.freeze(
+  Object.fromEntries(INDIVIDUAL_TYPES.map((type) => [type, INDIVIDUAL_TYPE_TABLE[type].simulation.dt ?? DEFAULT_SETTINGS.dt])) as Record<IndividualType, number>,
+);
 
-/** Settings for a new run of `type`: its default step, the thesis's values for the rest, then `partial`. */
+/** Settings for a new run of `type`: speculative limits, the type's own defaults (its step, and for
+ *  type 7 a free pelvis with internal torques and anatomical knees), the thesis's values for the
+ *  rest, then `partial`. */
 export function settingsForType(type: IndividualType, partial: Partial<Record<keyof SimulationSettings, unknown>> = {}): SimulationSettings {
-  return resolveSettings({ dt: DEFAULT_DT[type], limits: 'speculative', ...stripUndefined(partial) });
+  return resolveSettings({ limits: 'speculative', ...INDIVIDUAL_TYPE_TABLE[type].simulation, ...stripUndefined(partial) });
 }
 
 export class SettingsError extends Error {

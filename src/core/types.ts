@@ -2,17 +2,19 @@
 
 export type Vec3 = [number, number, number];
 
-/** Individual types: 1–5 of thesis Table 6; 6 is beyond the thesis (a stance/swing state machine
- *  that senses its feet). Each is one entry of src/core/individual-types.ts. */
-export type IndividualType = 1 | 2 | 3 | 4 | 5 | 6;
+/** Individual types: 1–5 of thesis Table 6; 6 and 7 are beyond the thesis (stance/swing state
+ *  machines that sense their feet; 7 balances a free pelvis). Each is one entry of
+ *  src/core/individual-types.ts. */
+export type IndividualType = 1 | 2 | 3 | 4 | 5 | 6 | 7;
 /** The thesis's five types (Table 6). */
 export type ThesisType = 1 | 2 | 3 | 4 | 5;
 export const THESIS_TYPES: readonly ThesisType[] = [1, 2, 3, 4, 5];
-export const INDIVIDUAL_TYPES: readonly IndividualType[] = [1, 2, 3, 4, 5, 6];
+export const INDIVIDUAL_TYPES: readonly IndividualType[] = [1, 2, 3, 4, 5, 6, 7];
 
 export type ActuatorKind = 'generic' | 'doubleCosine' | 'fourier2' | 'fourier9';
-/** How a type turns its genes into torques: a periodic actuator of the thesis, or type 6's state machine. */
-export type ControllerKind = ActuatorKind | 'stateMachine';
+/** How a type turns its genes into torques: a periodic actuator of the thesis, type 6's state
+ *  machine, or type 7's balancing state machine. */
+export type ControllerKind = ActuatorKind | 'stateMachine' | 'balance';
 
 /** "seed": Δ = π/2 s as eq. 14 writes; "half-period": half the actuator's fundamental period. */
 export type PhaseMode = 'seed' | 'half-period';

@@ -68,7 +68,7 @@ function genesWith(type: IndividualType, values: Record<string, number>): number
 
 describe('typeInfo', () => {
   it('has the gene counts of docs/MODEL.md §5 (types 1–5: 12, 36, 34, 38, 66)', () => {
-    expect(INDIVIDUAL_TYPES.map((t) => typeInfo(t).geneCount)).toEqual([12, 36, 34, 38, 66, 16]);
+    expect(INDIVIDUAL_TYPES.map((t) => typeInfo(t).geneCount)).toEqual([12, 36, 34, 38, 66, 16, 16]);
     for (const t of INDIVIDUAL_TYPES) expect(typeInfo(t).genes).toHaveLength(typeInfo(t).geneCount);
   });
 
@@ -132,7 +132,7 @@ describe('typeInfo', () => {
     for (const t of INDIVIDUAL_TYPES) {
       const info = typeInfo(t);
       expect(info.type).toBe(t);
-      expect(info.optimizer).toBe(t === 6 ? 'cmaes' : 'ga');
+      expect(info.optimizer).toBe(t >= 6 ? 'cmaes' : 'ga');
       expect(Object.isFrozen(info) && Object.isFrozen(info.genes) && info.genes.every(Object.isFrozen)).toBe(true);
       const mid = info.genes.map((g) => (g.min + g.max) / 2);
       // Each entry's controller is the one createWalkerController builds.
@@ -143,6 +143,9 @@ describe('typeInfo', () => {
     }
     expect(Object.keys(INDIVIDUAL_TYPE_TABLE).map(Number)).toEqual([...INDIVIDUAL_TYPES]);
     expect(typeInfo(6).controller).toBe('stateMachine');
+    expect(typeInfo(7).controller).toBe('balance');
+    expect(typeInfo(7).simulation).toMatchObject({ pelvis: 'free', torqueMode: 'joint', knee: 'anatomical' });
+    expect(() => decodeGenome(7, typeInfo(7).genes.map((g) => g.min))).toThrow(new GenomeError('type 7 has no periodic actuators'));
     expect(() => decodeGenome(6, typeInfo(6).genes.map((g) => g.min))).toThrow(new GenomeError('type 6 has no periodic actuators'));
   });
 
@@ -162,9 +165,9 @@ describe('parseIndividualType', () => {
     expect(parseIndividualType('5')).toBe(5);
   });
 
-  it.each([0, 7, 2.5, '', 'x', '1.0', null, undefined, [1], {}])('rejects %j with a GenomeError', (value) => {
+  it.each([0, 8, 2.5, '', 'x', '1.0', null, undefined, [1], {}])('rejects %j with a GenomeError', (value) => {
     expect(() => parseIndividualType(value)).toThrow(GenomeError);
-    expect(() => parseIndividualType(value)).toThrow(/^individual type must be one of 1, 2, 3, 4, 5, 6, got /);
+    expect(() => parseIndividualType(value)).toThrow(/^individual type must be one of 1, 2, 3, 4, 5, 6, 7, got /);
   });
 });
 

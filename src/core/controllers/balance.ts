@@ -1,0 +1,144 @@
+// Type 7, beyond the thesis (its §8: with one more degree of freedom "a control system to manage
+// balance" is needed): a walker for the free pelvis, in the manner of SIMBICON's planar biped (Yin,
+// Loken, van de Panne 2007). A stance/swing state machine switched by foot contact, as type 6, with
+// three changes that let it balance a pelvis that turns:
+//  - the pelvis is held upright by a PD on its pitch in the world, and the stance hip applies the
+//    opposite of that torque and of the swing hip's (the only joint that can: the torques are
+//    internal, so the hips' reaction is what turns the pelvis);
+//  - the swing hip tracks a target angle of the thigh in the world, not relative to the pelvis,
+//    moved by the pelvis's distance from the stance foot and its speed (balance feedback);
+//  - the knees' targets are flexion only (the anatomical knee).
+import { FOOT_CONTACT } from '../constants.ts';
+import type { SegmentTorques, TraceSample } from '../types.ts';
+import type { GeneSpec } from './controller.ts';
+
+/** Largest torque at any joint, N·m: the thesis's largest actuator torque (its Table 4, 50 + 30). */
+export const BALANCE_TORQUE_LIMIT = 80;
+/** A half-cycle lasts at most this long, s, even without a touch-down (chosen). */
+export const BALANCE_MAX_HALF_CYCLE = 1.2;
+
+/** Gene layout and ranges (chosen). Angles in rad: thigh + = forward, knee − = flexion; the
+ *  pelvis target is its pitch in the world (+ = leaning forward). */
+export const BALANCE_GENES: readonly GeneSpec[] = [
+  { actuator: 'balance', name: 'bal.earlyDuration', group: 'Timing', segment: 'thigh', min: 0.05, max: 0.5 },
+  { actuator: 'balance', name: 'bal.swingThigh.early', group: 'Swing leg', segment: 'thigh', min: -0.3, max: 0.9 },
+  { actuator: 'balance', name: 'bal.swingThigh.late', group: 'Swing leg', segment: 'thigh', min: -0.3, max: 0.9 },
+  { actuator: 'balance', name: 'bal.swingKnee.early', group: 'Swing leg', segment: 'shin', min: -2, max: 0 },
+  { actuator: 'balance', name: 'bal.swingKnee.late', group: 'Swing leg', segment: 'shin', min: -2, max: 0 },
+  { actuator: 'balance', name: 'bal.stanceKnee.early', group: 'Stance leg', segment: 'shin', min: -1, max: 0 },
+  { actuator: 'balance', name: 'bal.stanceKnee.late', group: 'Stance leg', segment: 'shin', min: -1, max: 0 },
+  { actuator: 'balance', name: 'bal.feedback.distance', group: 'Balance', segment: 'thigh', min: -3, max: 3 },
+  { actuator: 'balance', name: 'bal.feedback.velocity', group: 'Balance', segment: 'thigh', min: -1.5, max: 1.5 },
+  { actuator: 'balance', name: 'bal.pelvis.target', group: 'Pelvis', segment: 'thigh', min: -0.3, max: 0.3 },
+  { actuator: 'balance', name: 'bal.pelvis.kp', group: 'Pelvis', segment: 'thigh', min: 20, max: 800 },
+  { actuator: 'balance', name: 'bal.pelvis.kd', group: 'Pelvis', segment: 'thigh', min: 0, max: 80 },
+  { actuator: 'balance', name: 'bal.hip.kp', group: 'Gains', segment: 'thigh', min: 20, max: 600 },
+  { actuator: 'balance', name: 'bal.hip.kd', group: 'Gains', segment: 'thigh', min: 0, max: 60 },
+  { actuator: 'balance', name: 'bal.knee.kp', group: 'Gains', segment: 'shin', min: 20, max: 400 },
+  { actuator: 'balance', name: 'bal.knee.kd', group: 'Gains', segment: 'shin', min: 0, max: 40 },
+];
+
+export interface BalanceParams {
+  earlyDuration: number;
+  swingThigh: [number, number];
+  swingKnee: [number, number];
+  stanceKnee: [number, number];
+  feedbackDistance: number;
+  feedbackVelocity: number;
+  pelvisTarget: number;
+  pelvisKp: number;
+  pelvisKd: number;
+  hipKp: number;
+  hipKd: number;
+  kneeKp: number;
+  kneeKd: number;
+}
+
+export function decodeBalance(genes: readonly number[]): BalanceParams {
+  const g = (i: number) => genes[i]!;
+  return {
+    earlyDuration: g(0),
+    swingThigh: [g(1), g(2)],
+    swingKnee: [g(3), g(4)],
+    stanceKnee: [g(5), g(6)],
+    feedbackDistance: g(7),
+    feedbackVelocity: g(8),
+    pelvisTarget: g(9),
+    pelvisKp: g(10),
+    pelvisKd: g(11),
+    hipKp: g(12),
+    hipKd: g(13),
+    kneeKp: g(14),
+    kneeKd: g(15),
+  };
+}
+
+const clamp = (torque: number) => Math.max(-BALANCE_TORQUE_LIMIT, Math.min(BALANCE_TORQUE_LIMIT, torque));
+
+/**
+ * The controller: call torquesAt once per physics step, in order, with the state at the step's
+ * start. Its torques are meant for joint mode (each acts on the child, its opposite on the parent).
+ */
+export function createBalanceController(params: BalanceParams) {
+  const torques: SegmentTorques = { leftThigh: 0, rightThigh: 0, leftShin: 0, rightShin: 0 };
+  const phase = { stance: 'left' as 'left' | 'right', elapsed: 0, switches: 0 };
+  let lastT: number | null = null;
+  const last = { pelvis: 0, leftThigh: 0, rightThigh: 0, leftKnee: 0, rightKnee: 0 };
+  const contact = { left: true, right: true };
+
+  return {
+    phase,
+    torquesAt(t: number, state?: TraceSample): SegmentTorques {
+      if (!state) return torques;
+      const dt = lastT === null ? 0 : t - lastT;
+      const j = state.joints;
+      const pelvis = state.pelvisPitch;
+      // The thighs' pitch in the world: the pelvis's plus the hip angle.
+      const leftThigh = pelvis + j.leftHip;
+      const rightThigh = pelvis + j.rightHip;
+      const rate = (now: number, before: number) => (dt > 0 ? (now - before) / dt : 0);
+      const pelvisRate = rate(pelvis, last.pelvis);
+      const leftThighRate = rate(leftThigh, last.leftThigh);
+      const rightThighRate = rate(rightThigh, last.rightThigh);
+      const leftKneeRate = rate(j.leftKnee, last.leftKnee);
+      const rightKneeRate = rate(j.rightKnee, last.rightKnee);
+      Object.assign(last, { pelvis, leftThigh, rightThigh, leftKnee: j.leftKnee, rightKnee: j.rightKnee });
+      lastT = t;
+
+      const touched = { left: false, right: false };
+      for (const side of ['left', 'right'] as const) {
+        const clearance = side === 'left' ? state.leftFootClearance : state.rightFootClearance;
+        if (contact[side] && clearance > FOOT_CONTACT.liftOffClearance) contact[side] = false;
+        else if (!contact[side] && clearance < FOOT_CONTACT.touchDownClearance) {
+          contact[side] = true;
+          touched[side] = true;
+        }
+      }
+      phase.elapsed += dt;
+      const swing = phase.stance === 'left' ? 'right' : 'left';
+      if ((phase.elapsed >= params.earlyDuration && touched[swing]) || phase.elapsed >= BALANCE_MAX_HALF_CYCLE) {
+        phase.stance = swing;
+        phase.elapsed = 0;
+        phase.switches++;
+      }
+      const k = phase.elapsed >= params.earlyDuration ? 1 : 0;
+      const left = phase.stance === 'left';
+      const stanceFoot = left ? state.leftFoot : state.rightFoot;
+      const distance = state.pelvis[2] - stanceFoot[2];
+      const swingTarget = params.swingThigh[k] + params.feedbackDistance * distance + params.feedbackVelocity * state.pelvisVelocity[2];
+
+      // The torque the pelvis needs comes first: the hips apply −(stance + swing) to it, so the
+      // swing hip gets what is left within the stance hip's limit.
+      const pelvisTorque = clamp(params.pelvisKp * (params.pelvisTarget - pelvis) - params.pelvisKd * pelvisRate);
+      const swingWanted = params.hipKp * (swingTarget - (left ? rightThigh : leftThigh)) - params.hipKd * (left ? rightThighRate : leftThighRate);
+      const swingTorque = Math.max(-BALANCE_TORQUE_LIMIT - pelvisTorque, Math.min(BALANCE_TORQUE_LIMIT - pelvisTorque, clamp(swingWanted)));
+      const stanceTorque = -pelvisTorque - swingTorque;
+      const knee = (target: number, angle: number, kneeRate: number) => clamp(params.kneeKp * (target - angle) - params.kneeKd * kneeRate);
+      torques.leftThigh = left ? stanceTorque : swingTorque;
+      torques.rightThigh = left ? swingTorque : stanceTorque;
+      torques.leftShin = knee(left ? params.stanceKnee[k] : params.swingKnee[k], j.leftKnee, leftKneeRate);
+      torques.rightShin = knee(left ? params.swingKnee[k] : params.stanceKnee[k], j.rightKnee, rightKneeRate);
+      return torques;
+    },
+  };
+}
