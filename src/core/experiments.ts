@@ -1,7 +1,7 @@
 // Named experiment configurations (issue "make it walk"): each is one measured change from another,
 // the thesis's values the default. Plain data, so the runner and the report read the same thing.
 import type { EvolutionSettings } from './evolution.ts';
-import { resolveSettings, type SimulationSettings } from './settings.ts';
+import { resolveSettings, settingsForType, type SimulationSettings } from './settings.ts';
 import type { IndividualType } from './types.ts';
 
 export interface ExperimentConfig {
@@ -85,6 +85,17 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     optimizerSettings: {},
     simulation: { ...WALK_SIMULATION, torqueMode: 'joint' },
     evaluations: 2_400,
+  },
+  'walk-free-pelvis': {
+    name: 'walk-free-pelvis',
+    description:
+      'Type 7 on a free pelvis with internal torques and anatomical knees (nothing external holds it up), CMA-ES, stop at a fall, gait term in F, 10 s evaluations.',
+    types: [7],
+    seeds: [1, 2, 3],
+    optimizer: 'cmaes',
+    optimizerSettings: {},
+    simulation: settingsForType(7, { stopAtFall: true, gaitReward: true, seconds: 10 }),
+    evaluations: 6_000,
   },
   'compare-ga': {
     name: 'compare-ga',
