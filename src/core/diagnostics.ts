@@ -50,7 +50,7 @@ export class GaitAccumulator {
       return;
     }
     this.finiteSampleCount++;
-    const pelvisY = sample.pelvis[1];
+    const pelvisY = sample.pelvisHeight;
     const pelvisZ = sample.pelvis[2];
     this.startZ ??= pelvisZ;
     this.lastZ = pelvisZ;

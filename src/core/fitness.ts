@@ -11,7 +11,7 @@ const C = FITNESS.sharpness;
 
 /** H, eq. 16: exp(−C·(h − h0)²), h the pelvis height, m; 1 while the pelvis keeps its start height. */
 export function heightTerm(sample: TraceSample, ref: TraceReference): number {
-  const dh = sample.pelvis[1] - ref.pelvisHeight;
+  const dh = sample.pelvisHeight - ref.pelvisHeight;
   return Math.exp(-C * dh * dh);
 }
 

@@ -16,6 +16,19 @@ export type LimitMode = 'motor' | 'speculative';
  *  (README "Free pelvis"); then nothing outside acts on it but gravity and the ground. */
 export type PelvisMode = 'locked' | 'free';
 
+/** A horizontal push on the pelvis centre: `force` N along +Z (forward; negative pushes back) from
+ *  `time` s for `duration` s. */
+export interface Push {
+  time: number;
+  force: number;
+  duration: number;
+}
+
+/** The steepest slope a run may have, degrees (chosen: steeper than any walker here manages). */
+export const MAX_SLOPE_DEGREES = 30;
+/** The largest push force, N (chosen: ten times the body's weight). */
+export const MAX_PUSH_FORCE = 3000;
+
 export interface SimulationSettings {
   /** Physics time step, s. */
   dt: number;
@@ -35,6 +48,11 @@ export interface SimulationSettings {
   gaitReward: boolean;
   limits: LimitMode;
   pelvis: PelvisMode;
+  /** Pushes during the evaluation, written "T:F:D" (s, N, s), comma-separated; "" for none. */
+  pushes: string;
+  /** The ground's tilt about X, degrees: + is uphill along +Z. Heights are measured from the
+   *  ground under the pelvis. */
+  slope: number;
 }
 
 /** The thesis's configuration, and what any setting missing from a link, file or saved run means:
@@ -50,6 +68,8 @@ export const DEFAULT_SETTINGS: Readonly<SimulationSettings> = Object.freeze({
   gaitReward: false,
   limits: 'motor',
   pelvis: 'locked',
+  pushes: '',
+  slope: 0,
 });
 
 /** The physics step of a new run of each type, s (its entry in src/core/individual-types.ts). */
@@ -102,7 +122,39 @@ export function resolveSettings(partial: Partial<Record<keyof SimulationSettings
     gaitReward: boolean(merged.gaitReward, 'gaitReward'),
     limits: choice(merged.limits, 'limits', CHOICES.limits),
     pelvis: choice(merged.pelvis, 'pelvis', CHOICES.pelvis),
+    pushes: pushText(merged.pushes),
+    slope: slopeDegrees(merged.slope),
   };
+}
+
+/** "T:F:D[,T:F:D…]" read into pushes, in time order; @throws SettingsError naming the bad part. */
+export function parsePushes(text: string): Push[] {
+  if (text.trim() === '') return [];
+  return text.split(',').map((part) => {
+    const fields = part.trim().split(':');
+    const numbers = fields.map((f) => (f.trim() === '' ? Number.NaN : Number(f)));
+    if (fields.length !== 3 || !numbers.every(Number.isFinite)) {
+      throw new SettingsError(`push '${part.trim()}' must be T:F:D (start s, force N, duration s), e.g. 5:150:0.2`);
+    }
+    const [time, force, duration] = numbers as [number, number, number];
+    if (time < 0) throw new SettingsError(`push '${part.trim()}' starts before 0 s`);
+    if (duration <= 0) throw new SettingsError(`push '${part.trim()}' must last more than 0 s`);
+    if (Math.abs(force) > MAX_PUSH_FORCE) throw new SettingsError(`push '${part.trim()}' is beyond ±${MAX_PUSH_FORCE} N`);
+    return { time, force, duration };
+  });
+}
+
+function pushText(value: unknown): string {
+  if (typeof value !== 'string') throw new SettingsError(`pushes must be text T:F:D[,T:F:D…], got '${String(value)}'`);
+  parsePushes(value);
+  return value.trim();
+}
+
+function slopeDegrees(value: unknown): number {
+  const n = typeof value === 'string' && value.trim() !== '' ? Number(value) : value;
+  if (typeof n !== 'number' || !Number.isFinite(n)) throw new SettingsError(`slope must be a number of degrees, got '${String(value)}'`);
+  if (Math.abs(n) > MAX_SLOPE_DEGREES) throw new SettingsError(`slope ${n}° is beyond ±${MAX_SLOPE_DEGREES}°`);
+  return n;
 }
 
 function stripUndefined<T extends object>(value: T): Partial<T> {

@@ -47,6 +47,8 @@ export interface TraceSample {
   pelvis: Vec3;
   /** Pelvis linear velocity, m/s. */
   pelvisVelocity: Vec3;
+  /** Height of the pelvis centre above the ground under it, m: pelvis[1] on level ground. */
+  pelvisHeight: number;
   /** Pelvis pitch in the world, rad, in the joint angles' sense (positive tips it forward, +Z):
    *  a segment's pitch is the pelvis's plus the joint angles down its chain. 0 with a locked pelvis. */
   pelvisPitch: number;

@@ -2,7 +2,7 @@
 // Seven segments in five rigid bodies: pelvis, two thighs, and each shin with its foot as one
 // compound body (the ankle is rigid, 0..0, so this is exact and cannot overrun; docs/MODEL.md §2.1).
 import { BODY, CONTACT, GRAVITY, JOINT_LIMITS } from '../core/constants.ts';
-import type { KneeMode, LimitMode, PelvisMode } from '../core/settings.ts';
+import { parsePushes, type KneeMode, type LimitMode, type PelvisMode, type Push } from '../core/settings.ts';
 import type { SegmentTorques, TorqueMode, TraceReference, TraceSample, Vec3 } from '../core/types.ts';
 import type { AmmoModule } from './ammo.ts';
 import { AmmoOwner } from './ammo-owner.ts';
@@ -45,6 +45,9 @@ export interface HumanoidOptions {
   torqueMode: TorqueMode;
   limits: LimitMode;
   pelvis: PelvisMode;
+  /** "T:F:D" pushes on the pelvis and the ground's tilt in degrees (see SimulationSettings). */
+  pushes: string;
+  slope: number;
   solverIterations: number;
   /** Physics step, s: the hip guard predicts one step ahead. */
   dt: number;
@@ -108,6 +111,9 @@ export class HumanoidWorld {
   private readonly bodies: RigidBody[] = [];
   private readonly torques: SegmentTorques = { leftThigh: 0, rightThigh: 0, leftShin: 0, rightShin: 0 };
   private readonly limited: LimitedJoint[] = [];
+  /** The tilted ground's unit normal; null on level ground (y = 0). */
+  private readonly groundNormal: Point | null;
+  private readonly pushList: Push[];
   /** Per body, in bodyPoses order: pelvis, left thigh, right thigh, left shin, right shin. */
   private readonly masses: BodyMass[] = [];
   /** Simulated time, s. */
@@ -131,8 +137,12 @@ export class HumanoidWorld {
     world.setGravity(this.scratch);
     world.getSolverInfo().set_m_numIterations(options.solverIterations);
 
-    // Ground: static plane y = 0.
-    this.scratch.setValue(0, 1, 0);
+    // Ground: a static plane through the origin, tilted about X by the slope (+ rises along +Z).
+    const slope = (options.slope * Math.PI) / 180;
+    this.groundNormal = options.slope === 0 ? null : [0, Math.cos(slope), -Math.sin(slope)];
+    this.pushList = parsePushes(options.pushes);
+    if (this.groundNormal) this.scratch.setValue(...this.groundNormal);
+    else this.scratch.setValue(0, 1, 0);
     const groundShape = owner.own(new A.btStaticPlaneShape(this.scratch, 0));
     if (options.ground ?? true) this.addBody(groundShape, 0, [0, 0, 0], [0, 0, 0], IDENTITY, CONTACT.groundFriction);
 
@@ -197,7 +207,7 @@ export class HumanoidWorld {
     const start = this.emptySample();
     this.sample(start, 0);
     this.reference = {
-      pelvisHeight: start.pelvis[1],
+      pelvisHeight: start.pelvisHeight,
       leftFootHeight: start.leftFoot[1],
       rightFootHeight: start.rightFoot[1],
       pelvisStartZ: start.pelvis[2],
@@ -267,6 +277,13 @@ export class HumanoidWorld {
     this.torque(this.rightShin.body, tq.rightShin);
     // The hips' reaction on the pelvis; a locked pelvis cannot turn, so it is left out there.
     if (joint && this.options.pelvis === 'free') this.torque(this.pelvis.body, -(tq.leftThigh + tq.rightThigh));
+    for (const push of this.pushList) {
+      // A (sub)step that starts within the push feels it for its whole length.
+      if (this.elapsed >= push.time - 1e-9 && this.elapsed < push.time + push.duration - 1e-9) {
+        this.scratch.setValue(0, 0, push.force);
+        this.pelvis.body.applyCentralForce(this.scratch);
+      }
+    }
   }
 
   /** One step of dt with the torques set and nothing else: no limit guard, no substeps, no reads.
@@ -286,6 +303,7 @@ export class HumanoidWorld {
     out.pelvisVelocity[0] = v.x();
     out.pelvisVelocity[1] = v.y();
     out.pelvisVelocity[2] = v.z();
+    out.pelvisHeight = this.groundNormal ? this.heightAboveGround(out.pelvis) : out.pelvis[1];
     out.leftFootClearance = this.readFoot(this.leftShin.body, out.leftFoot);
     out.rightFootClearance = this.readFoot(this.rightShin.body, out.rightFoot);
     const pelvisPitch = this.pitch(this.pelvis);
@@ -308,6 +326,7 @@ export class HumanoidWorld {
       pelvis: [0, 0, 0],
       pelvisVelocity: [0, 0, 0],
       pelvisPitch: 0,
+      pelvisHeight: 0,
       leftFoot: [0, 0, 0],
       rightFoot: [0, 0, 0],
       leftFootClearance: 0,
@@ -371,6 +390,14 @@ export class HumanoidWorld {
     }
     // The pitch axis is −X.
     return PITCH_AXIS[0] * momentum;
+  }
+
+  /** Total linear momentum along Z (forward), kg·m/s. */
+  linearMomentumZ(): number {
+    const bodies = [this.pelvis, this.leftThigh, this.rightThigh, this.leftShin, this.rightShin];
+    let momentum = 0;
+    for (let i = 0; i < bodies.length; i++) momentum += this.masses[i]!.mass * bodies[i]!.body.getLinearVelocity().z();
+    return momentum;
   }
 
   /** For tests of conservation laws: sets the whole humanoid turning rigidly in pitch at `rate`
@@ -533,7 +560,21 @@ export class HumanoidWorld {
     out[0] = o.x() + (back[0] + front[0]) / 2;
     out[1] = o.y() + (back[1] + front[1]) / 2;
     out[2] = o.z() + (back[2] + front[2]) / 2;
-    return o.y() + Math.min(back[1], front[1]) - BODY.foot.radius;
+    if (!this.groundNormal) return o.y() + Math.min(back[1], front[1]) - BODY.foot.radius;
+    const end = (r: Point): Point => [o.x() + r[0], o.y() + r[1], o.z() + r[2]];
+    return Math.min(this.distanceToGround(end(back)), this.distanceToGround(end(front))) - BODY.foot.radius;
+  }
+
+  /** Distance of a point from the tilted ground plane, m (+ above it). */
+  private distanceToGround(p: Point | Vec3): number {
+    const n = this.groundNormal!;
+    return p[1] * n[1] + p[2] * n[2];
+  }
+
+  /** Height of a point above the tilted ground directly under it (along Y), m. */
+  private heightAboveGround(p: Vec3): number {
+    const n = this.groundNormal!;
+    return p[1] + (p[2] * n[2]) / n[1];
   }
 }
 

@@ -81,7 +81,7 @@ export function simulate(
         poses.set(poseFrame, ((step + 1) / posesEvery) * poseFrame.length);
       }
       if (fitness.hasNonFinite) break;
-      if (settings.stopAtFall && sample.pelvis[1] < fallHeight) break;
+      if (settings.stopAtFall && sample.pelvisHeight < fallHeight) break;
     }
     const survived = taken / steps;
     const diagnostics = gait.result();

@@ -62,18 +62,25 @@ describe('share links', () => {
 
   it('are compact and readable', () => {
     const link = encodeShareLink(walkOf(1));
-    expect(link).toMatch(/^v1\/t=1\/s=4\/dt=0\.008333333333333333\/it=10\/tq=segment\/ph=seed\/kn=thesis\/fall=0\/gr=0\/lim=motor\/pv=locked\/g=/);
-    expect(link.length).toBeLessThan(330);
+    expect(link).toMatch(/^v1\/t=1\/s=4\/dt=0\.008333333333333333\/it=10\/tq=segment\/ph=seed\/kn=thesis\/fall=0\/gr=0\/lim=motor\/pv=locked\/push=\/sl=0\/g=/);
+    expect(link.length).toBeLessThan(350);
   });
 
   it('made before the limit and pelvis modes replay with the motor guard and locked pelvis they were made with', () => {
     const walk = walkOf(3);
-    const old = encodeShareLink(walk).replace('/lim=motor/pv=locked', '');
+    const old = encodeShareLink(walk).replace('/lim=motor/pv=locked/push=/sl=0', '');
     const decoded = decodeShareLink(old, walkOf(3, 2, resolveSettings({ limits: 'speculative', pelvis: 'free' })));
     expect(decoded.problems).toEqual([]);
     expect(decoded.walk.settings).toEqual(walk.settings);
     expect(decoded.walk.settings.limits).toBe('motor');
     expect(decoded.walk.settings.pelvis).toBe('locked');
+  });
+
+  it('carry pushes and a slope exactly', () => {
+    const walk: Walk = { ...walkOf(7), settings: resolveSettings({ pelvis: 'free', pushes: '5:150:0.2,12.5:-150:0.2', slope: -5 }) };
+    const decoded = decodeShareLink(encodeShareLink(walk), walkOf(3));
+    expect(decoded.problems).toEqual([]);
+    expect(decoded.walk).toEqual(walk);
   });
 
   it('read decimals strictly', () => {

@@ -27,6 +27,7 @@ export function sample(o: SampleOverrides = {}): TraceSample {
     pelvis: o.pelvis ?? [0, H0, 0],
     pelvisVelocity: o.pelvisVelocity ?? [0, 0, 0],
     pelvisPitch: 0,
+    pelvisHeight: (o.pelvis ?? [0, H0, 0])[1],
     leftFoot: o.leftFoot ?? [LEFT_X, 0.04, 0],
     rightFoot: o.rightFoot ?? [RIGHT_X, 0.04, 0],
     leftFootClearance: o.leftFootClearance ?? 0,

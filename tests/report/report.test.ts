@@ -37,7 +37,7 @@ function runFile(type: IndividualType, seed: number, bests: number[], optimizer:
       seed,
       optimizer,
       optimizerSettings: {},
-      simulation: { dt: 1 / 120, seconds: 10, solverIterations: 10, torqueMode: 'segment', phaseMode: 'seed', knee: 'anatomical', stopAtFall: true, gaitReward: true, limits: 'motor', pelvis: 'locked' },
+      simulation: { dt: 1 / 120, seconds: 10, solverIterations: 10, torqueMode: 'segment', phaseMode: 'seed', knee: 'anatomical', stopAtFall: true, gaitReward: true, limits: 'motor', pelvis: 'locked', pushes: '', slope: 0 },
       workers: 2,
     },
     history: h,
