@@ -1,6 +1,7 @@
 // What the page reads and writes as files: the presets gallery (public/presets.json), a genome as
 // JSON (src/core/walk-files.ts), and an evolution history as CSV. Pure: parse and format only.
 import type { EvolutionRun, EvolutionSettings } from '../core/evolution.ts';
+import { typeInfo } from '../core/genome.ts';
 import { message, walkFromEntry, type Walk } from '../core/walk-files.ts';
 
 export { GENOME_FILE_FORMAT, genomeJson, MAX_FILE_CHARACTERS, parseGenomeJson, walkFromEntry, type ReadWalk } from '../core/walk-files.ts';
@@ -46,10 +47,9 @@ export function parsePresets(data: unknown): { presets: Preset[]; skipped: strin
  *  form has them). */
 export type PresetSetup = Pick<EvolutionSettings, 'type' | 'optimizer' | 'simulation'>;
 
-/** The optimiser that found a type's presets: CMA-ES for the type-6 walker (the GA did not find a
- *  gait there), the GA for the thesis's types 1–5. */
+/** The optimiser that found a type's presets, from the type's entry (src/core/individual-types.ts). */
 export function presetOptimizer(type: Preset['type']): EvolutionSettings['optimizer'] {
-  return type === 6 ? 'cmaes' : 'ga';
+  return typeInfo(type).optimizer;
 }
 
 export function presetSetup(preset: Walk, optimizer = presetOptimizer(preset.type)): PresetSetup {

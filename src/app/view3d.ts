@@ -27,6 +27,8 @@ import {
   type Material,
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { median } from '../core/statistics.ts';
+import { disposeSceneResources } from './scene-resources.ts';
 import { BODY_SHAPES, POSE_BODY_ORDER, POSE_BODIES, POSE_STRIDE, poseFrameCount, type ShapePlacement } from './body-geometry.ts';
 
 /** Replay speeds offered, × real time. */
@@ -96,6 +98,7 @@ export class WalkerView {
   private frameRequest = 0;
   private readonly focus = new Vector3(0, 0.9, 0);
   private disposed = false;
+  private readonly resizeObserver: ResizeObserver;
   /** Called on every animation frame with the replay clock (main.ts throttles what it does with it). */
   onFrame: ((clock: Readonly<ReplayClock>) => void) | null = null;
   followCamera = true;
@@ -150,7 +153,8 @@ export class WalkerView {
     this.controls.listenToKeyEvents(this.canvas);
     this.canvas.tabIndex = 0;
 
-    new ResizeObserver(() => this.resize()).observe(container);
+    this.resizeObserver = new ResizeObserver(() => this.resize());
+    this.resizeObserver.observe(container);
     this.resize();
     this.frameRequest = requestAnimationFrame(this.animate);
   }
@@ -181,11 +185,19 @@ export class WalkerView {
     this.clock.time = Math.min(Math.max(0, time), this.clock.duration);
   }
 
+  /** Stops drawing and frees what the view holds: its observer, its GPU resources (geometries,
+   *  materials, textures, the shadow map), its WebGL context and its canvas. Safe to call twice. */
   dispose(): void {
+    if (this.disposed) return;
     this.disposed = true;
     cancelAnimationFrame(this.frameRequest);
+    this.resizeObserver.disconnect();
     this.controls.dispose();
+    disposeSceneResources(this.scene);
+    this.sun.shadow.dispose();
     this.renderer.dispose();
+    this.renderer.forceContextLoss();
+    this.canvas.remove();
   }
 
   /** The drawing-buffer scale now in use (1: full resolution). */
@@ -203,9 +215,9 @@ export class WalkerView {
     if (!this.options.adaptiveResolution || this.scaleStep === RESOLUTION_SCALES.length - 1) return;
     this.recentFrames.push(frameMs);
     if (this.recentFrames.length < FRAME_WINDOW) return;
-    const sorted = [...this.recentFrames].sort((a, b) => a - b);
+    const medianFrameMs = median(this.recentFrames);
     this.recentFrames.length = 0;
-    if (sorted[sorted.length >> 1]! > SLOW_FRAME_MS) {
+    if (medianFrameMs > SLOW_FRAME_MS) {
       this.scaleStep++;
       this.renderer.setPixelRatio(this.pixelRatio());
       this.resize();

@@ -5,7 +5,7 @@ import { createRun, generationsDone, type EvolutionRun, type EvolutionSettings }
 import { parseIndividualType } from '../core/genome.ts';
 import { OPTIMIZER_KINDS } from '../core/optimizers/registry.ts';
 import type { OptimizerKind } from '../core/optimizers/optimizer.ts';
-import { resolveSettings } from '../core/settings.ts';
+import { settingsForType } from '../core/settings.ts';
 import { EvaluatorPool } from '../../workers/pool.ts';
 import { defaultWorkerCount, spawnNodeWorker } from '../../workers/spawn-node.ts';
 import { CMAES_DEFAULTS } from '../core/optimizers/cmaes.ts';
@@ -68,11 +68,12 @@ runMain('evolve', async () => {
       const sigma = numberOption(args.sigma, 'sigma', (n) => n > 0 && n <= 1);
       if (sigma !== undefined) optimizerSettings.initialSigma = sigma;
     }
+    const type = parseIndividualType(Number(args.type));
     const settings: EvolutionSettings = {
-      type: parseIndividualType(Number(args.type)),
+      type,
       optimizer,
       optimizerSettings,
-      simulation: resolveSettings(simulationOverrides(args)),
+      simulation: settingsForType(type, simulationOverrides(args)),
       seed: numberOption(args.seed, 'seed', integer)!,
     };
     try {

@@ -34,7 +34,7 @@ runMain('report', async () => {
   const runsDirectory = args.runs ?? 'runs';
   const outDirectory = args.out ?? 'docs/results';
   const includePartial = args['include-partial'] ?? false;
-  const names = args.configs?.split(',').map((s) => s.trim()) ?? Object.keys(EXPERIMENTS);
+  const names = args.configs?.split(',').map((s) => s.trim()) ?? Object.keys(EXPERIMENTS).filter((n) => !EXPERIMENTS[n]!.forTests);
   for (const name of names) {
     if (!EXPERIMENTS[name]) throw new UsageError(`unknown config '${name}'; one of ${Object.keys(EXPERIMENTS).join(', ')}`);
   }
@@ -79,7 +79,7 @@ runMain('report', async () => {
   const startHeights: { ga?: number; cmaes?: number } = {};
   for (const [key, name] of [['ga', 'compare-ga'], ['cmaes', 'compare-cmaes']] as const) {
     const c = configs.find((x) => x.config === name);
-    if (!c || !c.runs.some((r) => usable(r, includePartial))) continue;
+    if (!c?.runs.some((r) => usable(r, includePartial))) continue;
     ammo ??= await loadAmmoNode();
     startHeights[key] = startHeight(ammo, EXPERIMENTS[name]!.simulation);
   }

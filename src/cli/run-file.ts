@@ -2,6 +2,7 @@
 // and the loop that advances a run through a worker pool.
 import { existsSync, readFileSync, renameSync, writeFileSync } from 'node:fs';
 import { RUN_FORMAT_VERSION, evolveGeneration, generationsDone, type EvolutionRun, type EvolutionSettings } from '../core/evolution.ts';
+import { formatDuration } from '../core/format.ts';
 import { InputError, parse, parseJsonText, runFileSchema, versionProblem } from '../core/schemas.ts';
 import { parseGenomeJson, type ReadWalk } from '../core/walk-files.ts';
 import type { EvaluatorPool } from '../../workers/pool.ts';
@@ -53,11 +54,18 @@ export function readWalkFile(path: string): ReadWalk {
   }
 }
 
-export function formatDuration(seconds: number): string {
-  if (!Number.isFinite(seconds)) return '?';
-  const s = Math.round(seconds);
-  return s >= 3600 ? `${Math.floor(s / 3600)}h${String(Math.floor((s % 3600) / 60)).padStart(2, '0')}m` : `${Math.floor(s / 60)}m${String(s % 60).padStart(2, '0')}s`;
+/** The worker count a run file was last written with (not part of determinism), or null. */
+export function readRunWorkers(path: string): number | null {
+  try {
+    const workers = JSON.parse(readFileSync(path, 'utf8'))?.settings?.workers;
+    return typeof workers === 'number' ? workers : null;
+  } catch {
+    return null;
+  }
 }
+
+/** The one duration format (src/core/format.ts), re-exported for the tools that import it from here. */
+export { formatDuration };
 
 export interface Progress {
   run: EvolutionRun;

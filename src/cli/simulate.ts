@@ -2,7 +2,7 @@
 //   [--from FILE.json]   (a genome file, a preset or an evolve run's best); --help lists every flag.
 import { classifyGait } from '../core/diagnostics.ts';
 import { parseIndividualType, validateGenes } from '../core/genome.ts';
-import { resolveSettings } from '../core/settings.ts';
+import { resolveSettings, settingsForType } from '../core/settings.ts';
 import { loadAmmoNode } from '../physics/ammo-node.ts';
 import { simulate } from '../physics/simulate.ts';
 import { INDIVIDUAL_TYPES } from '../core/types.ts';
@@ -40,7 +40,9 @@ runMain('simulate', async () => {
   // Keep what the user typed for the error message when a gene is not a number.
   const raw = args.genes?.split(',');
   const genes = validateGenes(type, genesValue.map((g, i) => (Number.isNaN(g) && raw ? raw[i] : g)));
-  const settings = resolveSettings({ ...fileSettings, ...simulationOverrides(args) });
+  // A file carries its settings (one without a dt means the old default); a new walk takes its type's.
+  const overrides = simulationOverrides(args);
+  const settings = args.from ? resolveSettings({ ...fileSettings, ...overrides }) : settingsForType(type, overrides);
   const ammo = await loadAmmoNode();
   const result = simulate(ammo, type, genes, settings, { trace: args.trace ?? false });
   if (args.json) {

@@ -19,11 +19,16 @@ const HELP: Partial<Record<SettingName, { help: string; value?: string }>> = {
   knee: { help: "thesis (free, −π..π) or anatomical (flexion only)", value: 'MODE' },
   stopAtFall: { help: 'end an evaluation at the first fall' },
   gaitReward: { help: 'multiply F by the gait term' },
+  limits: { help: 'how the joint limits are held: motor or speculative', value: 'MODE' },
+  pelvis: { help: "locked (the thesis's) or free (turns in pitch)", value: 'MODE' },
+  pushes: { help: "pushes on the pelvis, 'T:F:D,…' (s, N, s)", value: 'LIST' },
+  slope: { help: 'ground slope, degrees', value: 'DEG' },
 };
 
 const kebab = (name: string) => name.replace(/[A-Z]/g, (c) => `-${c.toLowerCase()}`);
 
-function flagName(setting: SettingName): string {
+/** The flag of a setting, e.g. torqueMode → torque, stopAtFall → stop-at-fall. */
+export function flagName(setting: SettingName): string {
   return FLAG_NAMES[setting] ?? kebab(setting);
 }
 

@@ -1,5 +1,5 @@
-// Gait diagnostics beside the fitness (SPEC §6, beyond the thesis): distance, speed, steps, falls.
-// They tell a walk from a slide or a fall, which F alone does not (SPEC §7 findings).
+// Gait diagnostics beside the fitness (docs/MODEL.md §6, beyond the thesis): distance, speed, steps, falls.
+// They tell a walk from a slide or a fall, which F alone does not (docs/MODEL.md §12).
 
 import { FALL_HEIGHT_FRACTION, FOOT_CONTACT } from './constants.ts';
 import { sampleIsFinite } from './fitness.ts';
@@ -50,7 +50,7 @@ export class GaitAccumulator {
       return;
     }
     this.finiteSampleCount++;
-    const pelvisY = sample.pelvis[1];
+    const pelvisY = sample.pelvisHeight;
     const pelvisZ = sample.pelvis[2];
     this.startZ ??= pelvisZ;
     this.lastZ = pelvisZ;
@@ -124,6 +124,26 @@ export class GaitAccumulator {
   }
 }
 
+/** The diagnostics of no evaluation (a genome that could not be evaluated): every measure 0, no fall. */
+export function emptyGaitDiagnostics(): GaitDiagnostics {
+  return {
+    distance: 0,
+    meanSpeed: 0,
+    steps: 0,
+    leftTouchdowns: 0,
+    rightTouchdowns: 0,
+    alternatingSteps: 0,
+    airborneFootFraction: 0,
+    flightFraction: 0,
+    stanceSlip: 0,
+    fallTime: null,
+    minPelvisHeight: 0,
+    duration: 0,
+    samples: 0,
+    nonFinite: false,
+  };
+}
+
 /** The diagnostics of a recorded trace; identical to streaming the same samples. */
 export function gaitFromTrace(trace: readonly TraceSample[], ref: TraceReference): GaitDiagnostics {
   const accumulator = new GaitAccumulator(ref);
@@ -133,7 +153,7 @@ export function gaitFromTrace(trace: readonly TraceSample[], ref: TraceReference
 
 export type GaitClass = 'walking' | 'sliding' | 'shuffling' | 'hopping' | 'kneeling' | 'standing' | 'fallen';
 
-/** Thresholds that tell gaits apart (chosen; SPEC §7 and issue "make it walk"). */
+/** Thresholds that tell gaits apart (chosen; docs/MODEL.md §6, docs/RESULTS.md). */
 export const GAIT_CLASSES = {
   /** Below this distance, m, over the evaluation the walker stands (or rocks) in place. */
   standingDistance: 0.5,

@@ -20,6 +20,7 @@ const QUOTE_LENGTH = 32;
 
 /** Text as a message may show it: control characters and unreadable bytes as '?', at most `max` characters. */
 export function printableText(text: string, max = 800): string {
+  // biome-ignore lint/suspicious/noControlCharactersInRegex: control characters are what it removes
   const clean = text.replace(/[\u0000-\u001f\u007f-\u009f\ufffd\ud800-\udfff]/g, '?');
   return clean.length > max ? `${clean.slice(0, max)}…` : clean;
 }

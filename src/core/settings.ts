@@ -1,7 +1,33 @@
 // Simulation settings: plain data shared by the CLI, the workers and the page.
-import type { PhaseMode, TorqueMode } from './types.ts';
+import { INDIVIDUAL_TYPE_TABLE } from './individual-types.ts';
+import { INDIVIDUAL_TYPES, type IndividualType, type PhaseMode, type TorqueMode } from './types.ts';
 
 export type KneeMode = 'thesis' | 'anatomical';
+
+/** How the joint limits are held (README "Joint limits"). "motor": the hinge motor brakes a joint
+ *  predicted to pass its limit, and a step that may reach a limit is split in three (the first
+ *  method; every run, link and preset made before "speculative" uses it). "speculative": each step,
+ *  each limited joint's nearer limit is armed ahead of time as a one-sided bound on its rate, so it
+ *  lands on the limit and never pulls towards it; only steps where a joint moves fast are split. */
+export type LimitMode = 'motor' | 'speculative';
+
+/** "locked": the thesis's pelvis, which cannot rotate (an external torque holds it upright).
+ *  "free": the pelvis turns freely in pitch and the whole humanoid moves in its sagittal plane
+ *  (README "Free pelvis"); then nothing outside acts on it but gravity and the ground. */
+export type PelvisMode = 'locked' | 'free';
+
+/** A horizontal push on the pelvis centre: `force` N along +Z (forward; negative pushes back) from
+ *  `time` s for `duration` s. */
+export interface Push {
+  time: number;
+  force: number;
+  duration: number;
+}
+
+/** The steepest slope a run may have, degrees (chosen: steeper than any walker here manages). */
+export const MAX_SLOPE_DEGREES = 30;
+/** The largest push force, N (chosen: ten times the body's weight). */
+export const MAX_PUSH_FORCE = 3000;
 
 export interface SimulationSettings {
   /** Physics time step, s. */
@@ -12,17 +38,25 @@ export interface SimulationSettings {
   seconds: number;
   torqueMode: TorqueMode;
   phaseMode: PhaseMode;
-  /** "thesis": knee free over −π..π; "anatomical": flexion only (beyond the thesis, SPEC §7). */
+  /** "thesis": knee free over −π..π; "anatomical": flexion only (beyond the thesis, docs/MODEL.md §2.3). */
   knee: KneeMode;
   /** End the evaluation at the first fall; fitness modules then average over the time survived
-   *  and are scaled by the fraction of the evaluation survived (beyond the thesis, SPEC §7). */
+   *  and are scaled by the fraction of the evaluation survived (beyond the thesis, docs/MODEL.md §6). */
   stopAtFall: boolean;
   /** Multiply F by the gait term: alternating touch-downs against a target cadence, capped at 1
-   *  (beyond the thesis, issue "make it walk"). */
+   *  (beyond the thesis, docs/MODEL.md §6). */
   gaitReward: boolean;
+  limits: LimitMode;
+  pelvis: PelvisMode;
+  /** Pushes during the evaluation, written "T:F:D" (s, N, s), comma-separated; "" for none. */
+  pushes: string;
+  /** The ground's tilt about X, degrees: + is uphill along +Z. Heights are measured from the
+   *  ground under the pelvis. */
+  slope: number;
 }
 
-/** The thesis's configuration. dt: the largest step at which the joint limits hold (measured, README). */
+/** The thesis's configuration, and what any setting missing from a link, file or saved run means:
+ *  dt is 1/120 s, the default before per-type steps, so that everything made before replays exactly. */
 export const DEFAULT_SETTINGS: Readonly<SimulationSettings> = Object.freeze({
   dt: 1 / 120,
   solverIterations: 10,
@@ -32,7 +66,23 @@ export const DEFAULT_SETTINGS: Readonly<SimulationSettings> = Object.freeze({
   knee: 'thesis',
   stopAtFall: false,
   gaitReward: false,
+  limits: 'motor',
+  pelvis: 'locked',
+  pushes: '',
+  slope: 0,
 });
+
+/** The physics step of a new run of each type, s (its entry in src/core/individual-types.ts). */
+export const DEFAULT_DT: Readonly<Record<IndividualType, number>> = Object.freeze(
+  Object.fromEntries(INDIVIDUAL_TYPES.map((type) => [type, INDIVIDUAL_TYPE_TABLE[type].simulation.dt ?? DEFAULT_SETTINGS.dt])) as Record<IndividualType, number>,
+);
+
+/** Settings for a new run of `type`: speculative limits, the type's own defaults (its step, and for
+ *  type 7 a free pelvis with internal torques and anatomical knees), the thesis's values for the
+ *  rest, then `partial`. */
+export function settingsForType(type: IndividualType, partial: Partial<Record<keyof SimulationSettings, unknown>> = {}): SimulationSettings {
+  return resolveSettings({ limits: 'speculative', ...INDIVIDUAL_TYPE_TABLE[type].simulation, ...stripUndefined(partial) });
+}
 
 export class SettingsError extends Error {
   override name = 'SettingsError';
@@ -42,6 +92,8 @@ const CHOICES = {
   torqueMode: ['segment', 'joint'],
   phaseMode: ['seed', 'half-period'],
   knee: ['thesis', 'anatomical'],
+  limits: ['motor', 'speculative'],
+  pelvis: ['locked', 'free'],
 } as const;
 
 /** Fills defaults and checks every field; throws SettingsError with a one-line message. */
@@ -68,7 +120,41 @@ export function resolveSettings(partial: Partial<Record<keyof SimulationSettings
     knee: choice(merged.knee, 'knee', CHOICES.knee),
     stopAtFall: boolean(merged.stopAtFall, 'stopAtFall'),
     gaitReward: boolean(merged.gaitReward, 'gaitReward'),
+    limits: choice(merged.limits, 'limits', CHOICES.limits),
+    pelvis: choice(merged.pelvis, 'pelvis', CHOICES.pelvis),
+    pushes: pushText(merged.pushes),
+    slope: slopeDegrees(merged.slope),
   };
+}
+
+/** "T:F:D[,T:F:D…]" read into pushes, in time order; @throws SettingsError naming the bad part. */
+export function parsePushes(text: string): Push[] {
+  if (text.trim() === '') return [];
+  return text.split(',').map((part) => {
+    const fields = part.trim().split(':');
+    const numbers = fields.map((f) => (f.trim() === '' ? Number.NaN : Number(f)));
+    if (fields.length !== 3 || !numbers.every(Number.isFinite)) {
+      throw new SettingsError(`push '${part.trim()}' must be T:F:D (start s, force N, duration s), e.g. 5:150:0.2`);
+    }
+    const [time, force, duration] = numbers as [number, number, number];
+    if (time < 0) throw new SettingsError(`push '${part.trim()}' starts before 0 s`);
+    if (duration <= 0) throw new SettingsError(`push '${part.trim()}' must last more than 0 s`);
+    if (Math.abs(force) > MAX_PUSH_FORCE) throw new SettingsError(`push '${part.trim()}' is beyond ±${MAX_PUSH_FORCE} N`);
+    return { time, force, duration };
+  });
+}
+
+function pushText(value: unknown): string {
+  if (typeof value !== 'string') throw new SettingsError(`pushes must be text T:F:D[,T:F:D…], got '${String(value)}'`);
+  parsePushes(value);
+  return value.trim();
+}
+
+function slopeDegrees(value: unknown): number {
+  const n = typeof value === 'string' && value.trim() !== '' ? Number(value) : value;
+  if (typeof n !== 'number' || !Number.isFinite(n)) throw new SettingsError(`slope must be a number of degrees, got '${String(value)}'`);
+  if (Math.abs(n) > MAX_SLOPE_DEGREES) throw new SettingsError(`slope ${n}° is beyond ±${MAX_SLOPE_DEGREES}°`);
+  return n;
 }
 
 function stripUndefined<T extends object>(value: T): Partial<T> {

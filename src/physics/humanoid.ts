@@ -1,11 +1,12 @@
-// The world and the humanoid of SPEC §2 in ammo.js: build, drive, read, free.
+// The world and the humanoid of docs/MODEL.md §2 in ammo.js: build, drive, read, free.
 // Seven segments in five rigid bodies: pelvis, two thighs, and each shin with its foot as one
-// compound body (the ankle is rigid, 0..0, so this is exact and cannot overrun; SPEC §2 table).
+// compound body (the ankle is rigid, 0..0, so this is exact and cannot overrun; docs/MODEL.md §2.1).
 import { BODY, CONTACT, GRAVITY, JOINT_LIMITS } from '../core/constants.ts';
-import type { KneeMode } from '../core/settings.ts';
-import type { JointAngles, SegmentTorques, TorqueMode, TraceReference, TraceSample, Vec3 } from '../core/types.ts';
+import { parsePushes, type KneeMode, type LimitMode, type PelvisMode, type Push } from '../core/settings.ts';
+import type { SegmentTorques, TorqueMode, TraceReference, TraceSample, Vec3 } from '../core/types.ts';
 import type { AmmoModule } from './ammo.ts';
-import { ANKLE_HEIGHT, HIP_HEIGHT, KNEE_HEIGHT, SHIN_FOOT } from './body-layout.ts';
+import { AmmoOwner } from './ammo-owner.ts';
+import { ANKLE_HEIGHT, HIP_HEIGHT, KNEE_HEIGHT, POSE_BODY_ORDER, POSE_STRIDE, SHIN_FOOT } from './body-layout.ts';
 import { capsuleInertia } from './inertia.ts';
 import { IDENTITY, axisAngle, conjugate, multiply, pitchOf, rotate, rotateInto, wrapAngle, type Point, type Quat } from './rotation.ts';
 
@@ -13,9 +14,9 @@ type Ammo = AmmoModule;
 type RigidBody = InstanceType<Ammo['btRigidBody']>;
 type Hinge = InstanceType<Ammo['btHingeConstraint']>;
 
-/** Bullet's DISABLE_DEACTIVATION: applyTorque does not wake a sleeping body (SPEC §11). */
+/** Bullet's DISABLE_DEACTIVATION: applyTorque does not wake a sleeping body (docs/MODEL.md §11). */
 const DISABLE_DEACTIVATION = 4;
-/** Hinge limit softness, bias, relaxation: all five arguments, or Bullet gives NaN (SPEC §11). */
+/** Hinge limit softness, bias, relaxation: all five arguments, or Bullet gives NaN (docs/MODEL.md §11). */
 const LIMIT_SOFTNESS = 0.9;
 const LIMIT_BIAS = 0.3;
 const LIMIT_RELAXATION = 1.0;
@@ -25,19 +26,40 @@ const GUARD_MAX_IMPULSE = 100;
  *  (chosen, measured: README "Joint limits"). */
 const LIMIT_SUBSTEPS = 3;
 const LIMIT_SUBSTEP_MARGIN = 0.05;
+/** Speculative limits: the small distance (rad) past the joint's angle at which Bullet's limit is
+ *  set so that it is active now, and the solver's error reduction that scales its target rate
+ *  (Bullet's default ERP, 0.2). */
+const SPECULATIVE_OFFSET = 1e-3;
+const SOLVER_ERP = 0.2;
+/** Speculative limits: a step in which a limited joint may move more than this (rad) is split in
+ *  LIMIT_SUBSTEPS (chosen, measured: README "Joint limits"). */
+const FAST_STEP = 0.2;
 
 /** Hinge axis in world: −X, so that a positive angle or torque swings the child segment forward. */
 const PITCH_AXIS: Point = [-1, 0, 0];
 /** Joint frame: Bullet's hinge turns about the frame's Z; this rotation takes Z to −X. */
 const JOINT_FRAME: Quat = axisAngle([0, 1, 0], -Math.PI / 2);
 
-
 export interface HumanoidOptions {
   knee: KneeMode;
   torqueMode: TorqueMode;
+  limits: LimitMode;
+  pelvis: PelvisMode;
+  /** "T:F:D" pushes on the pelvis and the ground's tilt in degrees (see SimulationSettings). */
+  pushes: string;
+  slope: number;
   solverIterations: number;
   /** Physics step, s: the hip guard predicts one step ahead. */
   dt: number;
+  /** For tests of conservation laws: gravity (m/s², default the model's) and whether there is ground. */
+  gravity?: number;
+  ground?: boolean;
+}
+
+/** Mass (kg) and moment of inertia about the pitch axis through the centre of mass (kg·m²) of a body. */
+interface BodyMass {
+  mass: number;
+  pitchInertia: number;
 }
 
 /** A hinge with limits that the guard keeps: its state as last read. */
@@ -62,20 +84,6 @@ interface Segment {
   body: RigidBody;
   /** Pitch at start, rad. */
   startPitch: number;
-}
-
-/** Frees ammo objects in reverse order of creation. */
-class AmmoOwner {
-  private readonly owned: unknown[] = [];
-  constructor(private readonly ammo: Ammo) {}
-  own<T>(object: T): T {
-    this.owned.push(object);
-    return object;
-  }
-  freeAll(): void {
-    for (let i = this.owned.length - 1; i >= 0; i--) this.ammo.destroy(this.owned[i]);
-    this.owned.length = 0;
-  }
 }
 
 /** One world with one humanoid. Create, step, read, then `destroy()`: it owns every ammo object. */
@@ -103,6 +111,11 @@ export class HumanoidWorld {
   private readonly bodies: RigidBody[] = [];
   private readonly torques: SegmentTorques = { leftThigh: 0, rightThigh: 0, leftShin: 0, rightShin: 0 };
   private readonly limited: LimitedJoint[] = [];
+  /** The tilted ground's unit normal; null on level ground (y = 0). */
+  private readonly groundNormal: Point | null;
+  private readonly pushList: Push[];
+  /** Per body, in bodyPoses order: pelvis, left thigh, right thigh, left shin, right shin. */
+  private readonly masses: BodyMass[] = [];
   /** Simulated time, s. */
   private elapsed = 0;
   private destroyed = false;
@@ -112,25 +125,35 @@ export class HumanoidWorld {
     private readonly options: HumanoidOptions,
   ) {
     const A = ammo;
-    const owner = (this.owner = new AmmoOwner(ammo));
+    const owner = new AmmoOwner(ammo);
+    this.owner = owner;
     const config = owner.own(new A.btDefaultCollisionConfiguration());
     const dispatcher = owner.own(new A.btCollisionDispatcher(config));
     const broadphase = owner.own(new A.btDbvtBroadphase());
     const solver = owner.own(new A.btSequentialImpulseConstraintSolver());
-    const world = (this.world = owner.own(new A.btDiscreteDynamicsWorld(dispatcher, broadphase, solver, config)));
-    this.scratch = owner.own(new A.btVector3(0, -GRAVITY, 0));
+    const world = owner.own(new A.btDiscreteDynamicsWorld(dispatcher, broadphase, solver, config));
+    this.world = world;
+    this.scratch = owner.own(new A.btVector3(0, -(options.gravity ?? GRAVITY), 0));
     world.setGravity(this.scratch);
     world.getSolverInfo().set_m_numIterations(options.solverIterations);
 
-    // Ground: static plane y = 0.
-    this.scratch.setValue(0, 1, 0);
+    // Ground: a static plane through the origin, tilted about X by the slope (+ rises along +Z).
+    const slope = (options.slope * Math.PI) / 180;
+    this.groundNormal = options.slope === 0 ? null : [0, Math.cos(slope), -Math.sin(slope)];
+    this.pushList = parsePushes(options.pushes);
+    if (this.groundNormal) this.scratch.setValue(...this.groundNormal);
+    else this.scratch.setValue(0, 1, 0);
     const groundShape = owner.own(new A.btStaticPlaneShape(this.scratch, 0));
-    this.addBody(groundShape, 0, [0, 0, 0], [0, 0, 0], IDENTITY, CONTACT.groundFriction);
+    if (options.ground ?? true) this.addBody(groundShape, 0, [0, 0, 0], [0, 0, 0], IDENTITY, CONTACT.groundFriction);
 
     const { pelvis, thigh, shin, foot } = BODY;
     const pelvisShape = owner.own(new A.btSphereShape(pelvis.radius));
-    // Zero inverse inertia and angular factor: the pelvis cannot rotate (SPEC §2).
-    this.pelvis = this.segment(pelvisShape, pelvis.mass, [0, 0, 0], [0, HIP_HEIGHT, 0], IDENTITY, true);
+    // Locked: zero inverse inertia and angular factor, the pelvis cannot rotate (docs/MODEL.md §2).
+    // Free: a solid sphere's inertia, turning in pitch like every other body.
+    const pelvisInertia = (2 / 5) * pelvis.mass * pelvis.radius ** 2;
+    const locked = options.pelvis === 'locked';
+    this.pelvis = this.segment(pelvisShape, pelvis.mass, [pelvisInertia, pelvisInertia, pelvisInertia], [0, HIP_HEIGHT, 0], IDENTITY, locked);
+    this.masses.push({ mass: pelvis.mass, pitchInertia: locked ? Infinity : pelvisInertia });
 
     const thighInertia = capsuleInertia(thigh.mass, thigh.radius, thigh.length);
     const thighAboutHip = thighInertia.transverse + thigh.mass * (thigh.length / 2) ** 2;
@@ -141,6 +164,7 @@ export class HumanoidWorld {
     // Facing +Z with Y up, the left side is +X.
     this.leftThigh = this.segment(thighShape, thigh.mass, thighInertiaLocal, [side, thighCentreY, 0], IDENTITY);
     this.rightThigh = this.segment(thighShape, thigh.mass, thighInertiaLocal, [-side, thighCentreY, 0], IDENTITY);
+    this.masses.push({ mass: thigh.mass, pitchInertia: thighInertia.transverse }, { mass: thigh.mass, pitchInertia: thighInertia.transverse });
 
     // Shin and foot: one compound body at its exact centre of mass and principal axes.
     const { frame, toLocal, shinOffset, footOffset, footSegment } = SHIN_FOOT;
@@ -159,6 +183,9 @@ export class HumanoidWorld {
     const shinCentre = (x: number): Point => [x, ANKLE_HEIGHT + frame.y, frame.z];
     this.leftShin = this.segment(shinFootShape, frame.mass, frame.inertia, shinCentre(side), shinRotation);
     this.rightShin = this.segment(shinFootShape, frame.mass, frame.inertia, shinCentre(-side), shinRotation);
+    // The shin+foot's principal frame is turned about X only, so X stays a principal axis.
+    this.masses.push({ mass: frame.mass, pitchInertia: frame.inertia[0] }, { mass: frame.mass, pitchInertia: frame.inertia[0] });
+    if (!locked) this.keepInSagittalPlane();
 
     const hip = JOINT_LIMITS.hip;
     this.leftHip = this.hinge(this.pelvis, this.leftThigh, [side, HIP_HEIGHT, 0], hip);
@@ -180,7 +207,7 @@ export class HumanoidWorld {
     const start = this.emptySample();
     this.sample(start, 0);
     this.reference = {
-      pelvisHeight: start.pelvis[1],
+      pelvisHeight: start.pelvisHeight,
       leftFootHeight: start.leftFoot[1],
       rightFootHeight: start.rightFoot[1],
       pelvisStartZ: start.pelvis[2],
@@ -193,9 +220,14 @@ export class HumanoidWorld {
     Object.assign(this.torques, torques);
   }
 
-  /** Advances exactly one step of dt (SPEC §11: the default arguments would step 1/60 s). When a
+  /** Advances exactly one step of dt (docs/MODEL.md §11: the default arguments would step 1/60 s). When a
    *  limited joint may reach its limit, the step is split into substeps, each guarded (see limitGuard). */
   step(): void {
+    if (this.options.limits === 'speculative') this.stepSpeculative();
+    else this.stepWithMotorGuard();
+  }
+
+  private stepWithMotorGuard(): void {
     const dt = this.options.dt;
     let near = false;
     for (const joint of this.limited) {
@@ -205,13 +237,8 @@ export class HumanoidWorld {
     const substeps = near ? LIMIT_SUBSTEPS : 1;
     const subDt = dt / substeps;
     const tq = this.torques;
-    const joint = this.options.torqueMode === 'joint';
     for (let k = 0; k < substeps; k++) {
-      this.torque(this.leftThigh.body, tq.leftThigh - (joint ? tq.leftShin : 0));
-      this.torque(this.rightThigh.body, tq.rightThigh - (joint ? tq.rightShin : 0));
-      this.torque(this.leftShin.body, tq.leftShin);
-      this.torque(this.rightShin.body, tq.rightShin);
-      // The pelvis's reaction (joint mode) has no effect: it cannot rotate.
+      this.applyActuatorTorques();
       for (const limited of this.limited) {
         if (k > 0) this.read(limited);
         limitGuard(limited, tq[limited.torque], subDt);
@@ -219,6 +246,52 @@ export class HumanoidWorld {
       this.world.stepSimulation(subDt, 0);
       this.elapsed += subDt;
     }
+  }
+
+  /** A step with speculative limits: each limited joint's nearer limit bounds its rate to what
+   *  reaches the limit at the step's end; a step in which a joint moves fast is split. */
+  private stepSpeculative(): void {
+    const dt = this.options.dt;
+    let fast = false;
+    for (const joint of this.limited) {
+      this.read(joint);
+      fast ||= Math.abs(joint.velocity) * dt + Math.abs(joint.acceleration) * dt * dt > FAST_STEP;
+    }
+    const substeps = fast ? LIMIT_SUBSTEPS : 1;
+    const subDt = dt / substeps;
+    for (let k = 0; k < substeps; k++) {
+      this.applyActuatorTorques();
+      for (const joint of this.limited) armSpeculativeLimit(joint);
+      this.world.stepSimulation(subDt, 0);
+      this.elapsed += subDt;
+      if (k + 1 < substeps) for (const joint of this.limited) this.read(joint);
+    }
+  }
+
+  private applyActuatorTorques(): void {
+    const tq = this.torques;
+    const joint = this.options.torqueMode === 'joint';
+    this.torque(this.leftThigh.body, tq.leftThigh - (joint ? tq.leftShin : 0));
+    this.torque(this.rightThigh.body, tq.rightThigh - (joint ? tq.rightShin : 0));
+    this.torque(this.leftShin.body, tq.leftShin);
+    this.torque(this.rightShin.body, tq.rightShin);
+    // The hips' reaction on the pelvis; a locked pelvis cannot turn, so it is left out there.
+    if (joint && this.options.pelvis === 'free') this.torque(this.pelvis.body, -(tq.leftThigh + tq.rightThigh));
+    for (const push of this.pushList) {
+      // A (sub)step that starts within the push feels it for its whole length.
+      if (this.elapsed >= push.time - 1e-9 && this.elapsed < push.time + push.duration - 1e-9) {
+        this.scratch.setValue(0, 0, push.force);
+        this.pelvis.body.applyCentralForce(this.scratch);
+      }
+    }
+  }
+
+  /** One step of dt with the torques set and nothing else: no limit guard, no substeps, no reads.
+   *  The floor the evaluator is measured against (npm run bench); the hips may overrun their limits. */
+  stepUnguarded(): void {
+    this.applyActuatorTorques();
+    this.world.stepSimulation(this.options.dt, 0);
+    this.elapsed += this.options.dt;
   }
 
   /** Fills `out` with the current state at time t (reuses its arrays: no allocation). */
@@ -230,9 +303,11 @@ export class HumanoidWorld {
     out.pelvisVelocity[0] = v.x();
     out.pelvisVelocity[1] = v.y();
     out.pelvisVelocity[2] = v.z();
+    out.pelvisHeight = this.groundNormal ? this.heightAboveGround(out.pelvis) : out.pelvis[1];
     out.leftFootClearance = this.readFoot(this.leftShin.body, out.leftFoot);
     out.rightFootClearance = this.readFoot(this.rightShin.body, out.rightFoot);
     const pelvisPitch = this.pitch(this.pelvis);
+    out.pelvisPitch = pelvisPitch;
     const leftThigh = this.pitch(this.leftThigh);
     const rightThigh = this.pitch(this.rightThigh);
     const j = out.joints;
@@ -250,6 +325,8 @@ export class HumanoidWorld {
       t: 0,
       pelvis: [0, 0, 0],
       pelvisVelocity: [0, 0, 0],
+      pelvisPitch: 0,
+      pelvisHeight: 0,
       leftFoot: [0, 0, 0],
       rightFoot: [0, 0, 0],
       leftFootClearance: 0,
@@ -261,12 +338,91 @@ export class HumanoidWorld {
 
   /** Poses for drawing: position and rotation [x,y,z,w] of each body, in a fixed order. */
   bodyPoses(out: Float64Array): void {
-    const bodies = [this.pelvis, this.leftThigh, this.rightThigh, this.leftShin, this.rightShin];
-    for (let i = 0; i < bodies.length; i++) {
-      const transform = bodies[i]!.body.getWorldTransform();
+    for (let i = 0; i < POSE_BODY_ORDER.length; i++) {
+      const transform = this[POSE_BODY_ORDER[i]!].body.getWorldTransform();
       const o = transform.getOrigin();
       const q = transform.getRotation();
-      out.set([o.x(), o.y(), o.z(), q.x(), q.y(), q.z(), q.w()], i * 7);
+      const at = i * POSE_STRIDE;
+      out[at] = o.x();
+      out[at + 1] = o.y();
+      out[at + 2] = o.z();
+      out[at + 3] = q.x();
+      out[at + 4] = q.y();
+      out[at + 5] = q.z();
+      out[at + 6] = q.w();
+    }
+  }
+
+
+  /** Total angular momentum about the pitch axis (+ forward, as the joint angles) through the
+   *  humanoid's centre of mass, kg·m²/s: each body's spin plus its orbit, Σ I·ω + m·(r − c) × v. */
+  pitchAngularMomentum(): number {
+    const bodies = [this.pelvis, this.leftThigh, this.rightThigh, this.leftShin, this.rightShin];
+    let mass = 0;
+    let cy = 0;
+    let cz = 0;
+    let vy = 0;
+    let vz = 0;
+    for (let i = 0; i < bodies.length; i++) {
+      const m = this.masses[i]!.mass;
+      const o = bodies[i]!.body.getWorldTransform().getOrigin();
+      const v = bodies[i]!.body.getLinearVelocity();
+      mass += m;
+      cy += m * o.y();
+      cz += m * o.z();
+      vy += m * v.y();
+      vz += m * v.z();
+    }
+    cy /= mass;
+    cz /= mass;
+    vy /= mass;
+    vz /= mass;
+    let momentum = 0;
+    for (let i = 0; i < bodies.length; i++) {
+      const { mass: m, pitchInertia } = this.masses[i]!;
+      const body = bodies[i]!.body;
+      const o = body.getWorldTransform().getOrigin();
+      const v = body.getLinearVelocity();
+      const spin = Number.isFinite(pitchInertia) ? pitchInertia * body.getAngularVelocity().x() : 0;
+      // About +X: (r × v)_x = r_y v_z − r_z v_y, relative to the centre of mass and its velocity.
+      const orbit = m * ((o.y() - cy) * (v.z() - vz) - (o.z() - cz) * (v.y() - vy));
+      momentum += spin + orbit;
+    }
+    // The pitch axis is −X.
+    return PITCH_AXIS[0] * momentum;
+  }
+
+  /** Total linear momentum along Z (forward), kg·m/s. */
+  linearMomentumZ(): number {
+    const bodies = [this.pelvis, this.leftThigh, this.rightThigh, this.leftShin, this.rightShin];
+    let momentum = 0;
+    for (let i = 0; i < bodies.length; i++) momentum += this.masses[i]!.mass * bodies[i]!.body.getLinearVelocity().z();
+    return momentum;
+  }
+
+  /** For tests of conservation laws: sets the whole humanoid turning rigidly in pitch at `rate`
+   *  rad/s (+ forward) about its centre of mass. */
+  setRigidPitchRate(rate: number): void {
+    const bodies = [this.pelvis, this.leftThigh, this.rightThigh, this.leftShin, this.rightShin];
+    let mass = 0;
+    let cy = 0;
+    let cz = 0;
+    for (let i = 0; i < bodies.length; i++) {
+      const o = bodies[i]!.body.getWorldTransform().getOrigin();
+      mass += this.masses[i]!.mass;
+      cy += this.masses[i]!.mass * o.y();
+      cz += this.masses[i]!.mass * o.z();
+    }
+    cy /= mass;
+    cz /= mass;
+    // ω about +X is −rate; v = ω × (r − c) = (0, −ω_x (z − c_z), ω_x (y − c_y)).
+    const wx = PITCH_AXIS[0] * rate;
+    for (const segment of bodies) {
+      const o = segment.body.getWorldTransform().getOrigin();
+      this.scratch.setValue(wx, 0, 0);
+      segment.body.setAngularVelocity(this.scratch);
+      this.scratch.setValue(0, -wx * (o.z() - cz), wx * (o.y() - cy));
+      segment.body.setLinearVelocity(this.scratch);
     }
   }
 
@@ -276,7 +432,19 @@ export class HumanoidWorld {
     // Constraints and bodies leave the world before anything is freed.
     for (const hinge of [this.leftHip, this.rightHip, this.leftKnee, this.rightKnee]) this.world.removeConstraint(hinge);
     for (let i = this.bodies.length - 1; i >= 0; i--) this.world.removeRigidBody(this.bodies[i]!);
-    this.owner.freeAll();
+    this.owner.release();
+  }
+
+  /** The sagittal plane by Bullet's per-body factors: no sideways motion (linear X), no roll or
+   *  yaw (angular Y, Z). They zero those components of each velocity update, so they add no force
+   *  and no torque in the plane: pitch moves as if they were not there. */
+  private keepInSagittalPlane(): void {
+    for (const segment of [this.pelvis, this.leftThigh, this.rightThigh, this.leftShin, this.rightShin]) {
+      this.scratch.setValue(0, 1, 1);
+      segment.body.setLinearFactor(this.scratch);
+      this.scratch.setValue(1, 0, 0);
+      segment.body.setAngularFactor(this.scratch);
+    }
   }
 
   private addBody(
@@ -392,7 +560,21 @@ export class HumanoidWorld {
     out[0] = o.x() + (back[0] + front[0]) / 2;
     out[1] = o.y() + (back[1] + front[1]) / 2;
     out[2] = o.z() + (back[2] + front[2]) / 2;
-    return o.y() + Math.min(back[1], front[1]) - BODY.foot.radius;
+    if (!this.groundNormal) return o.y() + Math.min(back[1], front[1]) - BODY.foot.radius;
+    const end = (r: Point): Point => [o.x() + r[0], o.y() + r[1], o.z() + r[2]];
+    return Math.min(this.distanceToGround(end(back)), this.distanceToGround(end(front))) - BODY.foot.radius;
+  }
+
+  /** Distance of a point from the tilted ground plane, m (+ above it). */
+  private distanceToGround(p: Point | Vec3): number {
+    const n = this.groundNormal!;
+    return p[1] * n[1] + p[2] * n[2];
+  }
+
+  /** Height of a point above the tilted ground directly under it (along Y), m. */
+  private heightAboveGround(p: Vec3): number {
+    const n = this.groundNormal!;
+    return p[1] + (p[2] * n[2]) / n[1];
   }
 }
 
@@ -403,7 +585,7 @@ function nearLimit(joint: LimitedJoint, dt: number): boolean {
 }
 
 /** Bullet turns a limit on only once the joint is past it, so a fast joint overshoots by about one
- *  step of its angular velocity (SPEC §2). The guard predicts the coming (sub)step's angle from its
+ *  step of its angular velocity (docs/MODEL.md §2.1). The guard predicts the coming (sub)step's angle from its
  *  rate and the larger of the accelerations observed and due to the actuator torque; when it would
  *  pass a limit, the hinge's motor drives it to arrive exactly at the limit instead. */
 function limitGuard(joint: LimitedJoint, torque: number, dt: number): void {
@@ -413,6 +595,23 @@ function limitGuard(joint: LimitedJoint, torque: number, dt: number): void {
   if (predicted > joint.high) joint.hinge.enableAngularMotor(true, (joint.high - joint.angle) / dt, GUARD_MAX_IMPULSE);
   else if (predicted < joint.low) joint.hinge.enableAngularMotor(true, (joint.low - joint.angle) / dt, GUARD_MAX_IMPULSE);
   else joint.hinge.enableAngularMotor(false, 0, 0);
+}
+
+/** Arms the joint's nearer limit for the coming (sub)step as a one-sided bound on its rate:
+ *  at most (limit − angle)/dt towards the limit, so that it lands on the limit and no further.
+ *  Bullet solves a hinge limit only once the joint is past it, with the target rate
+ *  ERP/dt · (limit − angle) · bias; so the limit is set a hair past the current angle, which makes
+ *  it active now, and the bias is chosen to make that target the wanted rate (negative while the
+ *  joint is inside: it may still approach). Never pulls: the limit's impulse is one-sided. */
+function armSpeculativeLimit(joint: LimitedJoint): void {
+  const angle = joint.hinge.getHingeAngle();
+  if (angle > (joint.low + joint.high) / 2) {
+    const bias = (joint.high - angle) / (SOLVER_ERP * -SPECULATIVE_OFFSET);
+    joint.hinge.setLimit(joint.low, angle - SPECULATIVE_OFFSET, LIMIT_SOFTNESS, bias, 0);
+  } else {
+    const bias = (joint.low - angle) / (SOLVER_ERP * SPECULATIVE_OFFSET);
+    joint.hinge.setLimit(angle + SPECULATIVE_OFFSET, joint.high, LIMIT_SOFTNESS, bias, 0);
+  }
 }
 
 function readOrigin(body: RigidBody, out: Vec3): void {

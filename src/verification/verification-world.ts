@@ -2,7 +2,7 @@
 // at y = 0 and free rigid bodies. Every ammo object it creates is owned and freed by `release()`.
 import type { AmmoModule } from '../physics/ammo.ts';
 import type { Vec3 } from '../core/types.ts';
-import { AmmoOwner } from './ammo-owner.ts';
+import { AmmoOwner } from '../physics/ammo-owner.ts';
 
 type Ammo = AmmoModule;
 type RigidBody = InstanceType<Ammo['btRigidBody']>;
@@ -88,7 +88,7 @@ export class VerificationWorld {
 
   /**
    * One physics step of exactly `timeStep` seconds. `stepSimulation(dt)` with its default
-   * arguments would step by a fixed 1/60 s instead (SPEC §11); maxSubSteps = 0 steps by dt.
+   * arguments would step by a fixed 1/60 s instead (docs/MODEL.md §11); maxSubSteps = 0 steps by dt.
    */
   step(timeStep: number): void {
     this.world.stepSimulation(timeStep, 0);

@@ -4,6 +4,7 @@ import { createRun, completeGeneration, pendingGenomes } from '../../src/core/ev
 import { randomGenes, typeInfo } from '../../src/core/genome.ts';
 import { Random } from '../../src/core/random.ts';
 import { DEFAULT_SETTINGS, resolveSettings } from '../../src/core/settings.ts';
+import { INDIVIDUAL_TYPES } from '../../src/core/types.ts';
 import { genomeJson, historyCsv, parseGenomeJson, parsePresets, presetSetup } from '../../src/app/files.ts';
 
 const genes = randomGenes(2, new Random(3));
@@ -22,7 +23,7 @@ describe('the presets loader', () => {
     expect(presets[0]!.fitness).toBe(0.5);
     expect(presets[1]!.settings).toEqual(DEFAULT_SETTINGS);
     expect(skipped).toHaveLength(3);
-    expect(skipped[0]).toBe('preset 2: type: expected one of 1, 2, 3, 4, 5, 6, got 9');
+    expect(skipped[0]).toBe(`preset 2: type: expected one of ${INDIVIDUAL_TYPES.join(', ')}, got 9`);
     expect(skipped[1]).toMatch(/preset 3: genes: type 2 needs 36 genes, got 3/);
     // A setting of a newer writer is dropped, and said so.
     expect(ignored).toEqual(['preset 1: settings.futureSetting (not a setting this page knows; ignored)']);

@@ -26,6 +26,7 @@ function memoryStore(entries: Record<string, string>): KeyValueStore & { data: M
 
 /** One line, printable: no control characters, no replacement characters, no raw bytes. */
 function expectReadable(message: string): void {
+  // biome-ignore lint/suspicious/noControlCharactersInRegex: control characters are what it looks for
   expect(message).not.toMatch(/[\u0000-\u001f\u007f-\u009f\ufffd]/);
   expect(message.length).toBeLessThan(900);
 }

@@ -5,6 +5,7 @@ import { readFileSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { evolveGeneration, type EvolutionRecord, type BestWalker } from '../../src/core/evolution.ts';
 import type { AmmoModule } from '../../src/physics/ammo.ts';
+import { resolveSettings } from '../../src/core/settings.ts';
 import { simulate } from '../../src/physics/simulate.ts';
 import { decodeShareLink } from '../../src/app/share.ts';
 import { PageStorage, type KeyValueStore } from '../../src/app/storage.ts';
@@ -35,7 +36,9 @@ describe('inputs written before the schemas', () => {
       const type = Number(saved.key.slice(-1)) as 3 | 6;
       const run = storage.loadRun(type)!;
       expect(storage.rejected).toEqual([]);
-      expect(run).toEqual(JSON.parse(saved.text));
+      // As saved, with any setting added since at its default (which held when it was saved).
+      const written = JSON.parse(saved.text);
+      expect(run).toEqual({ ...written, settings: { ...written.settings, simulation: resolveSettings(written.settings.simulation) } });
       const next = await evolveGeneration(
         run,
         async (genomes) => genomes.map((g) => simulate(ammo, type, g, run.settings.simulation)).map(({ fitness, modules, diagnostics }) => ({ fitness, modules, diagnostics })),
@@ -56,7 +59,8 @@ describe('inputs written before the schemas', () => {
 
   it('the page memory reads back', () => {
     const storage = new PageStorage(storeWith({ 'walker.v1.page': fixture.pageMemory }));
-    expect(storage.loadPage()).toEqual(JSON.parse(fixture.pageMemory));
+    const written = JSON.parse(fixture.pageMemory);
+    expect(storage.loadPage()).toEqual({ ...written, onScreen: { ...written.onScreen, settings: resolveSettings(written.onScreen.settings) } });
     expect(storage.rejected).toEqual([]);
   });
 });

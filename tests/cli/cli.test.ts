@@ -3,9 +3,10 @@
 import { execFileSync, spawnSync } from 'node:child_process';
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { DEFAULT_SETTINGS } from '../../src/core/settings.ts';
+import { DEFAULT_SETTINGS, resolveSettings } from '../../src/core/settings.ts';
+import { INDIVIDUAL_TYPES } from '../../src/core/types.ts';
 import { helpText, parseCommand, UsageError } from '../../src/cli/cli.ts';
-import { simulationFlags, simulationOverrides } from '../../src/cli/simulation-flags.ts';
+import { flagName, simulationFlags, simulationOverrides } from '../../src/cli/simulation-flags.ts';
 
 const command = {
   usage: 'npm run test --',
@@ -70,17 +71,21 @@ describe('npm run simulate', () => {
   it('takes a genome whose first gene is negative, as typed: `--genes -17.38,…`', () => {
     const presets = JSON.parse(readFileSync(new URL('../../public/presets.json', import.meta.url), 'utf8')) as { type: number; genes: number[]; settings: { dt: number; seconds: number }; fitness: number }[];
     const preset = presets.find((p) => p.genes[0]! < 0 && p.type <= 5)!;
-    const output = execFileSync(
-      'npx',
-      ['tsx', 'src/cli/simulate.ts', '--type', String(preset.type), '--genes', preset.genes.join(','), '--dt', String(preset.settings.dt), '--seconds', String(preset.settings.seconds), '--json'],
-      { encoding: 'utf8' },
-    );
+    // Every setting of the preset (a setting it predates at its old default), through the flag table.
+    const settingFlags = Object.entries(resolveSettings(preset.settings)).flatMap(([key, value]) => {
+      const flag = flagName(key as keyof typeof DEFAULT_SETTINGS);
+      if (typeof value === 'boolean') return value ? [`--${flag}`] : DEFAULT_SETTINGS[key as keyof typeof DEFAULT_SETTINGS] === true ? [`--no-${flag}`] : [];
+      return [`--${flag}`, String(value)];
+    });
+    const output = execFileSync('npx', ['tsx', 'src/cli/simulate.ts', '--type', String(preset.type), '--genes', preset.genes.join(','), ...settingFlags, '--json'], {
+      encoding: 'utf8',
+    });
     expect(JSON.parse(output).fitness).toBe(preset.fitness);
   });
 
   it('names the type range from the type table when --type is missing', () => {
     const result = spawnSync('npx', ['tsx', 'src/cli/simulate.ts', '--genes', '1,2'], { encoding: 'utf8' });
     expect(result.status).toBe(1);
-    expect(result.stderr.trim()).toBe('simulate: --type is required (one of 1, 2, 3, 4, 5, 6)');
+    expect(result.stderr.trim()).toBe(`simulate: --type is required (one of ${INDIVIDUAL_TYPES.join(', ')})`);
   });
 });

@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { doubleCosineTorque, fourierTorque, genericTorque } from '../../src/core/actuators.ts';
 import {
   clampGenes,
-  createController,
+  createWalkerController,
   decodeGenome,
   GenomeError,
   parseIndividualType,
@@ -10,10 +10,13 @@ import {
   typeInfo,
   validateGenes,
 } from '../../src/core/genome.ts';
+import { createPeriodicController } from '../../src/core/controllers/periodic.ts';
+import { INDIVIDUAL_TYPE_TABLE } from '../../src/core/individual-types.ts';
 import { Random } from '../../src/core/random.ts';
-import { INDIVIDUAL_TYPES, THESIS_TYPES, type IndividualType } from '../../src/core/types.ts';
+import { sample } from './trace-fixtures.ts';
+import { INDIVIDUAL_TYPES, THESIS_TYPES, type IndividualType, type PhaseMode } from '../../src/core/types.ts';
 
-// SPEC §5, Tables 4 and 5, written out here independently of constants.ts.
+// docs/MODEL.md §5, Tables 4 and 5, written out here independently of constants.ts.
 type Column = 'amplitude' | 'frequency' | 'phase' | 'constant';
 const TABLE: Record<string, { thigh: number; shin: number; frequency: [number, number]; constant: number }> = {
   startFunction: { thigh: 30, shin: 60, frequency: [0.01, 10], constant: 10 },
@@ -64,13 +67,13 @@ function genesWith(type: IndividualType, values: Record<string, number>): number
 }
 
 describe('typeInfo', () => {
-  it('has the gene counts of SPEC §5 (types 1–5: 12, 36, 34, 38, 66)', () => {
-    expect(INDIVIDUAL_TYPES.map((t) => typeInfo(t).geneCount)).toEqual([12, 36, 34, 38, 66, 16]);
+  it('has the gene counts of docs/MODEL.md §5 (types 1–5: 12, 36, 34, 38, 66)', () => {
+    expect(INDIVIDUAL_TYPES.map((t) => typeInfo(t).geneCount)).toEqual([12, 36, 34, 38, 66, 16, 16]);
     for (const t of INDIVIDUAL_TYPES) expect(typeInfo(t).genes).toHaveLength(typeInfo(t).geneCount);
   });
 
   it('has the actuator and start function of Table 6', () => {
-    expect(THESIS_TYPES.map((t) => [typeInfo(t).actuator, typeInfo(t).hasStartFunction])).toEqual([
+    expect(THESIS_TYPES.map((t) => [typeInfo(t).controller, typeInfo(t).hasStartFunction])).toEqual([
       ['generic', false],
       ['generic', true],
       ['doubleCosine', true],
@@ -79,7 +82,7 @@ describe('typeInfo', () => {
     ]);
   });
 
-  it('lays the genes out as SPEC §5: start function L/R thigh, L/R shin, then thigh and shin actuators', () => {
+  it('lays the genes out as docs/MODEL.md §5: start function L/R thigh, L/R shin, then thigh and shin actuators', () => {
     expect(typeInfo(1).genes.map((g) => g.name)).toEqual([
       ...GENERIC_NAMES.map((g) => `thigh.${g}`),
       ...GENERIC_NAMES.map((g) => `shin.${g}`),
@@ -119,10 +122,31 @@ describe('typeInfo', () => {
         } else {
           expect(gene.segment).toBe(gene.name.split('.')[0]);
           expect(gene.group).toBe(gene.segment === 'thigh' ? 'Thigh actuator' : 'Shin actuator');
-          expect(gene.actuator).toBe(typeInfo(t).actuator);
+          expect(gene.actuator).toBe(typeInfo(t).controller);
         }
       }
     }
+  });
+
+  it('describes each type by data: its controller, defaults and a frozen gene table', () => {
+    for (const t of INDIVIDUAL_TYPES) {
+      const info = typeInfo(t);
+      expect(info.type).toBe(t);
+      expect(info.optimizer).toBe(t >= 6 ? 'cmaes' : 'ga');
+      expect(Object.isFrozen(info) && Object.isFrozen(info.genes) && info.genes.every(Object.isFrozen)).toBe(true);
+      const mid = info.genes.map((g) => (g.min + g.max) / 2);
+      // Each entry's controller is the one createWalkerController builds.
+      const own = info.createController(mid, 'seed').torquesAt(0.8, sample({ t: 0.8 }));
+      const built = createWalkerController(t, mid, 'seed').torquesAt(0.8, sample({ t: 0.8 }));
+      expect({ ...built }).toEqual({ ...own });
+      expect(Object.values(own).every(Number.isFinite)).toBe(true);
+    }
+    expect(Object.keys(INDIVIDUAL_TYPE_TABLE).map(Number)).toEqual([...INDIVIDUAL_TYPES]);
+    expect(typeInfo(6).controller).toBe('stateMachine');
+    expect(typeInfo(7).controller).toBe('balance');
+    expect(typeInfo(7).simulation).toMatchObject({ pelvis: 'free', torqueMode: 'joint', knee: 'anatomical' });
+    expect(() => decodeGenome(7, typeInfo(7).genes.map((g) => g.min))).toThrow(new GenomeError('type 7 has no periodic actuators'));
+    expect(() => decodeGenome(6, typeInfo(6).genes.map((g) => g.min))).toThrow(new GenomeError('type 6 has no periodic actuators'));
   });
 
   it('has unique gene names and is memoised', () => {
@@ -141,9 +165,9 @@ describe('parseIndividualType', () => {
     expect(parseIndividualType('5')).toBe(5);
   });
 
-  it.each([0, 7, 2.5, '', 'x', '1.0', null, undefined, [1], {}])('rejects %j with a GenomeError', (value) => {
+  it.each([0, 8, 2.5, '', 'x', '1.0', null, undefined, [1], {}])('rejects %j with a GenomeError', (value) => {
     expect(() => parseIndividualType(value)).toThrow(GenomeError);
-    expect(() => parseIndividualType(value)).toThrow(/^individual type must be one of 1, 2, 3, 4, 5, 6, got /);
+    expect(() => parseIndividualType(value)).toThrow(/^individual type must be one of 1, 2, 3, 4, 5, 6, 7, got /);
   });
 });
 
@@ -212,7 +236,11 @@ describe('randomGenes and clampGenes', () => {
   });
 });
 
-describe('createController', () => {
+/** The periodic controller of a thesis type's genes, checked and decoded. */
+const createController = (type: IndividualType, genes: readonly unknown[], phaseMode: PhaseMode) =>
+  createPeriodicController(decodeGenome(type, genes), phaseMode);
+
+describe('the periodic controller', () => {
   it('runs each segment\'s own start function before 0.7 s, the cyclic actuator after (type 2)', () => {
     const genes = genesWith(2, {
       'start.leftThigh.a1': 10,

@@ -1,27 +1,16 @@
 // The built page (npm run build → dist/) in headless Chromium, served under a sub-path.
 // Short evaluations and a small population, set through the page's own controls: the machine is
 // shared and slow, so nothing here asserts a timing.
-import { fileURLToPath } from 'node:url';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import type { Browser, BrowserContext, Page } from 'playwright-core';
-import { canvasColourCount, launchChromium, recordErrors, useThesisGa } from './browser.ts';
-import { serveStatic, type StaticServer } from './static-server.ts';
+import type { BrowserContext, Page } from 'playwright-core';
+import { presetOptimizer } from '../../src/app/files.ts';
+import type { IndividualType } from '../../src/core/types.ts';
+import { canvasColourCount, recordErrors, useThesisGa } from './browser.ts';
+import { useBuiltPage } from './built-page.ts';
 
-const DIST = fileURLToPath(new URL('../../dist/', import.meta.url));
 const WAIT = { timeout: 90_000 };
 
-let server: StaticServer;
-let browser: Browser;
-
-beforeAll(async () => {
-  server = await serveStatic(DIST, '/walker/');
-  browser = await launchChromium();
-});
-
-afterAll(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const built = useBuiltPage();
 
 /** Errors other than the presets gallery being absent (public/presets.json comes later). */
 function unexpected(errors: string[]): string[] {
@@ -31,7 +20,7 @@ function unexpected(errors: string[]): string[] {
 async function openPage(context: BrowserContext, hash = ''): Promise<{ page: Page; errors: string[] }> {
   const page = await context.newPage();
   const errors = recordErrors(page);
-  await page.goto(`${server.url}${hash}`);
+  await page.goto(`${built.server.url}${hash}`);
   return { page, errors };
 }
 
@@ -46,7 +35,7 @@ async function currentFitness(page: Page): Promise<string> {
 
 /** The first entry of the gallery the page serves, as written. */
 function firstPreset(page: Page): Promise<{
-  type: number;
+  type: IndividualType;
   settings: { seconds: number; knee: string; torqueMode: string; phaseMode: string; stopAtFall: boolean; gaitReward: boolean };
 }> {
   return page.evaluate(async () => (await (await fetch('./presets.json')).json())[0]);
@@ -59,7 +48,7 @@ function generation(page: Page): Promise<number> {
 describe('the walker page', () => {
   let context: BrowserContext;
   beforeAll(async () => {
-    context = await browser.newContext({ viewport: { width: 1366, height: 768 } });
+    context = await built.browser.newContext({ viewport: { width: 1366, height: 768 } });
   });
   afterAll(() => context?.close());
 
@@ -74,7 +63,7 @@ describe('the walker page', () => {
       // The evolution form is set up as that preset was evolved: Start would evolve the same way.
       const preset = await firstPreset(page);
       expect(await page.inputValue('#type')).toBe(String(preset.type));
-      expect(await page.inputValue('#optimizer')).toBe(preset.type === 6 ? 'cmaes' : 'ga');
+      expect(await page.inputValue('#optimizer')).toBe(presetOptimizer(preset.type));
       expect(Number(await page.inputValue('#seconds'))).toBe(preset.settings.seconds);
       expect(await page.inputValue('#knee')).toBe(preset.settings.knee);
       expect(await page.inputValue('#torque-mode')).toBe(preset.settings.torqueMode);
@@ -85,7 +74,7 @@ describe('the walker page', () => {
       await page.reload();
       await currentFitness(page);
       expect(await page.textContent('#walker-source')).toMatch(/^Preset: /);
-      expect(await page.inputValue('#optimizer')).toBe(preset.type === 6 ? 'cmaes' : 'ga');
+      expect(await page.inputValue('#optimizer')).toBe(presetOptimizer(preset.type));
       expect(Number(await page.inputValue('#seconds'))).toBe(preset.settings.seconds);
     } else {
       expect(await page.textContent('#walker-source')).toMatch(/random genome/);
@@ -101,7 +90,7 @@ describe('the walker page', () => {
     if ((await page.locator('#presets button').count()) > 0) {
       // Reopened on the preset of the first open: shown as it, the form set up as it was evolved.
       expect(await page.textContent('#walker-source')).toMatch(/^Preset: /);
-      expect(await page.inputValue('#optimizer')).toBe((await firstPreset(page)).type === 6 ? 'cmaes' : 'ga');
+      expect(await page.inputValue('#optimizer')).toBe(presetOptimizer((await firstPreset(page)).type));
     }
     await page.selectOption('#type', '3');
     await useThesisGa(page);
@@ -172,7 +161,7 @@ describe('the walker page', () => {
     // Nothing else is lost: the run of the first test is still there.
     expect(await generation(page)).toBeGreaterThanOrEqual(3);
 
-    await page.goto(`${server.url}#v7/whatever`);
+    await page.goto(`${built.server.url}#v7/whatever`);
     await page.waitForFunction(() => /version 'v7'/.test(document.querySelector('.notice.error')?.textContent ?? ''), null, WAIT);
     expect(unexpected(errors)).toEqual([]);
     await page.close();
