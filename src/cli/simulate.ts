@@ -46,7 +46,8 @@ runMain('simulate', async () => {
   const ammo = await loadAmmoNode();
   const result = simulate(ammo, type, genes, settings, { trace: args.trace ?? false });
   if (args.json) {
-    const { reference: _reference, poses: _poses, ...printed } = result;
+    // The reference is the start pose F is measured against; poses are for drawing only.
+    const { poses: _poses, ...printed } = result;
     process.stdout.write(`${JSON.stringify(printed)}\n`);
     return;
   }

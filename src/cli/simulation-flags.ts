@@ -1,13 +1,15 @@
 // One flag table for the simulation settings, shared by every command that simulates: each setting
 // of SimulationSettings is a flag (so that a setting added later is a flag without edits here), named
 // in kebab-case unless it has had a shorter name since the first CLI. resolveSettings checks values.
+import { INDIVIDUAL_TYPE_TABLE } from '../core/individual-types.ts';
 import { DEFAULT_SETTINGS, type SimulationSettings } from '../core/settings.ts';
+import { INDIVIDUAL_TYPES } from '../core/types.ts';
 import type { Flag, FlagTable } from './cli.ts';
 
 type SettingName = keyof SimulationSettings;
 
 /** Flag names in use since the first CLI, where they differ from the setting's kebab-case name. */
-const FLAG_NAMES: Partial<Record<SettingName, string>> = { solverIterations: 'iterations', torqueMode: 'torque', phaseMode: 'phase' };
+const FLAG_NAMES: Partial<Record<SettingName, string>> = { solverIterations: 'iterations', torqueMode: 'torque', phaseMode: 'phase', pushes: 'push' };
 
 /** What each flag does; a setting without an entry is described by its name. */
 const HELP: Partial<Record<SettingName, { help: string; value?: string }>> = {
@@ -25,6 +27,11 @@ const HELP: Partial<Record<SettingName, { help: string; value?: string }>> = {
   slope: { help: 'ground slope, degrees', value: 'DEG' },
 };
 
+/** Settings that a type's entry may set for its new walks and runs. */
+const TYPE_DEFAULTS: ReadonlySet<SettingName> = new Set(
+  INDIVIDUAL_TYPES.flatMap((type) => Object.keys(INDIVIDUAL_TYPE_TABLE[type].simulation) as SettingName[]),
+);
+
 const kebab = (name: string) => name.replace(/[A-Z]/g, (c) => `-${c.toLowerCase()}`);
 
 /** The flag of a setting, e.g. torqueMode → torque, stopAtFall → stop-at-fall. */
@@ -33,6 +40,7 @@ export function flagName(setting: SettingName): string {
 }
 
 function defaultText(value: unknown): string {
+  if (value === '') return 'none';
   return typeof value === 'number' && value > 0 && value < 1 && Number.isInteger(1 / value) ? `1/${1 / value}` : String(value);
 }
 
@@ -43,11 +51,18 @@ export function simulationFlags(): FlagTable {
   for (const [setting, value] of Object.entries(DEFAULT_SETTINGS) as [SettingName, unknown][]) {
     const name = flagName(setting);
     const help = HELP[setting]?.help ?? `the ${setting} setting`;
+    // A new walk or run takes these from its type's entry (src/core/individual-types.ts).
+    const typeDefault =
+      setting === 'limits'
+        ? 'speculative; motor in files made before it'
+        : TYPE_DEFAULTS.has(setting)
+          ? `the type's, else ${defaultText(value)}`
+          : undefined;
     if (typeof value === 'boolean') {
       flags[name] = { type: 'boolean', help, defaultText: value ? 'on' : 'off' };
       if (value) flags[`no-${name}`] = { type: 'boolean', help: `turn ${name} off` };
     } else {
-      const flag: Flag = { type: 'string', help, defaultText: defaultText(value) };
+      const flag: Flag = { type: 'string', help, defaultText: typeDefault ?? defaultText(value) };
       if (HELP[setting]?.value) flag.value = HELP[setting]!.value!;
       flags[name] = flag;
     }

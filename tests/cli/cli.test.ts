@@ -5,6 +5,7 @@ import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { DEFAULT_SETTINGS, resolveSettings } from '../../src/core/settings.ts';
 import { INDIVIDUAL_TYPES } from '../../src/core/types.ts';
+import { typeInfo } from '../../src/core/genome.ts';
 import { helpText, parseCommand, UsageError } from '../../src/cli/cli.ts';
 import { flagName, simulationFlags, simulationOverrides } from '../../src/cli/simulation-flags.ts';
 
@@ -87,5 +88,26 @@ describe('npm run simulate', () => {
     const result = spawnSync('npx', ['tsx', 'src/cli/simulate.ts', '--genes', '1,2'], { encoding: 'utf8' });
     expect(result.status).toBe(1);
     expect(result.stderr.trim()).toBe(`simulate: --type is required (one of ${INDIVIDUAL_TYPES.join(', ')})`);
+  });
+});
+
+describe('npm run simulate, free pelvis options', () => {
+  const genes = typeInfo(7).genes.map((g) => (g.min + g.max) / 2).join(',');
+  it('prints the reference pose with --json, and pelvis pitch in the trace', () => {
+    const output = execFileSync('npx', ['tsx', 'src/cli/simulate.ts', '--type', '7', `--genes=${genes}`, '--seconds', '0.1', '--trace', '--json'], { encoding: 'utf8' });
+    const result = JSON.parse(output) as { reference: { pelvisHeight: number }; settings: { pelvis: string }; trace: { pelvisPitch: number }[] };
+    expect(result.reference.pelvisHeight).toBeGreaterThan(0.5);
+    expect(result.settings.pelvis).toBe('free');
+    expect(result.trace.every((s) => Number.isFinite(s.pelvisPitch))).toBe(true);
+  });
+
+  it.each([
+    [['--push', '3:150'], "simulate: push '3:150' must be T:F:D (start s, force N, duration s), e.g. 5:150:0.2"],
+    [['--slope', '45'], 'simulate: slope 45° is beyond ±30°'],
+    [['--pelvis', 'floating'], "simulate: pelvis must be one of locked, free, got 'floating'"],
+  ])('rejects %j with one line', (extra, message) => {
+    const result = spawnSync('npx', ['tsx', 'src/cli/simulate.ts', '--type', '7', `--genes=${genes}`, ...extra], { encoding: 'utf8' });
+    expect(result.status).toBe(1);
+    expect(result.stderr.trim()).toBe(message);
   });
 });
