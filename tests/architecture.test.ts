@@ -42,7 +42,9 @@ function sourceFiles(dir: string): string[] {
 function importsOf(file: string, valuesOnly = false): string[] {
   const text = readFileSync(join(ROOT, file), 'utf8');
   const patterns = [
-    valuesOnly ? /^\s*(?:import|export)\s(?!type\s)[^'"]*?\sfrom\s+'([^']+)'/gm : /^\s*(?:import|export)\s[^'"]*?\sfrom\s+'([^']+)'/gm,
+    valuesOnly
+      ? /^\s*(?:import|export)\s(?!type\s)[^'"]*?\sfrom\s+'([^']+)'/gm
+      : /^\s*(?:import|export)\s[^'"]*?\sfrom\s+'([^']+)'/gm,
     /^\s*import\s+'([^']+)'/gm,
     /\bimport\(\s*'([^']+)'\s*\)/g,
     /new URL\(\s*'([^']+)'\s*,\s*import\.meta\.url\s*\)/g,
@@ -91,7 +93,10 @@ describe('import graph', () => {
   it('keeps the core free of the DOM, workers and Node', () => {
     const wrong = FILES.filter((file) => layerOf(file) === 'src/core').filter((file) => {
       const text = readFileSync(join(ROOT, file), 'utf8');
-      return importsOf(file).some((s) => !s.startsWith('.') && !PURE_PACKAGES.includes(s)) || /\b(document|window|self\.postMessage|new Worker)\b/.test(text);
+      return (
+        importsOf(file).some((s) => !s.startsWith('.') && !PURE_PACKAGES.includes(s)) ||
+        /\b(document|window|self\.postMessage|new Worker)\b/.test(text)
+      );
     });
     expect(wrong).toEqual([]);
   });

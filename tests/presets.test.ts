@@ -37,7 +37,11 @@ describe('public/presets.json', () => {
   // a touch-down needs the foot to lift 1.5 cm first).
   it('has a walker that walks 20 m in 30 s with at least 20 alternating steps and never falls', () => {
     const walker = presets[0]!;
-    const replay = simulate(ammo, walker.type, walker.genes, { ...resolveSettings(walker.settings), seconds: 30, stopAtFall: false });
+    const replay = simulate(ammo, walker.type, walker.genes, {
+      ...resolveSettings(walker.settings),
+      seconds: 30,
+      stopAtFall: false,
+    });
     const d = replay.diagnostics;
     expect(d.distance).toBeGreaterThanOrEqual(20);
     expect(d.minPelvisHeight).toBeGreaterThan(FALL_HEIGHT_FRACTION * replay.reference.pelvisHeight);

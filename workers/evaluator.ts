@@ -30,11 +30,17 @@ export function handleRequest(ammo: AmmoModule, request: WorkerRequest): { respo
 
 /** Checks a request and wraps handleRequest, so that any failure becomes an error response (naming
  *  the field of a malformed request), never a dead worker. */
-export async function respond(ammo: Promise<AmmoModule>, data: unknown): Promise<{ response: WorkerResponse; transfer: ArrayBuffer[] }> {
+export async function respond(
+  ammo: Promise<AmmoModule>,
+  data: unknown,
+): Promise<{ response: WorkerResponse; transfer: ArrayBuffer[] }> {
   const checked = checkRequest(data);
   if (!checked.ok) {
     const id = (data as { id?: unknown } | null)?.id;
-    return { response: { op: 'error', id: typeof id === 'number' ? id : -1, message: `malformed request: ${checked.message}` }, transfer: [] };
+    return {
+      response: { op: 'error', id: typeof id === 'number' ? id : -1, message: `malformed request: ${checked.message}` },
+      transfer: [],
+    };
   }
   const request = checked.value;
   try {

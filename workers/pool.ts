@@ -70,7 +70,8 @@ export class EvaluatorPool {
     private readonly spawn: () => WorkerHandle,
     private readonly options: PoolOptions,
   ) {
-    if (!Number.isInteger(options.size) || options.size < 1) throw new PoolError(`pool size must be a positive integer, got ${options.size}`);
+    if (!Number.isInteger(options.size) || options.size < 1)
+      throw new PoolError(`pool size must be a positive integer, got ${options.size}`);
     this.maxAttempts = options.maxAttempts ?? 3;
     for (let i = 0; i < options.size; i++) this.slots.push(this.createSlot(i));
   }
@@ -95,7 +96,8 @@ export class EvaluatorPool {
       const body: RequestBody = { op: 'evaluate', type, settings, genomes: slice };
       parts.push(
         this.submit(body, stepsPerGenome * slice.length, false).then((response) => {
-          if (response.op !== 'evaluated') throw new PoolError(response.op === 'error' ? response.message : 'unexpected response');
+          if (response.op !== 'evaluated')
+            throw new PoolError(response.op === 'error' ? response.message : 'unexpected response');
           return response.evaluations;
         }),
       );

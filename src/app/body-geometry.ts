@@ -38,12 +38,13 @@ const SHIN_FOOT_SHAPES = {
   },
 } as const satisfies Record<string, ShapePlacement>;
 
-
 /** The shapes of each body, in its frame. */
 export const BODY_SHAPES: Readonly<Record<BodyName, readonly ShapePlacement[]>> = {
   pelvis: [{ kind: 'sphere', radius: BODY.pelvis.radius, segment: 0, offset: [0, 0, 0], rotation: IDENTITY }],
   leftThigh: [{ kind: 'capsuleY', radius: BODY.thigh.radius, segment: BODY.thigh.length, offset: [0, 0, 0], rotation: IDENTITY }],
-  rightThigh: [{ kind: 'capsuleY', radius: BODY.thigh.radius, segment: BODY.thigh.length, offset: [0, 0, 0], rotation: IDENTITY }],
+  rightThigh: [
+    { kind: 'capsuleY', radius: BODY.thigh.radius, segment: BODY.thigh.length, offset: [0, 0, 0], rotation: IDENTITY },
+  ],
   leftShin: [SHIN_FOOT_SHAPES.shin, SHIN_FOOT_SHAPES.foot],
   rightShin: [SHIN_FOOT_SHAPES.shin, SHIN_FOOT_SHAPES.foot],
 };

@@ -55,7 +55,11 @@ const CHUNK_SIZE = 2;
  * The pool. `shareWasm`: the page compiles ammo.js's wasm once and hands the module to every worker
  * (and to any replacement), instead of each worker fetching and compiling it.
  */
-export function createBrowserPool(size: number, onEvent: (event: PoolEvent) => void, options: { shareWasm: boolean }): EvaluatorPool {
+export function createBrowserPool(
+  size: number,
+  onEvent: (event: PoolEvent) => void,
+  options: { shareWasm: boolean },
+): EvaluatorPool {
   const wasm = options.shareWasm ? compileAmmoWasm() : null;
   return new EvaluatorPool(() => spawnBrowserWorker(wasm), { size, chunkSize: CHUNK_SIZE, onEvent });
 }

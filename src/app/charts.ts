@@ -35,13 +35,19 @@ function line(label: string, colour: string, extra: Partial<ChartDataset<'line',
   return { label, data: [], borderColor: colour, backgroundColor: colour, borderWidth: 1.5, pointRadius: 0, ...extra };
 }
 
-function lineChart(canvas: HTMLCanvasElement, datasets: ChartDataset<'line', Point[]>[], x: string, y: string, extra: {
-  yMin?: number;
-  yMax?: number;
-  y2?: string;
-  /** Further axes, by id. */
-  scales?: NonNullable<ChartConfiguration<'line', Point[]>['options']>['scales'];
-} = {}): LineChart {
+function lineChart(
+  canvas: HTMLCanvasElement,
+  datasets: ChartDataset<'line', Point[]>[],
+  x: string,
+  y: string,
+  extra: {
+    yMin?: number;
+    yMax?: number;
+    y2?: string;
+    /** Further axes, by id. */
+    scales?: NonNullable<ChartConfiguration<'line', Point[]>['options']>['scales'];
+  } = {},
+): LineChart {
   const config: ChartConfiguration<'line', Point[]> = {
     type: 'line',
     data: { datasets },
@@ -55,7 +61,16 @@ function lineChart(canvas: HTMLCanvasElement, datasets: ChartDataset<'line', Poi
       scales: {
         x: { type: 'linear', title: { display: true, text: x } },
         y: { type: 'linear', title: { display: true, text: y }, min: extra.yMin, max: extra.yMax },
-        ...(extra.y2 ? { y2: { type: 'linear' as const, position: 'right' as const, title: { display: true, text: extra.y2 }, grid: { drawOnChartArea: false } } } : {}),
+        ...(extra.y2
+          ? {
+              y2: {
+                type: 'linear' as const,
+                position: 'right' as const,
+                title: { display: true, text: extra.y2 },
+                grid: { drawOnChartArea: false },
+              },
+            }
+          : {}),
         ...extra.scales,
       },
     },

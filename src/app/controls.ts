@@ -61,15 +61,32 @@ export class EvolutionForm {
   constructor() {
     for (const t of INDIVIDUAL_TYPES) this.type.append(element('option', { value: String(t) }, typeInfo(t).label));
     this.runFields = [
-      this.optimizer, this.population, this.crossover, this.mutation, this.elitism, this.selection, this.cmaPopulation,
-      this.cmaSigma, this.seconds, this.seed, this.stepsPerSecond, this.torqueMode, this.phaseMode, this.knee, this.stopAtFall,
+      this.optimizer,
+      this.population,
+      this.crossover,
+      this.mutation,
+      this.elitism,
+      this.selection,
+      this.cmaPopulation,
+      this.cmaSigma,
+      this.seconds,
+      this.seed,
+      this.stepsPerSecond,
+      this.torqueMode,
+      this.phaseMode,
+      this.knee,
+      this.stopAtFall,
       this.gaitReward,
     ];
     this.optimizer.addEventListener('change', () => this.showOptimizerFields());
     // A new type starts from its own defaults (step, limits, and for type 7 its body), keeping the
     // evaluation length, stop-at-fall and gait reward the user chose.
     this.type.addEventListener('change', () => {
-      const keep = { seconds: Number(this.seconds.value) || undefined, stopAtFall: this.stopAtFall.checked, gaitReward: this.gaitReward.checked };
+      const keep = {
+        seconds: Number(this.seconds.value) || undefined,
+        stopAtFall: this.stopAtFall.checked,
+        gaitReward: this.gaitReward.checked,
+      };
       this.writeSimulation(settingsForType(this.selectedType, keep));
     });
     this.write({
@@ -136,7 +153,10 @@ export class EvolutionForm {
     this.mutation.value = String(ga.mutationRate);
     this.elitism.value = String(ga.elitism);
     this.selection.value = ga.selection;
-    const cma = { ...CMAES_DEFAULTS, ...(settings.optimizer === 'cmaes' ? (settings.optimizerSettings as Partial<CmaesSettings>) : {}) };
+    const cma = {
+      ...CMAES_DEFAULTS,
+      ...(settings.optimizer === 'cmaes' ? (settings.optimizerSettings as Partial<CmaesSettings>) : {}),
+    };
     this.cmaPopulation.value = cma.populationSize === null ? '' : String(cma.populationSize);
     this.cmaSigma.value = String(cma.initialSigma);
     this.seed.value = String(settings.seed);

@@ -105,7 +105,8 @@ export class EvolutionPanel {
   followWalker(setup: PresetSetup, name: string): void {
     const hint = byId('form-hint');
     if (this.loop.state === 'running' || this.loop.state === 'pausing') {
-      if (setup.type !== this.active) hint.textContent = `Evolving type ${this.active}; ${name} is type ${setup.type}: pause, then pick type ${setup.type} to evolve walkers like it.`;
+      if (setup.type !== this.active)
+        hint.textContent = `Evolving type ${this.active}; ${name} is type ${setup.type}: pause, then pick type ${setup.type} to evolve walkers like it.`;
       return;
     }
     if (setup.type !== this.active) this.switchRun(setup.type);
@@ -169,7 +170,9 @@ export class EvolutionPanel {
       this.handedOver === type
         ? `Another tab took the type-${type} run over: here it is read-only now, and follows that tab.`
         : `The type-${type} run is evolving in another tab of this page: here it is read-only and follows that tab's progress. Take it over to evolve it here (the other tab pauses and hands it over, nothing is lost).`;
-    this.parts.notices.show(text, 'warning', 'elsewhere', [{ label: this.handedOver === type ? 'Take it back' : 'Take over', run: () => void this.takeOver() }]);
+    this.parts.notices.show(text, 'warning', 'elsewhere', [
+      { label: this.handedOver === type ? 'Take it back' : 'Take over', run: () => void this.takeOver() },
+    ]);
   }
 
   /** The type whose run this tab last handed over to another tab (for the wording). */
@@ -184,7 +187,11 @@ export class EvolutionPanel {
       return;
     }
     this.reloadOwnedRun(type);
-    this.parts.notices.show(`Took the type-${type} run over at generation ${this.loop.run?.history.length ?? 0}; it goes on here.`, 'info', 'elsewhere');
+    this.parts.notices.show(
+      `Took the type-${type} run over at generation ${this.loop.run?.history.length ?? 0}; it goes on here.`,
+      'info',
+      'elsewhere',
+    );
     this.startLoop(type);
   }
 
@@ -201,7 +208,8 @@ export class EvolutionPanel {
   private comparisonRuns(): Map<IndividualType, { label: string; history: EvolutionRun['history'] }> {
     const runs = new Map<IndividualType, { label: string; history: EvolutionRun['history'] }>();
     for (const [type, run] of this.storedRuns) {
-      if (run.history.length > 0) runs.set(type, { label: `type ${type} (${run.settings.optimizer === 'ga' ? 'GA' : 'CMA-ES'})`, history: run.history });
+      if (run.history.length > 0)
+        runs.set(type, { label: `type ${type} (${run.settings.optimizer === 'ga' ? 'GA' : 'CMA-ES'})`, history: run.history });
     }
     return runs;
   }
@@ -232,7 +240,9 @@ export class EvolutionPanel {
   private onLoopState(state: LoopState): void {
     const start = byId<HTMLButtonElement>('start');
     const elsewhere = this.elsewhere && state !== 'running' && state !== 'pausing';
-    start.textContent = elsewhere ? 'Take over' : { idle: 'Start', running: 'Pause', pausing: 'Pausing…', paused: 'Resume' }[state];
+    start.textContent = elsewhere
+      ? 'Take over'
+      : { idle: 'Start', running: 'Pause', pausing: 'Pausing…', paused: 'Resume' }[state];
     start.disabled = state === 'pausing';
     byId<HTMLButtonElement>('reset').disabled = elsewhere;
     const hasGenerations = inProgress(this.loop.run);
@@ -313,7 +323,11 @@ export class EvolutionPanel {
   private async resetRun(): Promise<void> {
     const type = this.active;
     const generations = this.loop.run?.history.length ?? 0;
-    if (generations > 0 && !window.confirm(`Reset the type-${type} run? Its ${generations} generations and its best walker are deleted.`)) return;
+    if (
+      generations > 0 &&
+      !window.confirm(`Reset the type-${type} run? Its ${generations} generations and its best walker are deleted.`)
+    )
+      return;
     const ownedBefore = this.evolving === type;
     if (!ownedBefore && !(await this.parts.locks.tryAcquire(type))) {
       this.tellHeldElsewhere(type);
@@ -340,7 +354,11 @@ export class EvolutionPanel {
       this.parts.notices.show('No history yet: start the evolution first.', 'info', 'csv');
       return;
     }
-    this.parts.download(`walker-type${run.settings.type}-${run.settings.optimizer}-seed${run.settings.seed}.csv`, 'text/csv', historyCsv(run));
+    this.parts.download(
+      `walker-type${run.settings.type}-${run.settings.optimizer}-seed${run.settings.seed}.csv`,
+      'text/csv',
+      historyCsv(run),
+    );
   }
 }
 

@@ -4,7 +4,14 @@ import type { EvolutionRun, EvolutionSettings } from '../core/evolution.ts';
 import { typeInfo } from '../core/genome.ts';
 import { message, walkFromEntry, type Walk } from '../core/walk-files.ts';
 
-export { GENOME_FILE_FORMAT, genomeJson, MAX_FILE_CHARACTERS, parseGenomeJson, walkFromEntry, type ReadWalk } from '../core/walk-files.ts';
+export {
+  GENOME_FILE_FORMAT,
+  genomeJson,
+  MAX_FILE_CHARACTERS,
+  parseGenomeJson,
+  walkFromEntry,
+  type ReadWalk,
+} from '../core/walk-files.ts';
 
 export interface Preset extends Walk {
   name: string;
@@ -19,10 +26,13 @@ export interface Preset extends Walk {
  * file that is not a list gives none; an entry that does not load is skipped, with its reason.
  */
 export function parsePresets(data: unknown): { presets: Preset[]; skipped: string[]; ignored: string[] } {
-  const list = Array.isArray(data) ? data : data !== null && typeof data === 'object' && Array.isArray((data as { presets?: unknown }).presets)
-    ? ((data as { presets: unknown[] }).presets)
-    : null;
-  if (list === null) return { presets: [], skipped: data === undefined ? [] : ['presets.json is not a list of presets'], ignored: [] };
+  const list = Array.isArray(data)
+    ? data
+    : data !== null && typeof data === 'object' && Array.isArray((data as { presets?: unknown }).presets)
+      ? (data as { presets: unknown[] }).presets
+      : null;
+  if (list === null)
+    return { presets: [], skipped: data === undefined ? [] : ['presets.json is not a list of presets'], ignored: [] };
   const presets: Preset[] = [];
   const skipped: string[] = [];
   const ignored: string[] = [];
@@ -58,9 +68,33 @@ export function presetSetup(preset: Walk, optimizer = presetOptimizer(preset.typ
 
 /** The history of a run, one row per generation. Numbers are exact (shortest round-trip decimals). */
 export function historyCsv(run: EvolutionRun): string {
-  const header = ['generation', 'evaluations', 'best', 'mean', 'best_H', 'best_V', 'best_D', 'best_S', 'best_PA', 'sigma', 'elapsed_s'];
+  const header = [
+    'generation',
+    'evaluations',
+    'best',
+    'mean',
+    'best_H',
+    'best_V',
+    'best_D',
+    'best_S',
+    'best_PA',
+    'sigma',
+    'elapsed_s',
+  ];
   const rows = run.history.map((r) =>
-    [r.generation, r.evaluations, r.best, r.mean, r.bestModules.H, r.bestModules.V, r.bestModules.D, r.bestModules.S, r.bestModules.PA, r.sigma ?? '', r.elapsed ?? '']
+    [
+      r.generation,
+      r.evaluations,
+      r.best,
+      r.mean,
+      r.bestModules.H,
+      r.bestModules.V,
+      r.bestModules.D,
+      r.bestModules.S,
+      r.bestModules.PA,
+      r.sigma ?? '',
+      r.elapsed ?? '',
+    ]
       .map(String)
       .join(','),
   );

@@ -46,16 +46,20 @@ const status = new StatusLine(byId('status'), {
 });
 const search = new URLSearchParams(location.search);
 // ?workers=N and ?wasm=per-worker are for measuring (npm run bench:page).
-const pool = createBrowserPool(poolSizeFrom(search), (event) => {
-  if (event.kind === 'busy') status.setBusy(event.busy);
-  else {
-    notices.show(
-      `Worker ${event.worker + 1} stopped (${event.reason}); ${event.retrying ? 'a fresh one takes over its work' : 'its work failed'}.`,
-      'warning',
-      `worker-${event.worker}`,
-    );
-  }
-}, { shareWasm: search.get('wasm') !== 'per-worker' });
+const pool = createBrowserPool(
+  poolSizeFrom(search),
+  (event) => {
+    if (event.kind === 'busy') status.setBusy(event.busy);
+    else {
+      notices.show(
+        `Worker ${event.worker + 1} stopped (${event.reason}); ${event.retrying ? 'a fresh one takes over its work' : 'its work failed'}.`,
+        'warning',
+        `worker-${event.worker}`,
+      );
+    }
+  },
+  { shareWasm: search.get('wasm') !== 'per-worker' },
+);
 
 const locks = new RunLocks({
   takeOverAsked: (type) => evolution.handOver(type),
@@ -69,7 +73,8 @@ const evolution: EvolutionPanel = new EvolutionPanel(
     },
     started: () => chooser.followRun(),
     reset: (type, generations) => {
-      if (walker.screen.source === 'best') walker.relabel('kept', `the best of the type-${type} run just reset (it had ${generations} generations)`);
+      if (walker.screen.source === 'best')
+        walker.relabel('kept', `the best of the type-${type} run just reset (it had ${generations} generations)`);
       else walker.renderSource();
     },
   },
@@ -82,14 +87,16 @@ const walker: WalkerPanel = new WalkerPanel({
   notices,
   replaySeconds: () => replay.seconds,
   bestAvailable: (walk) => evolution.bestWalk() !== null && walk.type === evolution.activeType,
-  shown: (screen) => storage.savePage({ activeType: evolution.activeType, onScreen: screen.source !== 'best' ? screen.walk : null }),
+  shown: (screen) =>
+    storage.savePage({ activeType: evolution.activeType, onScreen: screen.source !== 'best' ? screen.walk : null }),
 });
 const chooser = new WalkChooser({ walker, evolution, notices, download });
 
 evolution.form.type.addEventListener('change', () => {
   const type = evolution.form.selectedType;
   evolution.switchRun(type);
-  if (walker.hasWalker) storage.savePage({ activeType: type, onScreen: walker.screen.source !== 'best' ? walker.screen.walk : null });
+  if (walker.hasWalker)
+    storage.savePage({ activeType: type, onScreen: walker.screen.source !== 'best' ? walker.screen.walk : null });
   chooser.typeSelected(type);
 });
 window.addEventListener('pagehide', () => evolution.flush());
@@ -106,17 +113,22 @@ function reportRejected(): void {
   const list = rejected.map((entry) => `${entry.what}: ${entry.reason}`).join('; ');
   const count = rejected.length === 1 ? 'One saved entry' : `${rejected.length} saved entries`;
   const stuck = storage.stuck.length > 0 ? ' (the browser refused to move some; they stay where they were)' : '';
-  notices.show(`${count} could not be read and ${rejected.length === 1 ? 'was' : 'were'} set aside, not deleted${stuck}: ${list}. The page opens without ${rejected.length === 1 ? 'it' : 'them'}.`, 'warning', 'rejected', [
-    { label: 'Export them', run: () => download('walker-rejected-storage.json', 'application/json', storage.rejectedJson()) },
-    {
-      label: 'Discard',
-      run: () => {
-        if (!window.confirm('Delete the set-aside entries for good?')) return;
-        storage.discardRejected();
-        notices.clear('rejected');
+  notices.show(
+    `${count} could not be read and ${rejected.length === 1 ? 'was' : 'were'} set aside, not deleted${stuck}: ${list}. The page opens without ${rejected.length === 1 ? 'it' : 'them'}.`,
+    'warning',
+    'rejected',
+    [
+      { label: 'Export them', run: () => download('walker-rejected-storage.json', 'application/json', storage.rejectedJson()) },
+      {
+        label: 'Discard',
+        run: () => {
+          if (!window.confirm('Delete the set-aside entries for good?')) return;
+          storage.discardRejected();
+          notices.clear('rejected');
+        },
       },
-    },
-  ]);
+    ],
+  );
 }
 
 async function startUp(): Promise<void> {

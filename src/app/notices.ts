@@ -39,7 +39,11 @@ export class Notices {
     this.notices.set(id, { key: id, kind, text: printableText(text), actions, order: this.arrivals++ });
     clearTimeout(this.timers.get(id));
     this.timers.delete(id);
-    if (kind === 'info') this.timers.set(id, setTimeout(() => this.clear(id), INFO_MS));
+    if (kind === 'info')
+      this.timers.set(
+        id,
+        setTimeout(() => this.clear(id), INFO_MS),
+      );
     this.render();
   }
 
@@ -55,7 +59,11 @@ export class Notices {
     const shown = this.expanded ? all : all.slice(0, 1);
     const nodes: HTMLElement[] = shown.map((notice) => this.node(notice));
     if (all.length > 1) {
-      const more = element('button', { type: 'button', class: 'notice-more', 'aria-expanded': String(this.expanded) }, this.expanded ? 'Show one' : `${all.length - 1} more`);
+      const more = element(
+        'button',
+        { type: 'button', class: 'notice-more', 'aria-expanded': String(this.expanded) },
+        this.expanded ? 'Show one' : `${all.length - 1} more`,
+      );
       more.addEventListener('click', () => {
         this.expanded = !this.expanded;
         this.render();

@@ -32,8 +32,13 @@ export class ReplayControls {
     this.scrub.addEventListener('pointerdown', () => (this.scrubbing = true));
     this.scrub.addEventListener('pointerup', () => (this.scrubbing = false));
     this.scrub.addEventListener('input', () => view.seek(Number(this.scrub.value)));
-    byId<HTMLSelectElement>('speed').addEventListener('change', (event) => view.setSpeed(Number((event.target as HTMLSelectElement).value)));
-    byId<HTMLInputElement>('follow').addEventListener('change', (event) => (view.followCamera = (event.target as HTMLInputElement).checked));
+    byId<HTMLSelectElement>('speed').addEventListener('change', (event) =>
+      view.setSpeed(Number((event.target as HTMLSelectElement).value)),
+    );
+    byId<HTMLInputElement>('follow').addEventListener(
+      'change',
+      (event) => (view.followCamera = (event.target as HTMLInputElement).checked),
+    );
     byId<HTMLInputElement>('replay-seconds').addEventListener('change', (event) => {
       const input = event.target as HTMLInputElement;
       const value = Number(input.value);

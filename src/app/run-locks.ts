@@ -28,7 +28,8 @@ export interface RunLockEvents {
 
 export class RunLocks {
   private readonly locks: LockManager | null = typeof navigator !== 'undefined' && navigator.locks ? navigator.locks : null;
-  private readonly channel: BroadcastChannel | null = typeof BroadcastChannel === 'undefined' ? null : new BroadcastChannel(CHANNEL);
+  private readonly channel: BroadcastChannel | null =
+    typeof BroadcastChannel === 'undefined' ? null : new BroadcastChannel(CHANNEL);
   private readonly held = new Map<IndividualType, () => void>();
   private readonly remote = new Set<IndividualType>();
 

@@ -43,7 +43,14 @@ const SHORT_KEYS: Partial<Record<keyof SimulationSettings, string>> = {
 };
 
 /** Settings every v1 link carries; the others were added later and default when absent. */
-const REQUIRED_SETTINGS: ReadonlySet<keyof SimulationSettings> = new Set(['seconds', 'dt', 'torqueMode', 'phaseMode', 'knee', 'stopAtFall']);
+const REQUIRED_SETTINGS: ReadonlySet<keyof SimulationSettings> = new Set([
+  'seconds',
+  'dt',
+  'torqueMode',
+  'phaseMode',
+  'knee',
+  'stopAtFall',
+]);
 
 /** Every setting, in the order written: the short-keyed ones first. */
 const SETTING_NAMES: readonly (keyof SimulationSettings)[] = (() => {

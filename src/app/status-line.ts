@@ -36,7 +36,8 @@ export class StatusLine {
     const record = run.history[run.history.length - 1]!;
     const before = run.history[run.history.length - 2]?.evaluations ?? 0;
     const rate = (record.evaluations - before) / Math.max(seconds, 1e-3);
-    this.evaluationsPerSecond = this.evaluationsPerSecond === null ? rate : (1 - RATE_SMOOTHING) * this.evaluationsPerSecond + RATE_SMOOTHING * rate;
+    this.evaluationsPerSecond =
+      this.evaluationsPerSecond === null ? rate : (1 - RATE_SMOOTHING) * this.evaluationsPerSecond + RATE_SMOOTHING * rate;
     this.schedule();
   }
 
@@ -64,9 +65,12 @@ export class StatusLine {
       `Type ${this.source.activeType()}`,
       `generation ${generations}`,
       `best F ${best === undefined ? '—' : best.toFixed(4)}`,
-      this.source.elsewhere() && state !== 'running' ? 'evolving in another tab (read-only here)' : { idle: 'not started', running: 'running', pausing: 'pausing', paused: 'paused' }[state],
+      this.source.elsewhere() && state !== 'running'
+        ? 'evolving in another tab (read-only here)'
+        : { idle: 'not started', running: 'running', pausing: 'pausing', paused: 'paused' }[state],
     ];
-    if (state === 'running' && this.evaluationsPerSecond !== null) parts.push(`${this.evaluationsPerSecond.toFixed(0)} evaluations/s`);
+    if (state === 'running' && this.evaluationsPerSecond !== null)
+      parts.push(`${this.evaluationsPerSecond.toFixed(0)} evaluations/s`);
     parts.push(`workers busy ${this.workersBusy}/${this.source.poolSize()}`);
     this.node.textContent = parts.join(' · ');
     this.node.dataset.generation = String(generations);

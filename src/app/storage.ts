@@ -42,7 +42,9 @@ export interface RejectedEntry {
   text: string;
 }
 
-const rejectedListSchema = v.array(v.strictObject({ key: v.string(), what: v.string(), reason: v.string(), at: v.string(), text: v.string() }));
+const rejectedListSchema = v.array(
+  v.strictObject({ key: v.string(), what: v.string(), reason: v.string(), at: v.string(), text: v.string() }),
+);
 
 /** A stored run that reads back as a run of `type`, or why not. */
 export function checkStoredRun(data: unknown, type: IndividualType): EvolutionRun | string {

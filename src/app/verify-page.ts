@@ -1,15 +1,6 @@
 // verify.html: runs the thesis's verification experiments (§2.1.2) in the page and shows the
 // friction charts (thesis Figs. 2–4) and the restitution table beside the thesis's Table 1.
-import {
-  Chart,
-  Legend,
-  LinearScale,
-  LineController,
-  LineElement,
-  PointElement,
-  Tooltip,
-  type ChartDataset,
-} from 'chart.js';
+import { Chart, Legend, LinearScale, LineController, LineElement, PointElement, Tooltip, type ChartDataset } from 'chart.js';
 import { loadAmmoBrowser } from '../physics/ammo-browser.ts';
 import type { AmmoModule } from '../physics/ammo.ts';
 import { fixed, frictionRows, restitutionRows } from '../verification/format.ts';

@@ -292,7 +292,13 @@ export class WalkerView {
     const ground = new Mesh(
       new PlaneGeometry(2 * GROUND_HALF_WIDTH, 400),
       // Pushed back in depth, so that the lines and labels painted on it never flicker through.
-      new MeshStandardMaterial({ color: COLOURS.ground, roughness: 0.95, polygonOffset: true, polygonOffsetFactor: 2, polygonOffsetUnits: 2 }),
+      new MeshStandardMaterial({
+        color: COLOURS.ground,
+        roughness: 0.95,
+        polygonOffset: true,
+        polygonOffsetFactor: 2,
+        polygonOffsetUnits: 2,
+      }),
     );
     ground.rotation.x = -Math.PI / 2;
     ground.position.z = 190;
@@ -342,7 +348,9 @@ export class WalkerView {
       new MeshStandardMaterial({ map: texture, transparent: true, depthWrite: false, roughness: 1 }),
     );
     // Text along +Z, its top towards +X, facing up.
-    label.quaternion.setFromRotationMatrix(new Matrix4().makeBasis(new Vector3(0, 0, 1), new Vector3(1, 0, 0), new Vector3(0, 1, 0)));
+    label.quaternion.setFromRotationMatrix(
+      new Matrix4().makeBasis(new Vector3(0, 0, 1), new Vector3(1, 0, 0), new Vector3(0, 1, 0)),
+    );
     label.position.set(-0.45, 0.002, z + 0.18); // just past its line
     label.receiveShadow = true;
     return label;
@@ -361,7 +369,8 @@ export class WalkerView {
         const mesh = new Mesh(shapeGeometry(shape), material);
         mesh.position.set(...shape.offset);
         mesh.quaternion.set(...shape.rotation);
-        if (shape.kind === 'capsuleZ') mesh.quaternion.multiply(new Quaternion().setFromAxisAngle(new Vector3(1, 0, 0), Math.PI / 2));
+        if (shape.kind === 'capsuleZ')
+          mesh.quaternion.multiply(new Quaternion().setFromAxisAngle(new Vector3(1, 0, 0), Math.PI / 2));
         mesh.castShadow = true;
         mesh.receiveShadow = true;
         body.add(mesh);

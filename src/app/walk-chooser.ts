@@ -28,7 +28,10 @@ export class WalkChooser {
       const walk = parts.walker.screen.walk;
       parts.download(`walker-type${walk.type}.json`, 'application/json', genomeJson(walk, parts.walker.shownFitness()));
     });
-    byId<HTMLInputElement>('import-genome').addEventListener('change', (event) => void this.importFile(event.target as HTMLInputElement));
+    byId<HTMLInputElement>('import-genome').addEventListener(
+      'change',
+      (event) => void this.importFile(event.target as HTMLInputElement),
+    );
     window.addEventListener('hashchange', () => this.applyHash(parts.walker.screen.walk));
   }
 
@@ -50,12 +53,20 @@ export class WalkChooser {
     walker.place({ ...before, source: 'best' });
     if (before.source === 'best') return;
     const name = before.source === 'preset' ? `“${before.detail}”` : 'the walker shown before';
-    notices.show(`The view now follows the type-${evolution.activeType} run's best walker; ${name} is one click away.`, 'info', 'follow', [
-      { label: `Show ${before.source === 'preset' ? before.detail : 'it'}`, run: () => {
-        notices.clear('follow');
-        walker.show(before.walk, before.source, before.detail);
-      } },
-    ]);
+    notices.show(
+      `The view now follows the type-${evolution.activeType} run's best walker; ${name} is one click away.`,
+      'info',
+      'follow',
+      [
+        {
+          label: `Show ${before.source === 'preset' ? before.detail : 'it'}`,
+          run: () => {
+            notices.clear('follow');
+            walker.show(before.walk, before.source, before.detail);
+          },
+        },
+      ],
+    );
   }
 
   /** After the user picked another type: its run's best, else its first preset, else a random genome. */
@@ -66,7 +77,12 @@ export class WalkChooser {
       else {
         const preset = this.presets.find((p) => p.type === type);
         if (preset) this.showPreset(preset);
-        else walker.show({ type, settings: walker.screen.walk.settings, genes: randomGenes(type, new Random(Date.now() >>> 0)) }, 'random', '');
+        else
+          walker.show(
+            { type, settings: walker.screen.walk.settings, genes: randomGenes(type, new Random(Date.now() >>> 0)) },
+            'random',
+            '',
+          );
       }
     }
   }
@@ -75,7 +91,11 @@ export class WalkChooser {
   async open(memory: PageMemory | null): Promise<void> {
     const { walker, evolution } = this.parts;
     const fallback: Walk = memory?.onScreen ??
-      evolution.bestWalk() ?? { type: evolution.activeType, settings: evolution.form.read().simulation, genes: randomGenes(evolution.activeType, new Random(1)) };
+      evolution.bestWalk() ?? {
+        type: evolution.activeType,
+        settings: evolution.form.read().simulation,
+        genes: randomGenes(evolution.activeType, new Random(1)),
+      };
     walker.place({ walk: fallback, source: 'random', detail: '' });
     // The presets first: a walker on screen that is one is shown as it (and sets up the form).
     this.presets = await this.loadPresets();
@@ -85,7 +105,8 @@ export class WalkChooser {
     if (remembered) this.showPreset(remembered);
     else if (memory?.onScreen) walker.show(memory.onScreen, 'edited', '');
     else if (evolution.bestWalk()) this.showBest();
-    else if (this.presets[0]) this.showPreset(this.presets[0]); // first open: the evolution panel starts on the preset's type too
+    else if (this.presets[0])
+      this.showPreset(this.presets[0]); // first open: the evolution panel starts on the preset's type too
     else walker.show({ ...fallback, genes: randomGenes(fallback.type, new Random(Date.now() >>> 0)) }, 'random', '');
   }
 
@@ -142,7 +163,11 @@ export class WalkChooser {
       evolution.followWalker(presetSetup(read.walk, read.optimizer), `the walker of ${name}`);
       walker.show(read.walk, 'file', name);
     } catch (error) {
-      notices.show(`${name} is not a genome this page reads: ${error instanceof Error ? error.message : String(error)}.`, 'error', 'import');
+      notices.show(
+        `${name} is not a genome this page reads: ${error instanceof Error ? error.message : String(error)}.`,
+        'error',
+        'import',
+      );
     }
   }
 
@@ -161,7 +186,12 @@ export class WalkChooser {
       if (!response.ok) return [];
       const parsed = parsePresets(await response.json());
       const faults = [...parsed.skipped, ...parsed.ignored];
-      if (faults.length > 0) this.parts.notices.show(`Presets: ${parsed.skipped.length} skipped, ${parsed.ignored.length} fields ignored (${faults[0]}).`, 'warning', 'presets');
+      if (faults.length > 0)
+        this.parts.notices.show(
+          `Presets: ${parsed.skipped.length} skipped, ${parsed.ignored.length} fields ignored (${faults[0]}).`,
+          'warning',
+          'presets',
+        );
       return parsed.presets;
     } catch {
       return []; // no gallery (yet), or not JSON: the page works without it

@@ -97,7 +97,11 @@ export class WalkerPanel {
     this.renderSource();
     this.markFitnessStale();
     this.parts.shown(this.screen);
-    this.wanted = { walk: this.screen.walk, keepTime: options.keepTime ?? false, editedAt: options.fromEdit ? this.editedAt : null };
+    this.wanted = {
+      walk: this.screen.walk,
+      keepTime: options.keepTime ?? false,
+      editedAt: options.fromEdit ? this.editedAt : null,
+    };
     if (!this.simulating) void this.simulateWanted();
   }
 
@@ -138,7 +142,11 @@ export class WalkerPanel {
       this.wanted = null;
       const { type, settings, genes } = request.walk;
       // The replay runs on past the evaluation and past a fall, to show what follows.
-      const replaySettings: SimulationSettings = { ...settings, seconds: Math.max(this.parts.replaySeconds(), settings.seconds), stopAtFall: false };
+      const replaySettings: SimulationSettings = {
+        ...settings,
+        seconds: Math.max(this.parts.replaySeconds(), settings.seconds),
+        stopAtFall: false,
+      };
       const posesEvery = Math.max(1, Math.round(1 / (POSES_PER_SECOND * settings.dt)));
       try {
         // The F first, then the long replay. Both jump the queue, where the later submitted goes first;
@@ -151,7 +159,11 @@ export class WalkerPanel {
         this.showEvaluation(request, await evaluation);
         this.showReplay(request, await replay, posesEvery * settings.dt);
       } catch (error) {
-        notices.show(`Could not simulate the walker on screen: ${error instanceof Error ? error.message : String(error)}.`, 'error', 'simulate');
+        notices.show(
+          `Could not simulate the walker on screen: ${error instanceof Error ? error.message : String(error)}.`,
+          'error',
+          'simulate',
+        );
       }
     }
     this.simulating = false;
@@ -180,12 +192,17 @@ export class WalkerPanel {
     fitness.dataset.link = encodeShareLink(request.walk);
     fitness.dataset.current = String(sameWalk(request.walk, this.screen.walk));
     const s = evaluated.settings;
-    byId('walker-seconds').textContent = `(${s.seconds} s evaluation${s.stopAtFall ? ', stops at a fall' : ''}${s.gaitReward ? ', gait term' : ''})`;
+    byId('walker-seconds').textContent =
+      `(${s.seconds} s evaluation${s.stopAtFall ? ', stops at a fall' : ''}${s.gaitReward ? ', gait term' : ''})`;
     byId('walker-modules').replaceChildren(
       ...(['H', 'V', 'D', 'S', 'PA'] as const).map((m) => {
         const value = evaluated.modules[m];
         const item = element('span', { class: 'module', title: `${m} = ${value}` });
-        item.append(element('span', {}, m), element('meter', { min: '0', max: '1', value: String(value) }), element('span', {}, value.toFixed(3)));
+        item.append(
+          element('span', {}, m),
+          element('meter', { min: '0', max: '1', value: String(value) }),
+          element('span', {}, value.toFixed(3)),
+        );
         return item;
       }),
     );

@@ -67,7 +67,16 @@ runMain('bench', async () => {
     return performance.now() - start;
   };
 
-  const single: Record<string, { dt: number; evaluationsPerSecond: number; microsecondsPerStep: number; bareEvaluationsPerSecond: number; ratioToBare: number }> = {};
+  const single: Record<
+    string,
+    {
+      dt: number;
+      evaluationsPerSecond: number;
+      microsecondsPerStep: number;
+      bareEvaluationsPerSecond: number;
+      ratioToBare: number;
+    }
+  > = {};
   for (const type of INDIVIDUAL_TYPES) {
     const settings = settingsForType(type);
     const steps = Math.round(settings.seconds / settings.dt);
@@ -113,11 +122,19 @@ runMain('bench', async () => {
       const specs = typeInfo(type).genes;
       for (let k = 0; k < 8; k++) {
         const genes = randomGenes(type, rng).map((g, i) =>
-          k % 2 === 1 && /\.(a\d*|b\d*|amplitude|constant)$/.test(specs[i]!.name) ? (rng.next() < 0.5 ? specs[i]!.min : specs[i]!.max) : g,
+          k % 2 === 1 && /\.(a\d*|b\d*|amplitude|constant)$/.test(specs[i]!.name)
+            ? rng.next() < 0.5
+              ? specs[i]!.min
+              : specs[i]!.max
+            : g,
         );
         for (const s of simulate(ammo, type, genes, limitSettings, { trace: true }).trace!) {
           const j = s.joints;
-          hipOverrun = Math.max(hipOverrun, Math.abs(j.leftHip) - JOINT_LIMITS.hip.high, Math.abs(j.rightHip) - JOINT_LIMITS.hip.high);
+          hipOverrun = Math.max(
+            hipOverrun,
+            Math.abs(j.leftHip) - JOINT_LIMITS.hip.high,
+            Math.abs(j.rightHip) - JOINT_LIMITS.hip.high,
+          );
           if (knee === 'anatomical') {
             const flexionLimit = -JOINT_LIMITS.anatomicalKnee.high;
             kneeOverrun = Math.max(kneeOverrun, j.leftKnee, j.rightKnee, flexionLimit - j.leftKnee, flexionLimit - j.rightKnee);
@@ -126,7 +143,9 @@ runMain('bench', async () => {
       }
     }
   }
-  log(`joint limits: worst hip overrun ${hipOverrun.toFixed(3)} rad (limit ±π/4), anatomical knee ${kneeOverrun.toFixed(3)} rad; ankles rigid (one body)`);
+  log(
+    `joint limits: worst hip overrun ${hipOverrun.toFixed(3)} rad (limit ±π/4), anatomical knee ${kneeOverrun.toFixed(3)} rad; ankles rigid (one body)`,
+  );
 
   const worldTimes: number[] = [];
   for (let r = 0; r < repeats; r++) {
@@ -176,7 +195,13 @@ runMain('bench', async () => {
         limits: { hipOverrun, kneeOverrun },
         worldMicroseconds: worldMs * 1000,
         pool: { type: 3 as IndividualType, dt: settings.dt, oneWorker: one, workers, allWorkers: all, efficiency },
-        thesisRun: { type: 3, workers: defaultWorkers, evaluations: THESIS_RUN_EVALUATIONS, evaluationsPerSecond: defaultRate, estimatedSeconds: thesisRunSeconds },
+        thesisRun: {
+          type: 3,
+          workers: defaultWorkers,
+          evaluations: THESIS_RUN_EVALUATIONS,
+          evaluationsPerSecond: defaultRate,
+          estimatedSeconds: thesisRunSeconds,
+        },
       })}\n`,
     );
   }

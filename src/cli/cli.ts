@@ -41,7 +41,12 @@ export function helpText<T extends FlagTable>(command: Command<T>): string {
     return { left, right: `${flag.help ?? ''}${fallback === undefined ? '' : ` (default: ${fallback})`}` };
   });
   const width = Math.max(...rows.map((r) => r.left.length)) + 2;
-  return [`usage: ${command.usage} [options]`, command.summary, '', ...rows.map((r) => `${r.left.padEnd(width)}${r.right}`.trimEnd())].join('\n');
+  return [
+    `usage: ${command.usage} [options]`,
+    command.summary,
+    '',
+    ...rows.map((r) => `${r.left.padEnd(width)}${r.right}`.trimEnd()),
+  ].join('\n');
 }
 
 /** A value that starts with '-' but is a number or a list of numbers ("-0.3,0.1", "-2"). */
@@ -68,7 +73,8 @@ function joinNegativeValues(argv: readonly string[], flags: FlagTable): string[]
  */
 export function parseCommand<T extends FlagTable>(argv: string[], command: Command<T>): Values<T> {
   const options: Record<string, { type: 'string' | 'boolean'; default?: string }> = { help: { type: 'boolean' } };
-  for (const [name, flag] of Object.entries(command.flags)) options[name] = flag.default === undefined ? { type: flag.type } : { type: flag.type, default: flag.default };
+  for (const [name, flag] of Object.entries(command.flags))
+    options[name] = flag.default === undefined ? { type: flag.type } : { type: flag.type, default: flag.default };
   let values: Record<string, unknown>;
   try {
     values = parseArgs({ args: joinNegativeValues(argv, command.flags), options, strict: true, allowPositionals: false }).values;
@@ -84,7 +90,11 @@ export function parseCommand<T extends FlagTable>(argv: string[], command: Comma
 
 /** Parses argv against `options` (a flag table without help texts). Prefer parseCommand. */
 export function parseOptions<T extends FlagTable>(argv: string[], options: T): Values<T> {
-  return parseCommand(argv, { usage: `npm run ${process.argv[1]?.replace(/^.*\/|\.ts$/g, '') ?? ''} --`, summary: '', flags: options });
+  return parseCommand(argv, {
+    usage: `npm run ${process.argv[1]?.replace(/^.*\/|\.ts$/g, '') ?? ''} --`,
+    summary: '',
+    flags: options,
+  });
 }
 
 export function numberOption(value: string | undefined, name: string, check?: (n: number) => boolean): number | undefined {

@@ -20,18 +20,39 @@ const SAVE_EVERY = 10;
 
 const COMMAND = {
   usage: 'npm run evolve --',
-  summary: 'Evolves walkers of one type headless, one progress line per generation; the output file is rewritten as it goes, and on Ctrl-C.',
+  summary:
+    'Evolves walkers of one type headless, one progress line per generation; the output file is rewritten as it goes, and on Ctrl-C.',
   flags: {
     type: { type: 'string', value: 'T', help: `individual type, one of ${INDIVIDUAL_TYPES.join(', ')}` },
     generations: { type: 'string', value: 'N', help: 'generations to run (more, with --resume)', default: '1000' },
-    population: { type: 'string', value: 'P', help: 'population size', defaultText: `GA ${GA_DEFAULTS.populationSize}, CMA-ES 4 + ⌊3 ln n⌋` },
+    population: {
+      type: 'string',
+      value: 'P',
+      help: 'population size',
+      defaultText: `GA ${GA_DEFAULTS.populationSize}, CMA-ES 4 + ⌊3 ln n⌋`,
+    },
     seed: { type: 'string', value: 'S', help: 'random seed of the run', default: '1' },
-    workers: { type: 'string', value: 'W', help: 'evaluator threads', defaultText: `logical cores − 1 (${defaultWorkerCount()} here)` },
+    workers: {
+      type: 'string',
+      value: 'W',
+      help: 'evaluator threads',
+      defaultText: `logical cores − 1 (${defaultWorkerCount()} here)`,
+    },
     optimizer: { type: 'string', value: OPTIMIZER_KINDS.join('|'), help: 'the optimiser', default: 'ga' },
-    'mutation-rate': { type: 'string', value: 'R', help: 'GA: mutation rate per gene', defaultText: String(GA_DEFAULTS.mutationRate) },
+    'mutation-rate': {
+      type: 'string',
+      value: 'R',
+      help: 'GA: mutation rate per gene',
+      defaultText: String(GA_DEFAULTS.mutationRate),
+    },
     'crossover-rate': { type: 'string', value: 'R', help: 'GA: crossover rate', defaultText: String(GA_DEFAULTS.crossoverRate) },
     elitism: { type: 'string', value: 'N', help: 'GA: elites kept', defaultText: String(GA_DEFAULTS.elitism) },
-    sigma: { type: 'string', value: 'S', help: "CMA-ES: initial step size, a fraction of each gene's range", defaultText: String(CMAES_DEFAULTS.initialSigma) },
+    sigma: {
+      type: 'string',
+      value: 'S',
+      help: "CMA-ES: initial step size, a fraction of each gene's range",
+      defaultText: String(CMAES_DEFAULTS.initialSigma),
+    },
     ...simulationFlags(),
     resume: { type: 'string', value: 'FILE.json', help: 'go on with the run of an output file (its own settings)' },
     out: { type: 'string', value: 'FILE.json', help: 'the output file (required)' },
@@ -88,7 +109,10 @@ runMain('evolve', async () => {
   const pool = new EvaluatorPool(spawnNodeWorker, {
     size: workers,
     onEvent: (event) => {
-      if (event.kind === 'worker-failed') process.stderr.write(`evolve: worker ${event.worker} failed (${event.reason}); ${event.retrying ? 'retrying its genomes' : 'giving up'}\n`);
+      if (event.kind === 'worker-failed')
+        process.stderr.write(
+          `evolve: worker ${event.worker} failed (${event.reason}); ${event.retrying ? 'retrying its genomes' : 'giving up'}\n`,
+        );
     },
   });
   let interrupted = false;
@@ -122,4 +146,3 @@ runMain('evolve', async () => {
     `done: ${generationsDone(run)} generations in ${formatDuration((performance.now() - started) / 1000)} with ${workers} worker(s); best F ${best?.fitness ?? 0}; written to ${out}\n`,
   );
 });
-

@@ -11,7 +11,17 @@
 import { existsSync, mkdirSync, readFileSync, renameSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { createRun, generationsDone, type EvolutionRun } from '../core/evolution.ts';
-import { EXPERIMENTS, parseShard, runEntryFileName, runFileName, shardRuns, sweepRuns, type ExperimentConfig, type Shard, type SweepRun } from '../core/experiments.ts';
+import {
+  EXPERIMENTS,
+  parseShard,
+  runEntryFileName,
+  runFileName,
+  shardRuns,
+  sweepRuns,
+  type ExperimentConfig,
+  type Shard,
+  type SweepRun,
+} from '../core/experiments.ts';
 import { parseIndividualType } from '../core/genome.ts';
 import { loadAmmoNode } from '../physics/ammo-node.ts';
 import type { AmmoModule } from '../physics/ammo.ts';
@@ -31,7 +41,8 @@ type RunState =
 runMain('experiment', async () => {
   const args = parseCommand(process.argv.slice(2), {
     usage: 'npm run experiment --',
-    summary: 'Runs every type × seed of a named configuration (resumable, shardable), then replays each best walker and writes summary.json.',
+    summary:
+      'Runs every type × seed of a named configuration (resumable, shardable), then replays each best walker and writes summary.json.',
     flags: {
       config: { type: 'string', value: 'NAME', help: `the configuration: ${Object.keys(EXPERIMENTS).join(', ')}` },
       shard: { type: 'string', value: 'I/N', help: 'run only the I-th of N shards of the sweep', defaultText: 'all of it' },
@@ -55,7 +66,8 @@ runMain('experiment', async () => {
   const config = EXPERIMENTS[args.config];
   if (!config) throw new UsageError(`unknown config '${args.config}'; one of ${Object.keys(EXPERIMENTS).join(', ')}`);
   const shard: Shard | null = args.shard === undefined ? null : parseShard(args.shard);
-  if (args.runs !== undefined && args['out-dir'] !== undefined) throw new UsageError('give --runs or its older name --out-dir, not both');
+  if (args.runs !== undefined && args['out-dir'] !== undefined)
+    throw new UsageError('give --runs or its older name --out-dir, not both');
   const list = (value: string | undefined, name: string) =>
     value?.split(',').map((v) => numberOption(v, name, (n) => Number.isInteger(n) && n >= 0)!);
   const types = list(args.types, 'types')?.map((t) => parseIndividualType(t)) ?? config.types;
@@ -85,8 +97,12 @@ runMain('experiment', async () => {
 
   mkdirSync(directory, { recursive: true });
   const label = `${config.name}${shard ? ` shard ${shard.index}/${shard.count}` : ''}`;
-  if (mine.length === 0) process.stdout.write(`${label}: no runs (the sweep has ${sweep.length}, fewer than ${shard!.count} shards)\n`);
-  else if (shard) process.stdout.write(`${label}: ${mine.length} of ${sweep.length} runs: ${mine.map((r) => `type ${r.type} seed ${r.seed}`).join(', ')}\n`);
+  if (mine.length === 0)
+    process.stdout.write(`${label}: no runs (the sweep has ${sweep.length}, fewer than ${shard!.count} shards)\n`);
+  else if (shard)
+    process.stdout.write(
+      `${label}: ${mine.length} of ${sweep.length} runs: ${mine.map((r) => `type ${r.type} seed ${r.seed}`).join(', ')}\n`,
+    );
 
   const pool = new EvaluatorPool(spawnNodeWorker, { size: workers });
   let current: { path: string; run: EvolutionRun } | null = null;
@@ -107,13 +123,21 @@ runMain('experiment', async () => {
       if (found.status === 'unreadable') throw new UsageError(`${found.reason}; move it away to start that run again`);
       let run =
         found.status === 'missing'
-          ? createRun({ type: r.type, seed: r.seed, optimizer: config.optimizer, optimizerSettings: config.optimizerSettings, simulation: config.simulation })
+          ? createRun({
+              type: r.type,
+              seed: r.seed,
+              optimizer: config.optimizer,
+              optimizerSettings: config.optimizerSettings,
+              simulation: config.simulation,
+            })
           : found.run;
       if (found.status === 'done') {
         process.stdout.write(`${config.name} type ${r.type} seed ${r.seed}: done (${run.state.evaluations} evaluations)\n`);
       } else {
         if (found.status === 'partial') {
-          process.stdout.write(`${config.name} type ${r.type} seed ${r.seed}: resuming at generation ${generationsDone(run)} (${run.state.evaluations} evaluations)\n`);
+          process.stdout.write(
+            `${config.name} type ${r.type} seed ${r.seed}: resuming at generation ${generationsDone(run)} (${run.state.evaluations} evaluations)\n`,
+          );
         }
         current = { path, run };
         run = await evolveTo(

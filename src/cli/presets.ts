@@ -15,16 +15,28 @@ import { readRun } from './run-file.ts';
 
 /** Configurations whose best walker goes into the gallery, with the name it gets there. */
 const SOURCES: { config: string; name: (type: number) => string; description: string }[] = [
-  { config: 'walk', name: () => 'Walker (type 6, walk)', description: 'State machine with foot contact, CMA-ES, anatomical knee, stop at a fall, gait term.' },
-  { config: 'walk-thesis-knee', name: () => "Walker, thesis's knee (type 6)", description: "As the walker, with the thesis's free knee (−π..π)." },
-  { config: 'walk-joint-torques', name: () => 'Walker, internal torques (type 6)', description: 'As the walker, with joint-mode torques.' },
+  {
+    config: 'walk',
+    name: () => 'Walker (type 6, walk)',
+    description: 'State machine with foot contact, CMA-ES, anatomical knee, stop at a fall, gait term.',
+  },
+  {
+    config: 'walk-thesis-knee',
+    name: () => "Walker, thesis's knee (type 6)",
+    description: "As the walker, with the thesis's free knee (−π..π).",
+  },
+  {
+    config: 'walk-joint-torques',
+    name: () => 'Walker, internal torques (type 6)',
+    description: 'As the walker, with joint-mode torques.',
+  },
   { config: 'thesis', name: (t) => `Thesis type ${t}`, description: "The thesis's GA and fitness, 1000 generations of 50." },
 ];
 
 runMain('presets', async () => {
   const args = parseCommand(process.argv.slice(2), {
     usage: 'npm run presets --',
-    summary: "Writes the gallery: the best walker of each type of the experiment runs, replayed for 30 s, best first.",
+    summary: 'Writes the gallery: the best walker of each type of the experiment runs, replayed for 30 s, best first.',
     flags: {
       runs: { type: 'string', value: 'DIR', help: 'the experiment runs', defaultText: 'runs' },
       out: { type: 'string', value: 'FILE.json', help: 'the gallery file', defaultText: 'public/presets.json' },
@@ -66,7 +78,12 @@ function rank(p: Preset): number {
   return (p.replay.gait === 'walking' ? 1000 : 0) + (p.replay.fallTime === null ? 100 : 0) + p.replay.distance;
 }
 
-function toPreset(ammo: AmmoModule, run: EvolutionRun & { best: NonNullable<EvolutionRun['best']> }, name: string, description: string): Preset {
+function toPreset(
+  ammo: AmmoModule,
+  run: EvolutionRun & { best: NonNullable<EvolutionRun['best']> },
+  name: string,
+  description: string,
+): Preset {
   const settings = run.settings.simulation;
   const evaluation = simulate(ammo, run.settings.type, run.best.genes, settings);
   return {

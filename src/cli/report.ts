@@ -34,7 +34,8 @@ runMain('report', async () => {
   const runsDirectory = args.runs ?? 'runs';
   const outDirectory = args.out ?? 'docs/results';
   const includePartial = args['include-partial'] ?? false;
-  const names = args.configs?.split(',').map((s) => s.trim()) ?? Object.keys(EXPERIMENTS).filter((n) => !EXPERIMENTS[n]!.forTests);
+  const names =
+    args.configs?.split(',').map((s) => s.trim()) ?? Object.keys(EXPERIMENTS).filter((n) => !EXPERIMENTS[n]!.forTests);
   for (const name of names) {
     if (!EXPERIMENTS[name]) throw new UsageError(`unknown config '${name}'; one of ${Object.keys(EXPERIMENTS).join(', ')}`);
   }
@@ -62,7 +63,9 @@ runMain('report', async () => {
         const { pelvis: trace, replay } = replayBest(ammo, entry);
         ownReplays.set(runKey(entry), replay);
         pelvis.set(c.config, [...(pelvis.get(c.config) ?? []), trace]);
-        log(`replayed ${c.config} type ${entry.type} seed ${entry.seed} for ${REPLAY_SECONDS} s: ${replay.gait}, ${replay.distance.toFixed(2)} m`);
+        log(
+          `replayed ${c.config} type ${entry.type} seed ${entry.seed} for ${REPLAY_SECONDS} s: ${replay.gait}, ${replay.distance.toFixed(2)} m`,
+        );
         const recorded = entry.summary?.replay;
         if (recorded && Math.abs(recorded.fitness - replay.fitness) > 1e-9) {
           notes.push(
@@ -77,7 +80,10 @@ runMain('report', async () => {
   const lookup = replayLookup(ownReplays);
   // h0 under each compare config's settings, to classify the gait recorded per generation.
   const startHeights: { ga?: number; cmaes?: number } = {};
-  for (const [key, name] of [['ga', 'compare-ga'], ['cmaes', 'compare-cmaes']] as const) {
+  for (const [key, name] of [
+    ['ga', 'compare-ga'],
+    ['cmaes', 'compare-cmaes'],
+  ] as const) {
     const c = configs.find((x) => x.config === name);
     if (!c?.runs.some((r) => usable(r, includePartial))) continue;
     ammo ??= await loadAmmoNode();
@@ -91,7 +97,8 @@ runMain('report', async () => {
     if (entries.length === 0) continue;
     figures.push({ config: c.config, figure: fitnessFigure(c.config, c.description, entries) });
     const replays = pelvis.get(c.config);
-    if (replays && replays.length > 0) figures.push({ config: c.config, figure: pelvisFigure(c.config, replays, FITNESS.targetSpeed) });
+    if (replays && replays.length > 0)
+      figures.push({ config: c.config, figure: pelvisFigure(c.config, replays, FITNESS.targetSpeed) });
   }
   const ga = configs.find((c) => c.config === 'compare-ga');
   const cmaes = configs.find((c) => c.config === 'compare-cmaes');
@@ -109,8 +116,19 @@ runMain('report', async () => {
   const images = (config: string) =>
     figures.filter((f) => f.config === config).map((f) => `![${f.figure.title}](${f.figure.file})`);
   for (const c of configs) {
-    const body = c.runs.every((r) => r.status === 'missing') ? '_Not run yet._' : `${statusLine(c)}.\n\n${configTable(c, lookup)}`;
-    sections.push([`## ${c.config}`, '', `${c.description} Budget: ${c.budget} evaluations per run.`, '', body, ...images(c.config).flatMap((i) => ['', i])].join('\n'));
+    const body = c.runs.every((r) => r.status === 'missing')
+      ? '_Not run yet._'
+      : `${statusLine(c)}.\n\n${configTable(c, lookup)}`;
+    sections.push(
+      [
+        `## ${c.config}`,
+        '',
+        `${c.description} Budget: ${c.budget} evaluations per run.`,
+        '',
+        body,
+        ...images(c.config).flatMap((i) => ['', i]),
+      ].join('\n'),
+    );
   }
   if (ga && cmaes) {
     sections.push(

@@ -1,7 +1,13 @@
 // The evolve/experiment output file: the run (for --resume) with best and history on top for readers,
 // and the loop that advances a run through a worker pool.
 import { existsSync, readFileSync, renameSync, writeFileSync } from 'node:fs';
-import { RUN_FORMAT_VERSION, evolveGeneration, generationsDone, type EvolutionRun, type EvolutionSettings } from '../core/evolution.ts';
+import {
+  RUN_FORMAT_VERSION,
+  evolveGeneration,
+  generationsDone,
+  type EvolutionRun,
+  type EvolutionSettings,
+} from '../core/evolution.ts';
 import { formatDuration } from '../core/format.ts';
 import { InputError, parse, parseJsonText, runFileSchema, versionProblem } from '../core/schemas.ts';
 import { parseGenomeJson, type ReadWalk } from '../core/walk-files.ts';
@@ -106,7 +112,11 @@ export async function evolveTo(
   let current = run;
   while (generationsDone(current) < target && !shouldStop()) {
     const before = current.state.evaluations;
-    current = await evolveGeneration(current, (genomes) => pool.evaluate(type, simulation, genomes), () => offset + (performance.now() - started) / 1000);
+    current = await evolveGeneration(
+      current,
+      (genomes) => pool.evaluate(type, simulation, genomes),
+      () => offset + (performance.now() - started) / 1000,
+    );
     const seconds = (performance.now() - started) / 1000;
     const done = generationsDone(current) - startGeneration;
     onGeneration({

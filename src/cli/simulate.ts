@@ -16,7 +16,11 @@ const COMMAND = {
   flags: {
     type: { type: 'string', value: 'T', help: `individual type, one of ${INDIVIDUAL_TYPES.join(', ')}` },
     genes: { type: 'string', value: 'G1,G2,…', help: 'the genome, comma-separated (negative numbers as they are)' },
-    from: { type: 'string', value: 'FILE.json', help: "replay a genome file: the page's export, a preset, or an evolve run's best (its settings too)" },
+    from: {
+      type: 'string',
+      value: 'FILE.json',
+      help: "replay a genome file: the page's export, a preset, or an evolve run's best (its settings too)",
+    },
     ...simulationFlags(),
     trace: { type: 'boolean', help: 'record every step (with --json)' },
     json: { type: 'boolean', help: 'print the result as JSON' },
@@ -39,7 +43,10 @@ runMain('simulate', async () => {
   const type = parseIndividualType(typeof typeValue === 'string' ? Number(typeValue) : typeValue);
   // Keep what the user typed for the error message when a gene is not a number.
   const raw = args.genes?.split(',');
-  const genes = validateGenes(type, genesValue.map((g, i) => (Number.isNaN(g) && raw ? raw[i] : g)));
+  const genes = validateGenes(
+    type,
+    genesValue.map((g, i) => (Number.isNaN(g) && raw ? raw[i] : g)),
+  );
   // A file carries its settings (one without a dt means the old default); a new walk takes its type's.
   const overrides = simulationOverrides(args);
   const settings = args.from ? resolveSettings({ ...fileSettings, ...overrides }) : settingsForType(type, overrides);

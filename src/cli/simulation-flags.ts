@@ -9,7 +9,12 @@ import type { Flag, FlagTable } from './cli.ts';
 type SettingName = keyof SimulationSettings;
 
 /** Flag names in use since the first CLI, where they differ from the setting's kebab-case name. */
-const FLAG_NAMES: Partial<Record<SettingName, string>> = { solverIterations: 'iterations', torqueMode: 'torque', phaseMode: 'phase', pushes: 'push' };
+const FLAG_NAMES: Partial<Record<SettingName, string>> = {
+  solverIterations: 'iterations',
+  torqueMode: 'torque',
+  phaseMode: 'phase',
+  pushes: 'push',
+};
 
 /** What each flag does; a setting without an entry is described by its name. */
 const HELP: Partial<Record<SettingName, { help: string; value?: string }>> = {
@@ -18,7 +23,7 @@ const HELP: Partial<Record<SettingName, { help: string; value?: string }>> = {
   seconds: { help: 'simulated time of one evaluation, s', value: 'S' },
   torqueMode: { help: "segment (the thesis's) or joint (and its opposite on the parent)", value: 'MODE' },
   phaseMode: { help: 'seed (Δ = π/2 s) or half-period', value: 'MODE' },
-  knee: { help: "thesis (free, −π..π) or anatomical (flexion only)", value: 'MODE' },
+  knee: { help: 'thesis (free, −π..π) or anatomical (flexion only)', value: 'MODE' },
   stopAtFall: { help: 'end an evaluation at the first fall' },
   gaitReward: { help: 'multiply F by the gait term' },
   limits: { help: 'how the joint limits are held: motor or speculative', value: 'MODE' },

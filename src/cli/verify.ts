@@ -11,9 +11,19 @@ runMain('verify', async () => {
     summary: "Runs the thesis's physics verification experiments (§2.1.2) and prints both tables.",
     flags: {
       json: { type: 'boolean', help: 'the full report (every sample too) as JSON' },
-      'cube-dt': { type: 'string', value: 'S', help: 'friction experiment step, s (0.1 s must be whole steps)', defaultText: '1/60' },
+      'cube-dt': {
+        type: 'string',
+        value: 'S',
+        help: 'friction experiment step, s (0.1 s must be whole steps)',
+        defaultText: '1/60',
+      },
       'sphere-dt': { type: 'string', value: 'S', help: 'restitution experiment step, s', defaultText: '0.001' },
-      'sphere-gap': { type: 'string', value: 'M', help: 'gap under the sphere at the start, m', defaultText: '3 (its centre 4 m up)' },
+      'sphere-gap': {
+        type: 'string',
+        value: 'M',
+        help: 'gap under the sphere at the start, m',
+        defaultText: '3 (its centre 4 m up)',
+      },
       'no-loss-speed': { type: 'boolean', help: 'skip the bisection for the restitution-loss speed' },
     },
   });

@@ -79,7 +79,13 @@ export function completeGeneration(run: EvolutionRun, evaluations: readonly Eval
   let best = run.best;
   evaluations.forEach((e, i) => {
     if (Number.isFinite(e.fitness) && (best === null || e.fitness > best.fitness)) {
-      best = { type: run.settings.type, genes: [...asked.genomes[i]!], fitness: e.fitness, modules: e.modules, diagnostics: e.diagnostics };
+      best = {
+        type: run.settings.type,
+        genes: [...asked.genomes[i]!],
+        fitness: e.fitness,
+        modules: e.modules,
+        diagnostics: e.diagnostics,
+      };
     }
   });
   const record = state.history[state.history.length - 1]!;

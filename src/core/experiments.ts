@@ -28,7 +28,8 @@ const WALK_SIMULATION = resolveSettings({ knee: 'anatomical', stopAtFall: true, 
 export const EXPERIMENTS: Record<string, ExperimentConfig> = {
   thesis: {
     name: 'thesis',
-    description: "The thesis's own configuration: GA (roulette, elitism 1, crossover 0.9, mutation 0.3), population 50, 1000 generations, 4 s evaluations, thesis fitness.",
+    description:
+      "The thesis's own configuration: GA (roulette, elitism 1, crossover 0.9, mutation 0.3), population 50, 1000 generations, 4 s evaluations, thesis fitness.",
     types: THESIS_TYPES,
     seeds: [1],
     optimizer: 'ga',
@@ -38,7 +39,8 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
   },
   'thesis-30-seeds': {
     name: 'thesis-30-seeds',
-    description: "The thesis's configuration with 30 seeds per type (150 runs): a sweep for a cluster (deploy/slurm, deploy/kubernetes).",
+    description:
+      "The thesis's configuration with 30 seeds per type (150 runs): a sweep for a cluster (deploy/slurm, deploy/kubernetes).",
     types: THESIS_TYPES,
     seeds: Array.from({ length: 30 }, (_, i) => i + 1),
     optimizer: 'ga',
@@ -48,7 +50,8 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
   },
   walk: {
     name: 'walk',
-    description: 'Type 6 (stance/swing state machine), CMA-ES, anatomical knee, stop at a fall, gait term in F, 10 s evaluations.',
+    description:
+      'Type 6 (stance/swing state machine), CMA-ES, anatomical knee, stop at a fall, gait term in F, 10 s evaluations.',
     types: [6],
     seeds: [1, 2, 3],
     optimizer: 'cmaes',
@@ -99,7 +102,7 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
   },
   'compare-ga': {
     name: 'compare-ga',
-    description: "GA (thesis settings) on every type under the walk fitness, for the GA / CMA-ES comparison.",
+    description: 'GA (thesis settings) on every type under the walk fitness, for the GA / CMA-ES comparison.',
     types: ALL_TYPES,
     seeds: [1, 2, 3],
     optimizer: 'ga',
@@ -109,7 +112,8 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
   },
   smoke: {
     name: 'smoke',
-    description: 'A few seconds per run, for the sharding and cluster tests: GA, population 8, 25 generations, 2 s evaluations, thesis fitness.',
+    description:
+      'A few seconds per run, for the sharding and cluster tests: GA, population 8, 25 generations, 2 s evaluations, thesis fitness.',
     types: [1, 3],
     seeds: [1, 2],
     optimizer: 'ga',

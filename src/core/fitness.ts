@@ -71,11 +71,16 @@ export function sampleIsFinite(sample: TraceSample): boolean {
     vecIsFinite(sample.rightFoot) &&
     Number.isFinite(sample.leftFootClearance) &&
     Number.isFinite(sample.rightFootClearance) &&
-    Number.isFinite(q.leftThigh) && Number.isFinite(q.rightThigh) &&
-    Number.isFinite(q.leftShin) && Number.isFinite(q.rightShin) &&
-    Number.isFinite(j.leftHip) && Number.isFinite(j.rightHip) &&
-    Number.isFinite(j.leftKnee) && Number.isFinite(j.rightKnee) &&
-    Number.isFinite(j.leftAnkle) && Number.isFinite(j.rightAnkle)
+    Number.isFinite(q.leftThigh) &&
+    Number.isFinite(q.rightThigh) &&
+    Number.isFinite(q.leftShin) &&
+    Number.isFinite(q.rightShin) &&
+    Number.isFinite(j.leftHip) &&
+    Number.isFinite(j.rightHip) &&
+    Number.isFinite(j.leftKnee) &&
+    Number.isFinite(j.rightKnee) &&
+    Number.isFinite(j.leftAnkle) &&
+    Number.isFinite(j.rightAnkle)
   );
 }
 
@@ -174,5 +179,7 @@ export function evaluationFitness(
   diagnostics: GaitDiagnostics,
   settings: Pick<SimulationSettings, 'seconds' | 'stopAtFall' | 'gaitReward'>,
 ): number {
-  return thesisFitness * (settings.stopAtFall ? survived : 1) * (settings.gaitReward ? gaitTerm(diagnostics, settings.seconds) : 1);
+  return (
+    thesisFitness * (settings.stopAtFall ? survived : 1) * (settings.gaitReward ? gaitTerm(diagnostics, settings.seconds) : 1)
+  );
 }

@@ -57,7 +57,8 @@ function periodicType(type: IndividualType, actuator: ActuatorKind, hasStartFunc
     genes: periodicGenes(actuator, hasStartFunction),
     optimizer: 'ga',
     simulation: { dt: 1 / 100 },
-    createController: (genes, phaseMode) => createPeriodicController(decodePeriodic(type, actuator, hasStartFunction, genes), phaseMode),
+    createController: (genes, phaseMode) =>
+      createPeriodicController(decodePeriodic(type, actuator, hasStartFunction, genes), phaseMode),
   });
 }
 
@@ -90,4 +91,3 @@ export const INDIVIDUAL_TYPE_TABLE: Readonly<Record<IndividualType, IndividualTy
     createController: (genes) => createBalanceController(decodeBalance(genes)),
   }),
 });
-

@@ -51,7 +51,14 @@ function fieldPath(issue: v.BaseIssue<unknown>): string {
 
 /** valibot's `expected` in words: "(1 | 2)" → "one of 1, 2", "Object" → "an object". */
 function expectedText(issue: v.BaseIssue<unknown>): string {
-  const words: Record<string, string> = { number: 'a number', string: 'text', Object: 'an object', Array: 'a list', boolean: 'true or false', null: 'null' };
+  const words: Record<string, string> = {
+    number: 'a number',
+    string: 'text',
+    Object: 'an object',
+    Array: 'a list',
+    boolean: 'true or false',
+    null: 'null',
+  };
   const expected = issue.expected ?? '';
   if (words[expected]) return words[expected];
   if (issue.type === 'finite') return 'a finite number';
@@ -69,7 +76,13 @@ export function issueText(issue: v.BaseIssue<unknown>): string {
   const path = fieldPath(issue);
   const where = path === '' ? '' : `${path}: `;
   if (issue.type === 'strict_object' && issue.expected === 'never') return `${where}unexpected field`;
-  if (issue.kind !== 'schema' && issue.type !== 'finite' && issue.type !== 'integer' && !issue.type.endsWith('_value') && !issue.type.endsWith('_length')) {
+  if (
+    issue.kind !== 'schema' &&
+    issue.type !== 'finite' &&
+    issue.type !== 'integer' &&
+    !issue.type.endsWith('_value') &&
+    !issue.type.endsWith('_length')
+  ) {
     return `${where}${issue.message}`; // our own checks word their messages
   }
   if (issue.input === undefined && path !== '') return `${where}missing`;
@@ -112,7 +125,8 @@ export function parseJsonText(text: string): unknown {
     const detail = error instanceof Error ? error.message : '';
     // The engine's message may quote the input; only its position is kept.
     const position = /position (\d+)/.exec(detail)?.[1];
-    const truncated = /end of (JSON|data)|Unterminated/i.test(detail) || (position !== undefined && Number(position) >= text.trimEnd().length);
+    const truncated =
+      /end of (JSON|data)|Unterminated/i.test(detail) || (position !== undefined && Number(position) >= text.trimEnd().length);
     throw new InputError(`not valid JSON${truncated ? ' (cut short?)' : position ? ` (fault at character ${position})` : ''}`);
   }
 }
@@ -139,7 +153,13 @@ export const simulationSettingsSchema = v.pipe(
   }),
 ) as v.GenericSchema<unknown, SimulationSettings>;
 
-export const modulesSchema = v.strictObject({ H: finiteNumber, V: finiteNumber, D: finiteNumber, S: finiteNumber, PA: finiteNumber });
+export const modulesSchema = v.strictObject({
+  H: finiteNumber,
+  V: finiteNumber,
+  D: finiteNumber,
+  S: finiteNumber,
+  PA: finiteNumber,
+});
 /** Gait diagnostics gained fields over time (flightFraction, stanceSlip): runs saved before still
  *  load, so any set of named numbers (fallTime null, nonFinite a boolean) is accepted. */
 export const diagnosticsSchema = v.record(v.string(), v.union([finiteNumber, v.null(), v.boolean()]));
@@ -154,7 +174,11 @@ export const walkSchema = v.pipe(
   v.strictObject({ type: individualTypeSchema, settings: simulationSettingsSchema, genes: v.array(v.unknown()) }),
   v.rawTransform(({ dataset, addIssue, NEVER }) => {
     try {
-      return { type: dataset.value.type, settings: dataset.value.settings, genes: genesOf(dataset.value.type, dataset.value.genes) };
+      return {
+        type: dataset.value.type,
+        settings: dataset.value.settings,
+        genes: genesOf(dataset.value.type, dataset.value.genes),
+      };
     } catch (error) {
       addIssue({ message: `genes: ${error instanceof Error ? error.message : String(error)}` });
       return NEVER;
@@ -176,17 +200,36 @@ const recordSchema = v.strictObject({
 });
 
 const bestSchema = v.nullable(
-  v.strictObject({ type: individualTypeSchema, genes: finiteList, fitness: finiteNumber, modules: modulesSchema, diagnostics: diagnosticsSchema }),
+  v.strictObject({
+    type: individualTypeSchema,
+    genes: finiteList,
+    fitness: finiteNumber,
+    modules: modulesSchema,
+    diagnostics: diagnosticsSchema,
+  }),
 );
 
 const individualSchema = v.strictObject({ genes: finiteList, fitness: finiteNumber });
-const generationRecordSchema = v.looseObject({ generation: count, evaluations: count, best: v.nullable(finiteNumber), mean: v.nullable(finiteNumber), failed: count });
+const generationRecordSchema = v.looseObject({
+  generation: count,
+  evaluations: count,
+  best: v.nullable(finiteNumber),
+  mean: v.nullable(finiteNumber),
+  failed: count,
+});
 /** Settings shaped like an optimiser's defaults: each key of the defaults, of its default's kind (a
  *  null default: a number or null). Their ranges are the optimiser's to check. */
 function likeDefaults(defaults: Readonly<object>) {
   const entries: v.ObjectEntries = {};
   for (const [key, value] of Object.entries(defaults)) {
-    entries[key] = value === null ? v.nullable(finiteNumber) : typeof value === 'number' ? finiteNumber : typeof value === 'boolean' ? v.boolean() : v.string();
+    entries[key] =
+      value === null
+        ? v.nullable(finiteNumber)
+        : typeof value === 'number'
+          ? finiteNumber
+          : typeof value === 'boolean'
+            ? v.boolean()
+            : v.string();
   }
   return v.strictObject(entries);
 }
@@ -200,7 +243,12 @@ const stateCommon = {
   history: v.array(generationRecordSchema),
 };
 const stateSchema = v.variant('kind', [
-  v.strictObject({ kind: v.literal('ga'), settings: likeDefaults(OPTIMIZERS.ga.defaults), ...stateCommon, population: v.array(v.strictObject({ genes: finiteList, fitness: v.nullable(v.number()) })) }),
+  v.strictObject({
+    kind: v.literal('ga'),
+    settings: likeDefaults(OPTIMIZERS.ga.defaults),
+    ...stateCommon,
+    population: v.array(v.strictObject({ genes: finiteList, fitness: v.nullable(v.number()) })),
+  }),
   v.strictObject({
     kind: v.literal('cmaes'),
     settings: likeDefaults(OPTIMIZERS.cmaes.defaults),
@@ -234,15 +282,22 @@ const evolutionSettingsEntries = {
 function runProblem(run: EvolutionRun): string | null {
   const { settings, state, history, best } = run;
   if (state.kind !== settings.optimizer) return `state.kind: a ${state.kind} state in a ${settings.optimizer} run`;
-  const optimizerSettings = v.safeParse(v.partial(likeDefaults(OPTIMIZERS[settings.optimizer].defaults)), settings.optimizerSettings);
+  const optimizerSettings = v.safeParse(
+    v.partial(likeDefaults(OPTIMIZERS[settings.optimizer].defaults)),
+    settings.optimizerSettings,
+  );
   if (!optimizerSettings.success) return `settings.optimizerSettings.${issueText(optimizerSettings.issues[0]!)}`;
   const genes = typeInfo(settings.type).geneCount;
-  if (state.bounds.min.length !== genes || state.bounds.max.length !== genes) return `state.bounds: type ${settings.type} has ${genes} genes, the bounds ${state.bounds.min.length}`;
+  if (state.bounds.min.length !== genes || state.bounds.max.length !== genes)
+    return `state.bounds: type ${settings.type} has ${genes} genes, the bounds ${state.bounds.min.length}`;
   if (best && best.type !== settings.type) return `best.type: a type-${best.type} walker in a type-${settings.type} run`;
-  if (best && best.genes.length !== genes) return `best.genes: type ${settings.type} has ${genes} genes, the best walker ${best.genes.length}`;
-  if (history.length !== state.generation) return `history: ${history.length} generations recorded, the optimiser has told ${state.generation}`;
+  if (best && best.genes.length !== genes)
+    return `best.genes: type ${settings.type} has ${genes} genes, the best walker ${best.genes.length}`;
+  if (history.length !== state.generation)
+    return `history: ${history.length} generations recorded, the optimiser has told ${state.generation}`;
   const gap = history.findIndex((record, i) => record.generation !== i);
-  if (gap >= 0) return `history[${gap}].generation: expected ${gap}, got ${history[gap]!.generation} (generations lost or repeated)`;
+  if (gap >= 0)
+    return `history[${gap}].generation: expected ${gap}, got ${history[gap]!.generation} (generations lost or repeated)`;
   try {
     const asked = anyOptimizer.ask(state).genomes;
     const wrong = asked.findIndex((g) => g.length !== genes);
@@ -276,11 +331,16 @@ function consistent<S extends v.GenericSchema>(schema: S) {
 
 /** A run as the page keeps it: `{version, settings, state, history, best}`, every part checked and
  *  agreeing with the others (type, gene count, generations, an optimiser state that can go on). */
-export const evolutionRunSchema = consistent(v.strictObject(runEntries(evolutionSettingsEntries))) as unknown as v.GenericSchema<unknown, EvolutionRun>;
+export const evolutionRunSchema = consistent(v.strictObject(runEntries(evolutionSettingsEntries))) as unknown as v.GenericSchema<
+  unknown,
+  EvolutionRun
+>;
 
 /** An evolve/experiment output file: a run, its settings with the worker count it ran with. */
 export const runFileSchema = consistent(
-  v.strictObject(runEntries({ ...evolutionSettingsEntries, workers: v.optional(v.pipe(v.number(), v.integer(), v.minValue(1))) })),
+  v.strictObject(
+    runEntries({ ...evolutionSettingsEntries, workers: v.optional(v.pipe(v.number(), v.integer(), v.minValue(1))) }),
+  ),
 ) as unknown as v.GenericSchema<unknown, EvolutionRun & { settings: EvolutionSettings & { workers?: number } }>;
 
 /** Why `data` is not a run of format RUN_FORMAT_VERSION, worded for its version first. */
@@ -288,7 +348,9 @@ export function versionProblem(data: unknown): string | null {
   if (data === null || typeof data !== 'object' || Array.isArray(data)) return `expected an object, got ${shownValue(data)}`;
   const version = (data as { version?: unknown }).version;
   if (version === RUN_FORMAT_VERSION) return null;
-  return version === undefined ? `version: missing (expected ${RUN_FORMAT_VERSION})` : `version: format ${shownValue(version)} is not one this reads (it reads ${RUN_FORMAT_VERSION})`;
+  return version === undefined
+    ? `version: missing (expected ${RUN_FORMAT_VERSION})`
+    : `version: format ${shownValue(version)} is not one this reads (it reads ${RUN_FORMAT_VERSION})`;
 }
 
 /** A run from data. @throws InputError naming the first fault. */

@@ -74,13 +74,18 @@ export const DEFAULT_SETTINGS: Readonly<SimulationSettings> = Object.freeze({
 
 /** The physics step of a new run of each type, s (its entry in src/core/individual-types.ts). */
 export const DEFAULT_DT: Readonly<Record<IndividualType, number>> = Object.freeze(
-  Object.fromEntries(INDIVIDUAL_TYPES.map((type) => [type, INDIVIDUAL_TYPE_TABLE[type].simulation.dt ?? DEFAULT_SETTINGS.dt])) as Record<IndividualType, number>,
+  Object.fromEntries(
+    INDIVIDUAL_TYPES.map((type) => [type, INDIVIDUAL_TYPE_TABLE[type].simulation.dt ?? DEFAULT_SETTINGS.dt]),
+  ) as Record<IndividualType, number>,
 );
 
 /** Settings for a new run of `type`: speculative limits, the type's own defaults (its step, and for
  *  type 7 a free pelvis with internal torques and anatomical knees), the thesis's values for the
  *  rest, then `partial`. */
-export function settingsForType(type: IndividualType, partial: Partial<Record<keyof SimulationSettings, unknown>> = {}): SimulationSettings {
+export function settingsForType(
+  type: IndividualType,
+  partial: Partial<Record<keyof SimulationSettings, unknown>> = {},
+): SimulationSettings {
   return resolveSettings({ limits: 'speculative', ...INDIVIDUAL_TYPE_TABLE[type].simulation, ...stripUndefined(partial) });
 }
 
@@ -152,7 +157,8 @@ function pushText(value: unknown): string {
 
 function slopeDegrees(value: unknown): number {
   const n = typeof value === 'string' && value.trim() !== '' ? Number(value) : value;
-  if (typeof n !== 'number' || !Number.isFinite(n)) throw new SettingsError(`slope must be a number of degrees, got '${String(value)}'`);
+  if (typeof n !== 'number' || !Number.isFinite(n))
+    throw new SettingsError(`slope must be a number of degrees, got '${String(value)}'`);
   if (Math.abs(n) > MAX_SLOPE_DEGREES) throw new SettingsError(`slope ${n}° is beyond ±${MAX_SLOPE_DEGREES}°`);
   return n;
 }

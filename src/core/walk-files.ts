@@ -38,9 +38,12 @@ export interface ReadWalk {
 
 /** Settings from a file: unknown keys (a newer writer's) are set apart to be reported, the rest checked. */
 function fileSettings(value: unknown, path: string): { settings: unknown; ignored: string[] } {
-  if (value === undefined || value === null || typeof value !== 'object' || Array.isArray(value)) return { settings: value ?? {}, ignored: [] };
+  if (value === undefined || value === null || typeof value !== 'object' || Array.isArray(value))
+    return { settings: value ?? {}, ignored: [] };
   const entries = Object.entries(value);
-  const ignored = entries.filter(([key]) => !SETTING_NAMES.has(key)).map(([key]) => `${path}.${key.slice(0, 32)} (not a setting this page knows; ignored)`);
+  const ignored = entries
+    .filter(([key]) => !SETTING_NAMES.has(key))
+    .map(([key]) => `${path}.${key.slice(0, 32)} (not a setting this page knows; ignored)`);
   return { settings: Object.fromEntries(entries.filter(([key]) => SETTING_NAMES.has(key))), ignored };
 }
 
@@ -122,12 +125,15 @@ export const MAX_FILE_CHARACTERS = 20_000_000;
  * file (its best walker). @throws InputError with a one-line reason naming the field.
  */
 export function parseGenomeJson(text: string): ReadWalk {
-  if (text.length > MAX_FILE_CHARACTERS) throw new InputError(`too large (${text.length} characters; at most ${MAX_FILE_CHARACTERS})`);
+  if (text.length > MAX_FILE_CHARACTERS)
+    throw new InputError(`too large (${text.length} characters; at most ${MAX_FILE_CHARACTERS})`);
   const data = parseJsonText(text);
-  if (data === null || typeof data !== 'object' || Array.isArray(data)) throw new InputError(`expected an object (a genome, a preset or a run file), got ${shownValue(data)}`);
+  if (data === null || typeof data !== 'object' || Array.isArray(data))
+    throw new InputError(`expected an object (a genome, a preset or a run file), got ${shownValue(data)}`);
   const record = data as Record<string, unknown>;
   if (record.format !== undefined) {
-    if (record.format !== GENOME_FILE_FORMAT) throw new InputError(`format: expected '${GENOME_FILE_FORMAT}', got ${shownValue(record.format)}`);
+    if (record.format !== GENOME_FILE_FORMAT)
+      throw new InputError(`format: expected '${GENOME_FILE_FORMAT}', got ${shownValue(record.format)}`);
     const { settings, ignored } = fileSettings(record.settings, 'settings');
     const file = parse(genomeFileSchema, { ...record, settings });
     return { walk: walkOf(file.type, file.settings, file.genes), ignored };
@@ -137,15 +143,19 @@ export function parseGenomeJson(text: string): ReadWalk {
     if (version) throw new InputError(version);
     const run = parse(runFileSchema, record);
     if (!run.best) throw new InputError('best: the run has no best walker yet (no generation finished)');
-    return { walk: walkOf(run.best.type, run.settings.simulation, run.best.genes), optimizer: run.settings.optimizer, ignored: [] };
+    return {
+      walk: walkOf(run.best.type, run.settings.simulation, run.best.genes),
+      optimizer: run.settings.optimizer,
+      ignored: [],
+    };
   }
   if (record.genes === undefined && record.best !== undefined) {
     const simulation = (record.settings as { simulation?: unknown } | undefined)?.simulation;
     const { settings, ignored } = fileSettings(simulation, 'settings.simulation');
-    const withSettings = simulation === undefined ? record : { ...record, settings: { ...(record.settings as object), simulation: settings } };
+    const withSettings =
+      simulation === undefined ? record : { ...record, settings: { ...(record.settings as object), simulation: settings } };
     const file = parse(evolveBestSchema, withSettings);
     return { walk: walkOf(file.best.type, file.settings?.simulation, file.best.genes), ignored };
   }
   return walkFromEntry(data);
 }
-

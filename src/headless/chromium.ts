@@ -20,5 +20,8 @@ export const CHROMIUM_ARGS = [
 
 /** Launches Chromium from `executablePath`, else $CHROMIUM_PATH, else Debian's. */
 export function launchChromium(executablePath?: string): Promise<Browser> {
-  return chromium.launch({ executablePath: executablePath ?? process.env.CHROMIUM_PATH ?? DEFAULT_CHROMIUM_PATH, args: CHROMIUM_ARGS });
+  return chromium.launch({
+    executablePath: executablePath ?? process.env.CHROMIUM_PATH ?? DEFAULT_CHROMIUM_PATH,
+    args: CHROMIUM_ARGS,
+  });
 }

@@ -23,7 +23,11 @@ export function silenceProfilerClock(imports: Record<string, ImportTable>): stri
   const replaced: string[] = [];
   for (const [moduleName, table] of Object.entries(imports)) {
     for (const [name, value] of Object.entries(table)) {
-      if (typeof value === 'function' && value.length === 0 && /^function\s*\(\)\s*\{\s*return Date\.now\(\)\s*;?\s*\}$/.test(String(value))) {
+      if (
+        typeof value === 'function' &&
+        value.length === 0 &&
+        /^function\s*\(\)\s*\{\s*return Date\.now\(\)\s*;?\s*\}$/.test(String(value))
+      ) {
         table[name] = () => 0;
         replaced.push(`${moduleName}.${name}`);
       }
@@ -45,7 +49,8 @@ export let silencedImports: readonly string[] = [];
 
 /** Loads ammo.js once per realm (thread); later calls return the same module. */
 export function loadAmmo(source: AmmoSource): Promise<AmmoModule> {
-  if (!source.wasmBinary && !source.wasmUrl && !source.wasmModule) return Promise.reject(new Error('loadAmmo: no wasm source given'));
+  if (!source.wasmBinary && !source.wasmUrl && !source.wasmModule)
+    return Promise.reject(new Error('loadAmmo: no wasm source given'));
   if (!loading) {
     let failed: (error: unknown) => void = () => {};
     const failure = new Promise<never>((_, reject) => (failed = reject));

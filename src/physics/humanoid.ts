@@ -8,7 +8,18 @@ import type { AmmoModule } from './ammo.ts';
 import { AmmoOwner } from './ammo-owner.ts';
 import { ANKLE_HEIGHT, HIP_HEIGHT, KNEE_HEIGHT, POSE_BODY_ORDER, POSE_STRIDE, SHIN_FOOT } from './body-layout.ts';
 import { capsuleInertia } from './inertia.ts';
-import { IDENTITY, axisAngle, conjugate, multiply, pitchOf, rotate, rotateInto, wrapAngle, type Point, type Quat } from './rotation.ts';
+import {
+  IDENTITY,
+  axisAngle,
+  conjugate,
+  multiply,
+  pitchOf,
+  rotate,
+  rotateInto,
+  wrapAngle,
+  type Point,
+  type Quat,
+} from './rotation.ts';
 
 type Ammo = AmmoModule;
 type RigidBody = InstanceType<Ammo['btRigidBody']>;
@@ -152,7 +163,14 @@ export class HumanoidWorld {
     // Free: a solid sphere's inertia, turning in pitch like every other body.
     const pelvisInertia = (2 / 5) * pelvis.mass * pelvis.radius ** 2;
     const locked = options.pelvis === 'locked';
-    this.pelvis = this.segment(pelvisShape, pelvis.mass, [pelvisInertia, pelvisInertia, pelvisInertia], [0, HIP_HEIGHT, 0], IDENTITY, locked);
+    this.pelvis = this.segment(
+      pelvisShape,
+      pelvis.mass,
+      [pelvisInertia, pelvisInertia, pelvisInertia],
+      [0, HIP_HEIGHT, 0],
+      IDENTITY,
+      locked,
+    );
     this.masses.push({ mass: pelvis.mass, pitchInertia: locked ? Infinity : pelvisInertia });
 
     const thighInertia = capsuleInertia(thigh.mass, thigh.radius, thigh.length);
@@ -164,7 +182,10 @@ export class HumanoidWorld {
     // Facing +Z with Y up, the left side is +X.
     this.leftThigh = this.segment(thighShape, thigh.mass, thighInertiaLocal, [side, thighCentreY, 0], IDENTITY);
     this.rightThigh = this.segment(thighShape, thigh.mass, thighInertiaLocal, [-side, thighCentreY, 0], IDENTITY);
-    this.masses.push({ mass: thigh.mass, pitchInertia: thighInertia.transverse }, { mass: thigh.mass, pitchInertia: thighInertia.transverse });
+    this.masses.push(
+      { mass: thigh.mass, pitchInertia: thighInertia.transverse },
+      { mass: thigh.mass, pitchInertia: thighInertia.transverse },
+    );
 
     // Shin and foot: one compound body at its exact centre of mass and principal axes.
     const { frame, toLocal, shinOffset, footOffset, footSegment } = SHIN_FOOT;
@@ -352,7 +373,6 @@ export class HumanoidWorld {
       out[at + 6] = q.w();
     }
   }
-
 
   /** Total angular momentum about the pitch axis (+ forward, as the joint angles) through the
    *  humanoid's centre of mass, kg·m²/s: each body's spin plus its orbit, Σ I·ω + m·(r − c) × v. */

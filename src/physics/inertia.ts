@@ -13,7 +13,7 @@ export function capsuleInertia(mass: number, radius: number, segment: number): {
   const axial = (mc * r2) / 2 + (ms * 2 * r2) / 5;
   // Each hemisphere: 2/5·m·r² about its own centre's diameter, shifted by its centroid (3r/8 from the flat face).
   const transverse =
-    mc * (segment * segment / 12 + r2 / 4) + ms * ((2 * r2) / 5 + (segment * segment) / 4 + (3 * segment * radius) / 8);
+    mc * ((segment * segment) / 12 + r2 / 4) + ms * ((2 * r2) / 5 + (segment * segment) / 4 + (3 * segment * radius) / 8);
   return { axial, transverse };
 }
 

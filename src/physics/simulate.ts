@@ -95,7 +95,8 @@ export function simulate(
       reference,
     };
     if (trace) result.trace = trace;
-    if (poses) result.poses = taken === steps ? poses : poses.subarray(0, (Math.floor(taken / posesEvery!) + 1) * poseFrame.length);
+    if (poses)
+      result.poses = taken === steps ? poses : poses.subarray(0, (Math.floor(taken / posesEvery!) + 1) * poseFrame.length);
     return result;
   } finally {
     world.destroy();

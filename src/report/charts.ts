@@ -85,7 +85,15 @@ export function line(label: string, data: Point[], colour: string, style: LineSt
 
 /** A horizontal reference line across [x0, x1]. */
 export function referenceLine(label: string, y: number, x0: number, x1: number, dash: number[]): LineDataset {
-  return line(label, [{ x: x0, y }, { x: x1, y }], REFERENCE_COLOUR, { width: 1.25, dash });
+  return line(
+    label,
+    [
+      { x: x0, y },
+      { x: x1, y },
+    ],
+    REFERENCE_COLOUR,
+    { width: 1.25, dash },
+  );
 }
 
 interface ChartOptions {
@@ -111,8 +119,20 @@ export function lineChart(datasets: LineDataset[], o: ChartOptions): LineConfig 
       responsive: false,
       normalized: true,
       scales: {
-        x: { type: 'linear', min: o.xMin, max: o.xMax, title: { display: true, text: o.x, font: { size: 13 } }, ticks: { font: { size: 12 }, ...(o.integerX ? { precision: 0 } : {}) } },
-        y: { type: 'linear', min: o.yMin, max: o.yMax, title: { display: true, text: o.y, font: { size: 13 } }, ticks: { font: { size: 12 } } },
+        x: {
+          type: 'linear',
+          min: o.xMin,
+          max: o.xMax,
+          title: { display: true, text: o.x, font: { size: 13 } },
+          ticks: { font: { size: 12 }, ...(o.integerX ? { precision: 0 } : {}) },
+        },
+        y: {
+          type: 'linear',
+          min: o.yMin,
+          max: o.yMax,
+          title: { display: true, text: o.y, font: { size: 13 } },
+          ticks: { font: { size: 12 } },
+        },
       },
       plugins: {
         title: { display: o.title !== undefined, text: o.title ?? '', font: { size: 14, weight: 'bold' } },
@@ -213,9 +233,25 @@ export function pelvisFigure(config: string, replays: readonly PelvisReplay[], t
   for (const r of replays) {
     const colour = typeColour(r.entry.type);
     const order = rank.indexOf(r);
-    speed.push({ ...line(pelvisLabel(r), r.t.map((t, i) => ({ x: t, y: r.speed[i]! })), colour, { width }), order });
+    speed.push({
+      ...line(
+        pelvisLabel(r),
+        r.t.map((t, i) => ({ x: t, y: r.speed[i]! })),
+        colour,
+        { width },
+      ),
+      order,
+    });
     // Unlabelled: the speed panel's legend names the colours; this one names the reference lines.
-    height.push({ ...line('', r.t.map((t, i) => ({ x: t, y: r.height[i]! })), colour, { width }), order });
+    height.push({
+      ...line(
+        '',
+        r.t.map((t, i) => ({ x: t, y: r.height[i]! })),
+        colour,
+        { width },
+      ),
+      order,
+    });
   }
   speed.push(referenceLine(`target speed ${targetSpeed} m/s (eq. 17)`, targetSpeed, 0, end, [6, 4]));
   const h0 = replays[0]?.startHeight;
@@ -226,7 +262,7 @@ export function pelvisFigure(config: string, replays: readonly PelvisReplay[], t
   return {
     file: `pelvis-${config}.png`,
     title: `${config}: pelvis speed and height in a 30 s replay (cf. thesis Figs. 16–17)`,
-    subtitle: "For each type, the best genome of its best run (highest final F) replayed for 30 s without stopping at a fall.",
+    subtitle: 'For each type, the best genome of its best run (highest final F) replayed for 30 s without stopping at a fall.',
     columns: 1,
     panelWidth: 1000,
     panelHeight: 420,
@@ -270,10 +306,20 @@ export function compareFigure(
         const firsts = runs
           .map((e) => ({ e, at: firstWalkingGait(e.run!.history, h0).at }))
           .filter((f) => f.at !== null && (axis === 'evaluations' || f.at.elapsed !== undefined))
-          .map(({ e, at }) => ({ x: (axis === 'evaluations' ? at!.evaluations : at!.elapsed!) * scale, y: bestSoFarAt(e, at!.generation) }));
+          .map(({ e, at }) => ({
+            x: (axis === 'evaluations' ? at!.evaluations : at!.elapsed!) * scale,
+            y: bestSoFarAt(e, at!.generation),
+          }));
         if (firsts.length > 0) {
           walkMarks = true;
-          datasets.push({ ...line('', firsts, colour), showLine: false, pointRadius: 5, pointStyle: 'circle', pointBorderColor: '#fff', pointBorderWidth: 1.5 });
+          datasets.push({
+            ...line('', firsts, colour),
+            showLine: false,
+            pointRadius: 5,
+            pointStyle: 'circle',
+            pointBorderColor: '#fff',
+            pointBorderWidth: 1.5,
+          });
         }
       }
       if (runs.length > 1) datasets.push(line('', medianStepSeries(series), colour, { width: 2.75, stepped: true }));

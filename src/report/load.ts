@@ -15,7 +15,10 @@ function readJson(path: string): { value?: unknown; error?: string } {
   try {
     return { value: JSON.parse(readFileSync(path, 'utf8')) };
   } catch (error) {
-    return { error: error instanceof SyntaxError ? 'not valid JSON (being written?)' : error instanceof Error ? error.message : String(error) };
+    return {
+      error:
+        error instanceof SyntaxError ? 'not valid JSON (being written?)' : error instanceof Error ? error.message : String(error),
+    };
   }
 }
 
@@ -43,7 +46,9 @@ function readSummary(directory: string): { entries: SummaryEntry[] | null; probl
   const { value, error } = readJson(path);
   if (error) return { entries: null, problem: error };
   const checked = check(summaryFileSchema, value);
-  return checked.ok ? { entries: checked.value.summary as unknown as SummaryEntry[] } : { entries: null, problem: checked.message };
+  return checked.ok
+    ? { entries: checked.value.summary as unknown as SummaryEntry[] }
+    : { entries: null, problem: checked.message };
 }
 
 /** The replay entry `npm run experiment` keeps beside a finished run (typeT-seedS.summary.json). */

@@ -6,7 +6,6 @@ import type { Browser, Page } from 'playwright-core';
 import { launchChromium } from '../headless/chromium.ts';
 import type { FigureSpec } from './charts.ts';
 
-
 const PAGE = `<!doctype html>
 <html><head><meta charset="utf-8"><style>
   html, body { margin: 0; background: #fff; color: #222; font-family: 'DejaVu Sans', 'Liberation Sans', sans-serif; }

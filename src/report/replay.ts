@@ -15,7 +15,9 @@ export function replayBest(ammo: AmmoModule, entry: RunEntry): { pelvis: PelvisR
   const run = entry.run!;
   const best = run.best!;
   const genes = validateGenes(run.settings.type, best.genes);
-  const { result, summary } = replayWalker(ammo, run.settings.type, genes, resolveSettings(run.settings.simulation), { trace: true });
+  const { result, summary } = replayWalker(ammo, run.settings.type, genes, resolveSettings(run.settings.simulation), {
+    trace: true,
+  });
   const trace = result.trace!;
   const h0 = result.reference.pelvisHeight;
   return {

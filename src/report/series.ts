@@ -79,7 +79,9 @@ export function medianByIndex(series: readonly (readonly Point[])[]): Point[] {
 
 /** The first record at which the best so far reached the run's final best: evaluations and wall
  *  time until the walker that the run ends with was found. */
-export function whenFinalBestFound(history: readonly EvolutionRecord[]): { generation: number; evaluations: number; elapsed?: number } | null {
+export function whenFinalBestFound(
+  history: readonly EvolutionRecord[],
+): { generation: number; evaluations: number; elapsed?: number } | null {
   const best = bestSoFar(history);
   const final = best.at(-1);
   if (final === undefined || !Number.isFinite(final)) return null;

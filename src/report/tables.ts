@@ -7,7 +7,8 @@ import { firstWalkingGait, whenFinalBestFound } from './series.ts';
 /** Where a row's 30 s replay comes from: summary.json, or the report's own replay (pelvis figure). */
 export type ReplayLookup = (entry: RunEntry) => { replay: ReplaySummary; source: 'summary' | 'report' } | undefined;
 
-export const runKey = (entry: { config: string; type: number; seed: number }): string => `${entry.config}/${entry.type}/${entry.seed}`;
+export const runKey = (entry: { config: string; type: number; seed: number }): string =>
+  `${entry.config}/${entry.type}/${entry.seed}`;
 
 /** Replays from summary.json first, then from the report's own replays (keyed by runKey). */
 export function replayLookup(own: ReadonlyMap<string, ReplaySummary>): ReplayLookup {
@@ -36,14 +37,35 @@ export function statusLine(config: ConfigRuns): string {
     const n = count(status);
     if (n > 0) parts.push(`${n} ${status}`);
   }
-  if (config.summaryProblem) parts.push(`summary.json not read (${config.summaryProblem}): replays marked † are the report’s own`);
-  else if (!config.hasSummary) parts.push('no summary.json yet: replays marked † are the report’s own (the best run of each type), the others come with summary.json');
+  if (config.summaryProblem)
+    parts.push(`summary.json not read (${config.summaryProblem}): replays marked † are the report’s own`);
+  else if (!config.hasSummary)
+    parts.push(
+      'no summary.json yet: replays marked † are the report’s own (the best run of each type), the others come with summary.json',
+    );
   return parts.join(', ');
 }
 
 /** Per type × seed: final best F, evaluations, generations, wall time, workers and the 30 s replay. */
 export function configTable(config: ConfigRuns, lookup: ReplayLookup): string {
-  const header = ['type', 'seed', 'status', 'best F', 'evaluations', 'generations', 'wall time', 'workers', '30 s F', 'distance (m)', 'steps', 'alternating', 'fall (s)', 'min pelvis (m)', 'slip (m)', 'gait'];
+  const header = [
+    'type',
+    'seed',
+    'status',
+    'best F',
+    'evaluations',
+    'generations',
+    'wall time',
+    'workers',
+    '30 s F',
+    'distance (m)',
+    'steps',
+    'alternating',
+    'fall (s)',
+    'min pelvis (m)',
+    'slip (m)',
+    'gait',
+  ];
   const rows = config.runs
     .filter((e) => e.run || e.status !== 'missing')
     .map((e) => {
@@ -72,7 +94,14 @@ export function configTable(config: ConfigRuns, lookup: ReplayLookup): string {
       ];
     });
   const missing = config.runs.filter((e) => e.status === 'missing').map((e) => `type ${e.type} seed ${e.seed}`);
-  const table = rows.length > 0 ? markdownTable(header, rows, header.map((_, i) => (i === 2 || i === 15 ? 'l' : 'r'))) : '_No run files yet._';
+  const table =
+    rows.length > 0
+      ? markdownTable(
+          header,
+          rows,
+          header.map((_, i) => (i === 2 || i === 15 ? 'l' : 'r')),
+        )
+      : '_No run files yet._';
   return missing.length > 0 && rows.length > 0 ? `${table}\n\nNot started: ${missing.join(', ')}.` : table;
 }
 
@@ -82,12 +111,19 @@ export function configTable(config: ConfigRuns, lookup: ReplayLookup): string {
  * under each config's settings), and whether the walker each run ends with walks in the 30 s replay,
  * with the evaluations and wall time at which that walker was found.
  */
-export function compareTables(ga: ConfigRuns, cmaes: ConfigRuns, lookup: ReplayLookup, h0: { ga?: number; cmaes?: number }): string {
+export function compareTables(
+  ga: ConfigRuns,
+  cmaes: ConfigRuns,
+  lookup: ReplayLookup,
+  h0: { ga?: number; cmaes?: number },
+): string {
   const sides = [
     { key: 'ga' as const, label: 'GA', config: ga },
     { key: 'cmaes' as const, label: 'CMA-ES', config: cmaes },
   ];
-  const types = [...new Set([...ga.runs, ...cmaes.runs].filter((e) => e.status === 'complete').map((e) => e.type))].sort((a, b) => a - b);
+  const types = [...new Set([...ga.runs, ...cmaes.runs].filter((e) => e.status === 'complete').map((e) => e.type))].sort(
+    (a, b) => a - b,
+  );
   const perRun: string[][] = [];
   const perType: string[][] = [];
   const defined = (values: (number | undefined)[]) => values.filter((v): v is number => v !== undefined);
@@ -133,7 +169,11 @@ export function compareTables(ga: ConfigRuns, cmaes: ConfigRuns, lookup: ReplayL
         known.length === 0 ? '?' : `${walked.length} of ${known.length}`,
         walked.length > 0 ? String(median(walked.map((r) => r.first.at!.evaluations))) : '–',
         walked.length > 0 ? formatDuration(median(defined(walked.map((r) => r.first.at!.elapsed)))) : '–',
-        replayed.length === 0 ? '?' : replayed.length === runs.length ? `${walking30.length} of ${runs.length}` : `${walking30.length} of ${replayed.length} replayed`,
+        replayed.length === 0
+          ? '?'
+          : replayed.length === runs.length
+            ? `${walking30.length} of ${runs.length}`
+            : `${walking30.length} of ${replayed.length} replayed`,
         num(median(runs.map((e) => finalFitness(e.run!))), 4),
         formatDuration(median(defined(runs.map((e) => e.run!.history.at(-1)?.elapsed)))),
       ]);
@@ -142,10 +182,20 @@ export function compareTables(ga: ConfigRuns, cmaes: ConfigRuns, lookup: ReplayL
   if (types.length === 0) return '_No complete compare runs yet._';
   return [
     'Per type and optimiser (complete runs only; medians of the first walking gait over the runs that walked; ' +
-      '? where the runs did not record the best\'s gait per generation):',
+      "? where the runs did not record the best's gait per generation):",
     '',
     markdownTable(
-      ['type', 'optimiser', 'runs', 'walked in evaluation', 'median evaluations to first walking', 'median wall time to first walking', 'final best walks at 30 s', 'median final F', 'median wall time of a run'],
+      [
+        'type',
+        'optimiser',
+        'runs',
+        'walked in evaluation',
+        'median evaluations to first walking',
+        'median wall time to first walking',
+        'final best walks at 30 s',
+        'median final F',
+        'median wall time of a run',
+      ],
       perType,
       ['r', 'l', 'r', 'r', 'r', 'r', 'r', 'r', 'r'],
     ),
@@ -153,7 +203,20 @@ export function compareTables(ga: ConfigRuns, cmaes: ConfigRuns, lookup: ReplayL
     'Per run:',
     '',
     markdownTable(
-      ['type', 'optimiser', 'seed', 'final F', 'first walking: evaluations', 'first walking: wall time', '30 s gait of final best', 'walks at 30 s', 'evaluations to final best', 'wall time to final best', 'wall time of the run', 'workers'],
+      [
+        'type',
+        'optimiser',
+        'seed',
+        'final F',
+        'first walking: evaluations',
+        'first walking: wall time',
+        '30 s gait of final best',
+        'walks at 30 s',
+        'evaluations to final best',
+        'wall time to final best',
+        'wall time of the run',
+        'workers',
+      ],
       perRun,
       ['r', 'l', 'r', 'r', 'r', 'r', 'l', 'l', 'r', 'r', 'r', 'r'],
     ),

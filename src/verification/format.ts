@@ -66,16 +66,15 @@ export function restitutionRows(comparisons: readonly RestitutionComparison[], g
     thesis ? `${thesis.finalVelocity}` : '—',
     thesis ? `${thesis.measuredRestitution}` : '—',
     thesis ? `${thesis.relativeError}` : '—',
-    gapUnit === 'm' ? fixed(result.firstContactGap, 4) : fixed(result.firstContactGap === undefined ? undefined : result.firstContactGap * 1000, 1),
+    gapUnit === 'm'
+      ? fixed(result.firstContactGap, 4)
+      : fixed(result.firstContactGap === undefined ? undefined : result.firstContactGap * 1000, 1),
   ]);
 }
 
 export function formatRestitutionTable(comparisons: readonly RestitutionComparison[]): string {
   const rows = restitutionRows(comparisons, 'm');
-  return formatTable(
-    ['v_i m/s', 'e', 'v_f m/s', 'e_meas', 'ε_rel', '| thesis v_f', 'e_meas', 'ε_rel', '| contact gap m'],
-    rows,
-  );
+  return formatTable(['v_i m/s', 'e', 'v_f m/s', 'e_meas', 'ε_rel', '| thesis v_f', 'e_meas', 'ε_rel', '| contact gap m'], rows);
 }
 
 export function formatLossSpeeds(findings: readonly LossSpeedFinding[]): string {
@@ -99,7 +98,7 @@ export function formatReport(report: VerificationReport): string {
     '',
     `Restitution: 1 kg sphere of radius ${restitution?.sphereRadius} m, g = 0, Δt = ${restitution?.timeStep} s, start gap ${restitution?.startGap} m,`,
     "e_meas = v_f/|v_i| (eq. 5), ε_rel = (e − e_meas)/e (eq. 6); beside it the thesis's Table 1. 'contact gap' is",
-    "the distance at which Bullet first found the contact point (> 0: still apart).",
+    'the distance at which Bullet first found the contact point (> 0: still apart).',
     '',
     formatRestitutionTable(report.restitution),
   ];

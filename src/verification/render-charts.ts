@@ -8,7 +8,6 @@ import { parseArgs } from 'node:util';
 import { DEFAULT_CHROMIUM_PATH, launchChromium } from '../headless/chromium.ts';
 import { createServer } from 'vite';
 
-
 /** Page element id → PNG file name. */
 const SHOTS: Record<string, string> = {
   'friction-v10': 'friction-v10.png',

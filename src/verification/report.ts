@@ -10,11 +10,7 @@ import {
   type RestitutionResult,
   type RestitutionSettings,
 } from './restitution.ts';
-import {
-  findRestitutionLossSpeed,
-  measureContactBreakingThreshold,
-  type LossSpeedResult,
-} from './restitution-threshold.ts';
+import { findRestitutionLossSpeed, measureContactBreakingThreshold, type LossSpeedResult } from './restitution-threshold.ts';
 import { THESIS_RESTITUTION, thesisTable1Row, type ThesisRestitutionRow } from './thesis-reference.ts';
 
 export interface RestitutionComparison {

@@ -99,12 +99,7 @@ export function findRestitutionLossSpeed(
  * its first contact point appears when it creeps toward the ground at `creepSpeed` m/s (the
  * resolution is one step of travel, creepSpeed·Δt).
  */
-export function measureContactBreakingThreshold(
-  ammo: AmmoModule,
-  sphereRadius = 1,
-  creepSpeed = 0.01,
-  timeStep = 0.001,
-): number {
+export function measureContactBreakingThreshold(ammo: AmmoModule, sphereRadius = 1, creepSpeed = 0.01, timeStep = 0.001): number {
   const scene = new VerificationWorld(ammo, 0);
   try {
     scene.addGroundPlane(1, 0);

@@ -30,7 +30,10 @@ export class VerificationWorld {
   private readonly scratch: InstanceType<Ammo['btVector3']>;
 
   /** @param gravity downward acceleration, m/s² (0 for the sphere experiment). */
-  constructor(private readonly ammo: Ammo, gravity: number) {
+  constructor(
+    private readonly ammo: Ammo,
+    gravity: number,
+  ) {
     this.owner = new AmmoOwner(ammo);
     const own = this.owner;
     const configuration = own.own(new ammo.btDefaultCollisionConfiguration());

@@ -2,7 +2,11 @@ import { describe, expect, it } from 'vitest';
 import { randomGenes } from '../../src/core/genome.ts';
 import { Random } from '../../src/core/random.ts';
 import { resolveSettings } from '../../src/core/settings.ts';
-import { POSE_BODIES as SIMULATED_POSE_BODIES, POSE_STRIDE as SIMULATED_POSE_STRIDE, simulate } from '../../src/physics/simulate.ts';
+import {
+  POSE_BODIES as SIMULATED_POSE_BODIES,
+  POSE_STRIDE as SIMULATED_POSE_STRIDE,
+  simulate,
+} from '../../src/physics/simulate.ts';
 import { BODY_SHAPES, bodyPose, footCentre, POSE_BODY_ORDER, POSE_STRIDE, poseFrameCount } from '../../src/app/body-geometry.ts';
 import { BODY } from '../../src/core/constants.ts';
 import { ammoPromise } from '../physics/ammo.ts';
@@ -18,7 +22,10 @@ describe('the drawn body geometry', () => {
     let worst = 0;
     for (let k = 0; k < trace.length; k++) {
       // Frame k + 1 is the state at the end of step k, as is trace[k].
-      for (const [body, foot] of [[3, trace[k]!.leftFoot], [4, trace[k]!.rightFoot]] as const) {
+      for (const [body, foot] of [
+        [3, trace[k]!.leftFoot],
+        [4, trace[k]!.rightFoot],
+      ] as const) {
         const { position, rotation } = bodyPose(poses, k + 1, body);
         const drawn = footCentre(position, rotation);
         for (let i = 0; i < 3; i++) worst = Math.max(worst, Math.abs(drawn[i]! - foot[i]!));

@@ -28,8 +28,9 @@ function recorder() {
   const troubles: string[] = [];
   const waiting: { until: () => boolean; resolve: () => void }[] = [];
   const check = () => {
-    for (const w of waiting.splice(0)) if (w.until()) w.resolve();
-    else waiting.push(w);
+    for (const w of waiting.splice(0))
+      if (w.until()) w.resolve();
+      else waiting.push(w);
   };
   const events: LoopEvents = {
     generation: (run) => {
@@ -141,7 +142,12 @@ describe('EvolutionLoop', () => {
     const r = recorder();
     const loop = new EvolutionLoop(evaluateNow, r.events);
     const run = newRun();
-    loop.load({ ...run, history: [{ generation: 0, evaluations: 6, best: 0.5, mean: 0.2, bestModules: { H: 1, V: 1, D: 1, S: 1, PA: 1 }, elapsed: 3 }] });
+    loop.load({
+      ...run,
+      history: [
+        { generation: 0, evaluations: 6, best: 0.5, mean: 0.2, bestModules: { H: 1, V: 1, D: 1, S: 1, PA: 1 }, elapsed: 3 },
+      ],
+    });
     expect(loop.state).toBe('paused');
     loop.load(null);
     expect(loop.state).toBe('idle');

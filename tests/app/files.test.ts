@@ -12,7 +12,14 @@ const genes = randomGenes(2, new Random(3));
 describe('the presets loader', () => {
   it('reads good entries and skips bad ones with a reason', () => {
     const { presets, skipped, ignored } = parsePresets([
-      { name: 'Good', type: 2, settings: { seconds: 10, knee: 'anatomical', futureSetting: 1 }, genes, fitness: 0.5, description: 'x' },
+      {
+        name: 'Good',
+        type: 2,
+        settings: { seconds: 10, knee: 'anatomical', futureSetting: 1 },
+        genes,
+        fitness: 0.5,
+        description: 'x',
+      },
       { name: 'Bad type', type: 9, genes },
       { name: 'Short', type: 2, genes: genes.slice(0, 3) },
       'nonsense',
@@ -49,7 +56,9 @@ describe('the run a preset was found by', () => {
   });
 
   it('is read, settings and all, from the gallery the page ships', () => {
-    const data = JSON.parse(readFileSync(new URL('../../public/presets.json', import.meta.url), 'utf8')) as { settings: object }[];
+    const data = JSON.parse(readFileSync(new URL('../../public/presets.json', import.meta.url), 'utf8')) as {
+      settings: object;
+    }[];
     const { presets, skipped } = parsePresets(data);
     expect(skipped).toEqual([]);
     presets.forEach((preset, i) => expect(presetSetup(preset).simulation).toEqual(resolveSettings(data[i]!.settings)));
@@ -78,7 +87,13 @@ describe('genome files', () => {
 
 describe('the history CSV', () => {
   it('has a header and one exact row per generation', () => {
-    let run = createRun({ type: 1, optimizer: 'ga', optimizerSettings: { populationSize: 4 }, simulation: resolveSettings(), seed: 1 });
+    let run = createRun({
+      type: 1,
+      optimizer: 'ga',
+      optimizerSettings: { populationSize: 4 },
+      simulation: resolveSettings(),
+      seed: 1,
+    });
     const modules = { H: 0.5, V: 0.25, D: 1, S: 0.125, PA: 0.75 };
     const diagnostics = {} as never;
     for (let g = 0; g < 2; g++) {

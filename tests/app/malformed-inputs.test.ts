@@ -21,7 +21,12 @@ const directory = mkdtempSync(join(tmpdir(), 'walker-malformed-'));
 
 function memoryStore(entries: Record<string, string>): KeyValueStore & { data: Map<string, string> } {
   const data = new Map(Object.entries(entries));
-  return { data, getItem: (k) => data.get(k) ?? null, setItem: (k, v) => void data.set(k, v), removeItem: (k) => void data.delete(k) };
+  return {
+    data,
+    getItem: (k) => data.get(k) ?? null,
+    setItem: (k, v) => void data.set(k, v),
+    removeItem: (k) => void data.delete(k),
+  };
 }
 
 /** One line, printable: no control characters, no replacement characters, no raw bytes. */

@@ -38,10 +38,16 @@ describe('inputs written before the schemas', () => {
       expect(storage.rejected).toEqual([]);
       // As saved, with any setting added since at its default (which held when it was saved).
       const written = JSON.parse(saved.text);
-      expect(run).toEqual({ ...written, settings: { ...written.settings, simulation: resolveSettings(written.settings.simulation) } });
+      expect(run).toEqual({
+        ...written,
+        settings: { ...written.settings, simulation: resolveSettings(written.settings.simulation) },
+      });
       const next = await evolveGeneration(
         run,
-        async (genomes) => genomes.map((g) => simulate(ammo, type, g, run.settings.simulation)).map(({ fitness, modules, diagnostics }) => ({ fitness, modules, diagnostics })),
+        async (genomes) =>
+          genomes
+            .map((g) => simulate(ammo, type, g, run.settings.simulation))
+            .map(({ fitness, modules, diagnostics }) => ({ fitness, modules, diagnostics })),
         () => 2.25,
       );
       expect(next.history[2]).toEqual(saved.nextGeneration);
@@ -60,7 +66,10 @@ describe('inputs written before the schemas', () => {
   it('the page memory reads back', () => {
     const storage = new PageStorage(storeWith({ 'walker.v1.page': fixture.pageMemory }));
     const written = JSON.parse(fixture.pageMemory);
-    expect(storage.loadPage()).toEqual({ ...written, onScreen: { ...written.onScreen, settings: resolveSettings(written.onScreen.settings) } });
+    expect(storage.loadPage()).toEqual({
+      ...written,
+      onScreen: { ...written.onScreen, settings: resolveSettings(written.onScreen.settings) },
+    });
     expect(storage.rejected).toEqual([]);
   });
 });

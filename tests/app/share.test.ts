@@ -44,7 +44,10 @@ describe('share links', () => {
   it('read links made before a setting existed with that setting at its default', () => {
     const walk = walkOf(2);
     const old = encodeShareLink(walk).replace('/it=10', '').replace('/gr=0', '');
-    const decoded = decodeShareLink(old, { ...fallback, settings: { ...fallback.settings, gaitReward: true, solverIterations: 20 } });
+    const decoded = decodeShareLink(old, {
+      ...fallback,
+      settings: { ...fallback.settings, gaitReward: true, solverIterations: 20 },
+    });
     expect(decoded.problems).toEqual([]);
     expect(decoded.walk).toEqual(walk);
   });
@@ -62,7 +65,9 @@ describe('share links', () => {
 
   it('are compact and readable', () => {
     const link = encodeShareLink(walkOf(1));
-    expect(link).toMatch(/^v1\/t=1\/s=4\/dt=0\.008333333333333333\/it=10\/tq=segment\/ph=seed\/kn=thesis\/fall=0\/gr=0\/lim=motor\/pv=locked\/push=\/sl=0\/g=/);
+    expect(link).toMatch(
+      /^v1\/t=1\/s=4\/dt=0\.008333333333333333\/it=10\/tq=segment\/ph=seed\/kn=thesis\/fall=0\/gr=0\/lim=motor\/pv=locked\/push=\/sl=0\/g=/,
+    );
     expect(link.length).toBeLessThan(350);
   });
 
@@ -77,7 +82,10 @@ describe('share links', () => {
   });
 
   it('carry pushes and a slope exactly', () => {
-    const walk: Walk = { ...walkOf(7), settings: resolveSettings({ pelvis: 'free', pushes: '5:150:0.2,12.5:-150:0.2', slope: -5 }) };
+    const walk: Walk = {
+      ...walkOf(7),
+      settings: resolveSettings({ pelvis: 'free', pushes: '5:150:0.2,12.5:-150:0.2', slope: -5 }),
+    };
     const decoded = decodeShareLink(encodeShareLink(walk), walkOf(3));
     expect(decoded.problems).toEqual([]);
     expect(decoded.walk).toEqual(walk);
@@ -86,7 +94,8 @@ describe('share links', () => {
   it('read decimals strictly', () => {
     expect(parseDecimal('1.5e-3')).toBe(0.0015);
     expect(parseDecimal('-0')).toBe(-0);
-    for (const bad of ['', ' ', '0x10', 'Infinity', 'NaN', '1e999', '1,5', '--1', '1.2.3']) expect(parseDecimal(bad)).toBeUndefined();
+    for (const bad of ['', ' ', '0x10', 'Infinity', 'NaN', '1e999', '1,5', '--1', '1.2.3'])
+      expect(parseDecimal(bad)).toBeUndefined();
     expect(exactDecimal(-0)).toBe('-0');
   });
 

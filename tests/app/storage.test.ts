@@ -7,10 +7,21 @@ import { PageStorage, type KeyValueStore } from '../../src/app/storage.ts';
 
 function memoryStore(): KeyValueStore & { data: Map<string, string> } {
   const data = new Map<string, string>();
-  return { data, getItem: (k) => data.get(k) ?? null, setItem: (k, v) => void data.set(k, v), removeItem: (k) => void data.delete(k) };
+  return {
+    data,
+    getItem: (k) => data.get(k) ?? null,
+    setItem: (k, v) => void data.set(k, v),
+    removeItem: (k) => void data.delete(k),
+  };
 }
 
-const run = createRun({ type: 4, optimizer: 'cmaes', optimizerSettings: {}, simulation: resolveSettings({ seconds: 2 }), seed: 5 });
+const run = createRun({
+  type: 4,
+  optimizer: 'cmaes',
+  optimizerSettings: {},
+  simulation: resolveSettings({ seconds: 2 }),
+  seed: 5,
+});
 
 describe('the page storage', () => {
   it('saves and restores a run exactly, one per type', () => {
@@ -29,7 +40,10 @@ describe('the page storage', () => {
     const storage = new PageStorage(store);
     expect(storage.loadRun(4)).toBeNull();
     expect(storage.loadRun(2)).toBeNull();
-    expect(storage.rejected.map((r) => r.reason)).toEqual(['not valid JSON (fault at character 1)', 'settings.type: a type-4 run under the type-2 key']);
+    expect(storage.rejected.map((r) => r.reason)).toEqual([
+      'not valid JSON (fault at character 1)',
+      'settings.type: a type-4 run under the type-2 key',
+    ]);
     expect(store.data.has('walker.v1.run.type4')).toBe(false);
     const kept = JSON.parse(store.data.get('walker.v1.rejected')!) as { key: string; text: string }[];
     expect(kept.map((r) => [r.key, r.text])).toEqual([
@@ -44,7 +58,14 @@ describe('the page storage', () => {
   it('leaves an entry where it is when the rejected list cannot be written', () => {
     const store = memoryStore();
     store.setItem('walker.v1.run.type4', 'garbage');
-    const refusing: KeyValueStore = { ...store, getItem: store.getItem, removeItem: store.removeItem, setItem: () => { throw new DOMException('full', 'QuotaExceededError'); } };
+    const refusing: KeyValueStore = {
+      ...store,
+      getItem: store.getItem,
+      removeItem: store.removeItem,
+      setItem: () => {
+        throw new DOMException('full', 'QuotaExceededError');
+      },
+    };
     const storage = new PageStorage(refusing);
     expect(storage.loadRun(4)).toBeNull();
     expect(storage.stuck).toEqual(['walker.v1.run.type4']);
@@ -57,7 +78,12 @@ describe('the page storage', () => {
     const storage = new PageStorage(store);
     storage.savePage({ activeType: 1, onScreen: walk });
     expect(new PageStorage(store).loadPage()).toEqual({ activeType: 1, onScreen: walk });
-    const full: KeyValueStore = { ...store, setItem: () => { throw new DOMException('full', 'QuotaExceededError'); } };
+    const full: KeyValueStore = {
+      ...store,
+      setItem: () => {
+        throw new DOMException('full', 'QuotaExceededError');
+      },
+    };
     expect(new PageStorage(full).saveRun(run)).toMatch(/QuotaExceededError.*reload would lose it/);
   });
 });

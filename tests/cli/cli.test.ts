@@ -12,7 +12,11 @@ import { flagName, simulationFlags, simulationOverrides } from '../../src/cli/si
 const command = {
   usage: 'npm run test --',
   summary: 'A test command.',
-  flags: { genes: { type: 'string', help: 'numbers' }, count: { type: 'string', help: 'a count', default: '3' }, quiet: { type: 'boolean' } },
+  flags: {
+    genes: { type: 'string', help: 'numbers' },
+    count: { type: 'string', help: 'a count', default: '3' },
+    quiet: { type: 'boolean' },
+  },
 } as const;
 
 describe('the flag parser', () => {
@@ -45,9 +49,15 @@ describe('the flag parser', () => {
 describe('the simulation flags', () => {
   it('are one per setting, each with its default, and map back onto the settings', () => {
     const flags = simulationFlags();
-    expect(Object.keys(flags)).toHaveLength(Object.keys(DEFAULT_SETTINGS).length + Object.values(DEFAULT_SETTINGS).filter((v) => v === true).length);
+    expect(Object.keys(flags)).toHaveLength(
+      Object.keys(DEFAULT_SETTINGS).length + Object.values(DEFAULT_SETTINGS).filter((v) => v === true).length,
+    );
     for (const flag of Object.values(flags)) expect(flag.help).toBeTruthy();
-    expect(simulationOverrides({ dt: '0.01', torque: 'joint', 'stop-at-fall': true, knee: undefined })).toEqual({ dt: '0.01', torqueMode: 'joint', stopAtFall: true });
+    expect(simulationOverrides({ dt: '0.01', torque: 'joint', 'stop-at-fall': true, knee: undefined })).toEqual({
+      dt: '0.01',
+      torqueMode: 'joint',
+      stopAtFall: true,
+    });
     expect(simulationOverrides({})).toEqual({});
   });
 });
@@ -62,7 +72,8 @@ describe('every command', () => {
       expect(result.stdout).toMatch(new RegExp(`^usage: npm run ${name} -- \\[options\\]`));
       expect(result.stdout).toMatch(/--help\s+this text/);
       if (name === 'simulate' || name === 'evolve') {
-        for (const flag of Object.keys(simulationFlags())) expect(result.stdout).toMatch(new RegExp(`--${flag}\\b.*\\(default: `));
+        for (const flag of Object.keys(simulationFlags()))
+          expect(result.stdout).toMatch(new RegExp(`--${flag}\\b.*\\(default: `));
       }
     });
   }
@@ -70,17 +81,27 @@ describe('every command', () => {
 
 describe('npm run simulate', () => {
   it('takes a genome whose first gene is negative, as typed: `--genes -17.38,…`', () => {
-    const presets = JSON.parse(readFileSync(new URL('../../public/presets.json', import.meta.url), 'utf8')) as { type: number; genes: number[]; settings: { dt: number; seconds: number }; fitness: number }[];
+    const presets = JSON.parse(readFileSync(new URL('../../public/presets.json', import.meta.url), 'utf8')) as {
+      type: number;
+      genes: number[];
+      settings: { dt: number; seconds: number };
+      fitness: number;
+    }[];
     const preset = presets.find((p) => p.genes[0]! < 0 && p.type <= 5)!;
     // Every setting of the preset (a setting it predates at its old default), through the flag table.
     const settingFlags = Object.entries(resolveSettings(preset.settings)).flatMap(([key, value]) => {
       const flag = flagName(key as keyof typeof DEFAULT_SETTINGS);
-      if (typeof value === 'boolean') return value ? [`--${flag}`] : DEFAULT_SETTINGS[key as keyof typeof DEFAULT_SETTINGS] === true ? [`--no-${flag}`] : [];
+      if (typeof value === 'boolean')
+        return value ? [`--${flag}`] : DEFAULT_SETTINGS[key as keyof typeof DEFAULT_SETTINGS] === true ? [`--no-${flag}`] : [];
       return [`--${flag}`, String(value)];
     });
-    const output = execFileSync('npx', ['tsx', 'src/cli/simulate.ts', '--type', String(preset.type), '--genes', preset.genes.join(','), ...settingFlags, '--json'], {
-      encoding: 'utf8',
-    });
+    const output = execFileSync(
+      'npx',
+      ['tsx', 'src/cli/simulate.ts', '--type', String(preset.type), '--genes', preset.genes.join(','), ...settingFlags, '--json'],
+      {
+        encoding: 'utf8',
+      },
+    );
     expect(JSON.parse(output).fitness).toBe(preset.fitness);
   });
 
@@ -92,10 +113,20 @@ describe('npm run simulate', () => {
 });
 
 describe('npm run simulate, free pelvis options', () => {
-  const genes = typeInfo(7).genes.map((g) => (g.min + g.max) / 2).join(',');
+  const genes = typeInfo(7)
+    .genes.map((g) => (g.min + g.max) / 2)
+    .join(',');
   it('prints the reference pose with --json, and pelvis pitch in the trace', () => {
-    const output = execFileSync('npx', ['tsx', 'src/cli/simulate.ts', '--type', '7', `--genes=${genes}`, '--seconds', '0.1', '--trace', '--json'], { encoding: 'utf8' });
-    const result = JSON.parse(output) as { reference: { pelvisHeight: number }; settings: { pelvis: string }; trace: { pelvisPitch: number }[] };
+    const output = execFileSync(
+      'npx',
+      ['tsx', 'src/cli/simulate.ts', '--type', '7', `--genes=${genes}`, '--seconds', '0.1', '--trace', '--json'],
+      { encoding: 'utf8' },
+    );
+    const result = JSON.parse(output) as {
+      reference: { pelvisHeight: number };
+      settings: { pelvis: string };
+      trace: { pelvisPitch: number }[];
+    };
     expect(result.reference.pelvisHeight).toBeGreaterThan(0.5);
     expect(result.settings.pelvis).toBe('free');
     expect(result.trace.every((s) => Number.isFinite(s.pelvisPitch))).toBe(true);
@@ -106,7 +137,9 @@ describe('npm run simulate, free pelvis options', () => {
     [['--slope', '45'], 'simulate: slope 45° is beyond ±30°'],
     [['--pelvis', 'floating'], "simulate: pelvis must be one of locked, free, got 'floating'"],
   ])('rejects %j with one line', (extra, message) => {
-    const result = spawnSync('npx', ['tsx', 'src/cli/simulate.ts', '--type', '7', `--genes=${genes}`, ...extra], { encoding: 'utf8' });
+    const result = spawnSync('npx', ['tsx', 'src/cli/simulate.ts', '--type', '7', `--genes=${genes}`, ...extra], {
+      encoding: 'utf8',
+    });
     expect(result.status).toBe(1);
     expect(result.stderr.trim()).toBe(message);
   });

@@ -12,7 +12,23 @@ const tsx = (args: string[]) => spawn('npx', ['tsx', ...args], { stdio: ['ignore
 describe('npm run evolve', () => {
   it('writes a run whose best genome `simulate --from` replays with the same F', () => {
     const out = join(directory, 'run.json');
-    execFileSync('npx', ['tsx', 'src/cli/evolve.ts', '--type', '3', '--generations', '3', '--population', '8', '--seconds', '1', '--workers', '1', '--quiet', '--out', out]);
+    execFileSync('npx', [
+      'tsx',
+      'src/cli/evolve.ts',
+      '--type',
+      '3',
+      '--generations',
+      '3',
+      '--population',
+      '8',
+      '--seconds',
+      '1',
+      '--workers',
+      '1',
+      '--quiet',
+      '--out',
+      out,
+    ]);
     const file = JSON.parse(readFileSync(out, 'utf8'));
     expect(file.history).toHaveLength(3);
     expect(Object.keys(file.history[0])).toEqual(expect.arrayContaining(['generation', 'best', 'mean', 'bestModules']));
@@ -22,12 +38,29 @@ describe('npm run evolve', () => {
 
   it('on Ctrl-C (SIGINT) writes the generations it has and exits', async () => {
     const out = join(directory, 'interrupted.json');
-    const child = tsx(['src/cli/evolve.ts', '--type', '1', '--generations', '500', '--population', '10', '--seconds', '1', '--workers', '1', '--out', out]);
+    const child = tsx([
+      'src/cli/evolve.ts',
+      '--type',
+      '1',
+      '--generations',
+      '500',
+      '--population',
+      '10',
+      '--seconds',
+      '1',
+      '--workers',
+      '1',
+      '--out',
+      out,
+    ]);
     let lines = 0;
     const exited = new Promise<number | null>((resolve) => child.on('exit', (code) => resolve(code)));
     await new Promise<void>((resolve) => {
       child.stdout.on('data', (chunk: Buffer) => {
-        lines += chunk.toString().split('\n').filter((l) => l.startsWith('gen ')).length;
+        lines += chunk
+          .toString()
+          .split('\n')
+          .filter((l) => l.startsWith('gen ')).length;
         if (lines >= 3) resolve();
       });
     });

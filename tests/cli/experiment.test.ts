@@ -11,7 +11,8 @@ import { loadConfig } from '../../src/report/load.ts';
 import { generationsIn, sweepFiles } from '../deploy/sweep-files.ts';
 
 const run = promisify(execFile);
-const experiment = (...args: string[]) => run('node', ['--import', 'tsx', 'src/cli/experiment.ts', ...args], { encoding: 'utf8' });
+const experiment = (...args: string[]) =>
+  run('node', ['--import', 'tsx', 'src/cli/experiment.ts', ...args], { encoding: 'utf8' });
 
 async function failure(...args: string[]): Promise<{ code: number; stderr: string }> {
   try {
@@ -64,9 +65,29 @@ describe('npm run experiment -- --shard', () => {
   it('on SIGTERM (scancel, a pod stopped) saves the run it is in and exits 143; run again, it resumes', async () => {
     const runs = join(root, 'terminated');
     const first = join(runs, 'smoke', 'type1-seed1.json');
-    const child = spawn('node', ['--import', 'tsx', 'src/cli/experiment.ts', '--config', 'smoke', '--types', '1', '--seeds', '1', '--runs', runs, '--workers', '1', '--save-every', '5'], {
-      stdio: ['ignore', 'pipe', 'pipe'],
-    });
+    const child = spawn(
+      'node',
+      [
+        '--import',
+        'tsx',
+        'src/cli/experiment.ts',
+        '--config',
+        'smoke',
+        '--types',
+        '1',
+        '--seeds',
+        '1',
+        '--runs',
+        runs,
+        '--workers',
+        '1',
+        '--save-every',
+        '5',
+      ],
+      {
+        stdio: ['ignore', 'pipe', 'pipe'],
+      },
+    );
     let stderr = '';
     child.stderr.on('data', (chunk: Buffer) => (stderr += chunk.toString()));
     const exited = new Promise<number | null>((resolve) => child.on('exit', (code) => resolve(code)));

@@ -113,7 +113,12 @@ describe('GaitAccumulator', () => {
 describe('flight, slip and the gait class', () => {
   it('counts time with both feet up, and foot travel while in contact', () => {
     const trace = [0, 1, 2, 3].map((k) =>
-      sample({ t: (k + 1) * DT, leftFoot: [LEFT_X, 0.04, 0.01 * k], rightFootClearance: k >= 2 ? 0.05 : 0, leftFootClearance: k === 3 ? 0.05 : 0 }),
+      sample({
+        t: (k + 1) * DT,
+        leftFoot: [LEFT_X, 0.04, 0.01 * k],
+        rightFootClearance: k >= 2 ? 0.05 : 0,
+        leftFootClearance: k === 3 ? 0.05 : 0,
+      }),
     );
     const d = gaitFromTrace(trace, REFERENCE);
     // Left foot slides 1 cm per sample while down (samples 0→1→2), then lifts.
@@ -123,7 +128,15 @@ describe('flight, slip and the gait class', () => {
 
   it('tells walking from sliding, shuffling, hopping, kneeling, standing and falling', () => {
     const base = gaitFromTrace([sample({ t: DT })], REFERENCE);
-    const walk = { ...base, distance: 10, steps: 20, alternatingSteps: 19, stanceSlip: 0.5, minPelvisHeight: 0.85, fallTime: null };
+    const walk = {
+      ...base,
+      distance: 10,
+      steps: 20,
+      alternatingSteps: 19,
+      stanceSlip: 0.5,
+      minPelvisHeight: 0.85,
+      fallTime: null,
+    };
     expect(classifyGait(walk, H0)).toBe('walking');
     expect(classifyGait({ ...walk, steps: 2, alternatingSteps: 1 }, H0)).toBe('sliding');
     expect(classifyGait({ ...walk, stanceSlip: 8 }, H0)).toBe('shuffling');

@@ -22,14 +22,18 @@ describe('sweepRuns', () => {
 });
 
 describe('shardRuns', () => {
-  const thesisSized = sweepRuns([1, 2, 3, 4, 5] as IndividualType[], Array.from({ length: 30 }, (_, i) => i + 1));
+  const thesisSized = sweepRuns(
+    [1, 2, 3, 4, 5] as IndividualType[],
+    Array.from({ length: 30 }, (_, i) => i + 1),
+  );
 
   it('covers every run exactly once, for every shard count from 1 to twice the runs', () => {
     for (const runs of [thesisSized, sweepRuns(EXPERIMENTS.smoke!.types, EXPERIMENTS.smoke!.seeds), sweepRuns([6], [1])]) {
       for (let count = 1; count <= 2 * runs.length; count++) {
         const seen = new Map<string, number>();
         for (let index = 0; index < count; index++) {
-          for (const r of shardRuns(runs, { index, count })) seen.set(`${r.type}/${r.seed}`, (seen.get(`${r.type}/${r.seed}`) ?? 0) + 1);
+          for (const r of shardRuns(runs, { index, count }))
+            seen.set(`${r.type}/${r.seed}`, (seen.get(`${r.type}/${r.seed}`) ?? 0) + 1);
         }
         expect(seen.size).toBe(runs.length);
         expect([...seen.values()].every((n) => n === 1)).toBe(true);

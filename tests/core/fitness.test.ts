@@ -53,7 +53,7 @@ describe('fitness terms (eqs. 16–20)', () => {
     expect(symmetryTerm(sideways)).toBeCloseTo(0.5 * (1 + Math.exp(-5 * 0.04)), 14);
   });
 
-  it('PA: each foot\'s height against its start height; 0 when a foot is above the pelvis', () => {
+  it("PA: each foot's height against its start height; 0 when a foot is above the pelvis", () => {
     const lifted = sample({ leftFoot: [LEFT_X, 0.34, 0] });
     expect(feetDownTerm(lifted, REFERENCE)).toBeCloseTo(0.5 * (Math.exp(-5 * 0.09) + 1), 14);
     expect(feetDownTerm(sample({ rightFoot: [RIGHT_X, H0 + 0.01, 0] }), REFERENCE)).toBe(0);
@@ -137,7 +137,6 @@ describe('F beyond the thesis', () => {
     stanceSlip,
     distance,
   });
-
 
   it('gait term: alternating steps against 1.5 per second, capped at 1, times exp(−slip/distance)', () => {
     expect(gaitTerm(diagnostics(15, 0, 8), 10)).toBe(1);

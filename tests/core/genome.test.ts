@@ -99,7 +99,11 @@ describe('typeInfo', () => {
       ...f2.map((g) => `thigh.${g}`),
       ...f2.map((g) => `shin.${g}`),
     ]);
-    expect(typeInfo(5).genes.slice(24, 24 + 21).map((g) => g.name)).toEqual([
+    expect(
+      typeInfo(5)
+        .genes.slice(24, 24 + 21)
+        .map((g) => g.name),
+    ).toEqual([
       ...Array.from({ length: 9 }, (_, k) => `thigh.a${k + 1}`),
       ...Array.from({ length: 9 }, (_, k) => `thigh.b${k + 1}`),
       'thigh.w',
@@ -145,8 +149,18 @@ describe('typeInfo', () => {
     expect(typeInfo(6).controller).toBe('stateMachine');
     expect(typeInfo(7).controller).toBe('balance');
     expect(typeInfo(7).simulation).toMatchObject({ pelvis: 'free', torqueMode: 'joint', knee: 'anatomical' });
-    expect(() => decodeGenome(7, typeInfo(7).genes.map((g) => g.min))).toThrow(new GenomeError('type 7 has no periodic actuators'));
-    expect(() => decodeGenome(6, typeInfo(6).genes.map((g) => g.min))).toThrow(new GenomeError('type 6 has no periodic actuators'));
+    expect(() =>
+      decodeGenome(
+        7,
+        typeInfo(7).genes.map((g) => g.min),
+      ),
+    ).toThrow(new GenomeError('type 7 has no periodic actuators'));
+    expect(() =>
+      decodeGenome(
+        6,
+        typeInfo(6).genes.map((g) => g.min),
+      ),
+    ).toThrow(new GenomeError('type 6 has no periodic actuators'));
   });
 
   it('has unique gene names and is memoised', () => {
@@ -229,9 +243,17 @@ describe('randomGenes and clampGenes', () => {
 
   it('moves genes into their ranges', () => {
     const specs = typeInfo(2).genes;
-    const clamped = clampGenes(2, specs.map((g) => g.max + 100));
+    const clamped = clampGenes(
+      2,
+      specs.map((g) => g.max + 100),
+    );
     expect(clamped).toEqual(specs.map((g) => g.max));
-    expect(clampGenes(2, specs.map((g) => g.min - 1))).toEqual(specs.map((g) => g.min));
+    expect(
+      clampGenes(
+        2,
+        specs.map((g) => g.min - 1),
+      ),
+    ).toEqual(specs.map((g) => g.min));
     expect(() => clampGenes(2, [1])).toThrow(new GenomeError('type 2 needs 36 genes, got 1'));
   });
 });
@@ -241,7 +263,7 @@ const createController = (type: IndividualType, genes: readonly unknown[], phase
   createPeriodicController(decodeGenome(type, genes), phaseMode);
 
 describe('the periodic controller', () => {
-  it('runs each segment\'s own start function before 0.7 s, the cyclic actuator after (type 2)', () => {
+  it("runs each segment's own start function before 0.7 s, the cyclic actuator after (type 2)", () => {
     const genes = genesWith(2, {
       'start.leftThigh.a1': 10,
       'start.rightThigh.a2': -20,
@@ -275,8 +297,18 @@ describe('the periodic controller', () => {
 
   it('reads the genes in place: the torques match formulas worked from the named genes (type 1)', () => {
     const genes = genesWith(1, {
-      'thigh.a1': 10, 'thigh.a2': 0, 'thigh.w1': 1, 'thigh.w2': 1, 'thigh.phase': 0, 'thigh.constant': 2,
-      'shin.a1': 0, 'shin.a2': 20, 'shin.w1': 2, 'shin.w2': 2, 'shin.phase': 0, 'shin.constant': -1,
+      'thigh.a1': 10,
+      'thigh.a2': 0,
+      'thigh.w1': 1,
+      'thigh.w2': 1,
+      'thigh.phase': 0,
+      'thigh.constant': 2,
+      'shin.a1': 0,
+      'shin.a2': 20,
+      'shin.w1': 2,
+      'shin.w2': 2,
+      'shin.phase': 0,
+      'shin.constant': -1,
     });
     const seed = createController(1, genes, 'seed');
     // No start function: the cyclic actuator from t = 0.

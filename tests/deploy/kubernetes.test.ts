@@ -79,8 +79,12 @@ describe('deploy/kubernetes/experiment-job.yaml', () => {
     const c = container();
     const mount = c.volumeMounts.find((m) => m.mountPath === option(c.args, '--runs'));
     expect(mount).toBeDefined();
-    const volume = (podSpec().volumes as { name: string; persistentVolumeClaim?: { claimName: string } }[]).find((v) => v.name === mount!.name);
-    const claim = manifests().find((m) => m.kind === 'PersistentVolumeClaim' && m.metadata.name === volume?.persistentVolumeClaim?.claimName);
+    const volume = (podSpec().volumes as { name: string; persistentVolumeClaim?: { claimName: string } }[]).find(
+      (v) => v.name === mount!.name,
+    );
+    const claim = manifests().find(
+      (m) => m.kind === 'PersistentVolumeClaim' && m.metadata.name === volume?.persistentVolumeClaim?.claimName,
+    );
     expect(claim?.apiVersion).toBe('v1');
     expect(claim?.spec.accessModes).toEqual(['ReadWriteMany']);
     // The image's user can write to it.
@@ -95,8 +99,12 @@ describe('deploy/kubernetes/experiment-job.yaml', () => {
     const runs = join(scratch, 'runs');
     for (const index of [0, (job().spec.completions as number) - 1]) {
       const args = expandedArgs(index).map((a) => (a === '/runs' ? runs : a));
-      const { stdout } = await run('node', ['--import', 'tsx', 'src/cli/experiment.ts', ...args, '--status'], { encoding: 'utf8' });
-      expect(stdout.split('\n')[0]).toContain(`shard ${index}/${job().spec.completions}: 5 of 150 runs; 0 done, 0 partial, 5 missing`);
+      const { stdout } = await run('node', ['--import', 'tsx', 'src/cli/experiment.ts', ...args, '--status'], {
+        encoding: 'utf8',
+      });
+      expect(stdout.split('\n')[0]).toContain(
+        `shard ${index}/${job().spec.completions}: 5 of 150 runs; 0 done, 0 partial, 5 missing`,
+      );
     }
   });
 });
@@ -121,7 +129,23 @@ describe('deploy/kubernetes/Dockerfile', () => {
     const runs = join(image, 'runs');
     const { stdout } = await run(
       entrypoint[0]!,
-      [...entrypoint.slice(1), '--config', 'smoke', '--types', '1', '--seeds', '1', '--evaluations', '8', '--workers', '1', '--shard', '0/1', '--runs', runs],
+      [
+        ...entrypoint.slice(1),
+        '--config',
+        'smoke',
+        '--types',
+        '1',
+        '--seeds',
+        '1',
+        '--evaluations',
+        '8',
+        '--workers',
+        '1',
+        '--shard',
+        '0/1',
+        '--runs',
+        runs,
+      ],
       { cwd: image, encoding: 'utf8' },
     );
     expect(stdout).toContain('smoke type 1 seed 1: best F');

@@ -43,7 +43,8 @@ const queued = async (job: string) => (await command('squeue', '-h', '-j', job, 
 
 describe('the smoke sweep as a Slurm job array', () => {
   beforeAll(async () => {
-    if (!process.env.SLURM_CONF) throw new Error('no SLURM_CONF: run this through `npm run test:slurm`, which starts the cluster');
+    if (!process.env.SLURM_CONF)
+      throw new Error('no SLURM_CONF: run this through `npm run test:slurm`, which starts the cluster');
     expect(await command('sinfo', '-h', '-N', '-o', '%T')).toContain('idle');
     await command('npx', 'tsx', 'src/cli/experiment.ts', '--config', 'smoke', '--runs', reference, '--workers', '1');
   }, 180_000);
@@ -72,7 +73,11 @@ describe('the smoke sweep as a Slurm job array', () => {
     const first = join(runs, 'smoke', 'type1-seed1.json');
     await until('task 0 to save 3 generations', 180, () => ((generationsIn(first) ?? 0) >= 3 ? true : null));
     const jobId = (await command('squeue', '-h', '-j', `${job}_0`, '-o', '%A')).trim();
-    const pids = (await command('scontrol', 'listpids', jobId)).trim().split('\n').slice(1).map((line) => Number(line.trim().split(/\s+/)[0]));
+    const pids = (await command('scontrol', 'listpids', jobId))
+      .trim()
+      .split('\n')
+      .slice(1)
+      .map((line) => Number(line.trim().split(/\s+/)[0]));
     expect(pids.length).toBeGreaterThan(0);
     for (const pid of pids) process.kill(pid, 'SIGKILL');
     await until('the array to end', 240, async () => ((await queued(job)) === '' ? true : null));

@@ -8,7 +8,9 @@ import type { Page } from 'playwright-core';
 import { launchChromium } from './browser.ts';
 import { serveStatic } from './static-server.ts';
 
-const { values } = parseArgs({ options: { seconds: { type: 'string', default: '15' }, moves: { type: 'string', default: '12' } } });
+const { values } = parseArgs({
+  options: { seconds: { type: 'string', default: '15' }, moves: { type: 'string', default: '12' } },
+});
 const FRAME_SECONDS = Number(values.seconds);
 const MOVES = Number(values.moves);
 const WAIT = { timeout: 120_000 };
@@ -67,10 +69,14 @@ async function sliderLatencies(page: Page, moves: number): Promise<{ fitness: nu
     })()`);
     await slider.focus();
     await page.keyboard.press(i % 2 === 0 ? 'ArrowRight' : 'ArrowLeft');
-    await page.waitForFunction(`(() => {
+    await page.waitForFunction(
+      `(() => {
       const panel = document.querySelector('#walker-panel');
       return panel.dataset.latencyMs !== undefined && panel.dataset.fitnessLatencyMs !== undefined;
-    })()`, null, WAIT);
+    })()`,
+      null,
+      WAIT,
+    );
     fitness.push(Number(await page.getAttribute('#walker-panel', 'data-fitness-latency-ms')));
     walk.push(Number(await page.getAttribute('#walker-panel', 'data-latency-ms')));
     await page.waitForTimeout(300);

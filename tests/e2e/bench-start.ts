@@ -9,7 +9,9 @@ import { parseArgs } from 'node:util';
 import { launchChromium } from './browser.ts';
 import { serveStatic } from './static-server.ts';
 
-const { values } = parseArgs({ options: { repeats: { type: 'string', default: '3' }, workers: { type: 'string', default: '1,3' } } });
+const { values } = parseArgs({
+  options: { repeats: { type: 'string', default: '3' }, workers: { type: 'string', default: '1,3' } },
+});
 const REPEATS = Number(values.repeats);
 const WORKERS = values.workers.split(',').map(Number);
 const WAIT = { timeout: 180_000 };
@@ -23,7 +25,10 @@ const server = await serveStatic(fileURLToPath(new URL('../../dist/', import.met
 const browser = await launchChromium();
 try {
   for (const workers of WORKERS) {
-    const results: Record<string, { fromStart: number[]; fromOpen: number[] }> = { shared: { fromStart: [], fromOpen: [] }, 'per-worker': { fromStart: [], fromOpen: [] } };
+    const results: Record<string, { fromStart: number[]; fromOpen: number[] }> = {
+      shared: { fromStart: [], fromOpen: [] },
+      'per-worker': { fromStart: [], fromOpen: [] },
+    };
     for (let r = 0; r < REPEATS; r++) {
       for (const mode of r % 2 === 0 ? ['shared', 'per-worker'] : ['per-worker', 'shared']) {
         const context = await browser.newContext({ viewport: { width: 1366, height: 768 } });

@@ -30,17 +30,29 @@ function generation(page: Page): Promise<number> {
 
 /** The page works: the status line is drawn, the walker on screen is simulated and its F shown. */
 async function expectWorkingPage(page: Page): Promise<void> {
-  await page.waitForFunction(() => {
-    const f = document.querySelector<HTMLElement>('#walker-fitness');
-    return f?.dataset.current === 'true' && f.dataset.link === location.hash.slice(1);
-  }, null, WAIT);
+  await page.waitForFunction(
+    () => {
+      const f = document.querySelector<HTMLElement>('#walker-fitness');
+      return f?.dataset.current === 'true' && f.dataset.link === location.hash.slice(1);
+    },
+    null,
+    WAIT,
+  );
   expect(await page.textContent('#status')).toMatch(/^Type \d · generation \d+/);
   expect(Number(await page.getAttribute('#walker-fitness', 'data-fitness'))).toBeGreaterThanOrEqual(0);
 }
 
 /** Every notice's text (or the one under `key`), the one shown and those behind "N more". */
 async function noticeTexts(page: Page, key?: string): Promise<string> {
-  await page.waitForFunction((k) => (k ? document.querySelector(`.notice[data-key="${k}"]`) !== null || Number(document.querySelector<HTMLElement>('#notices')?.dataset.count) > 1 : Number(document.querySelector<HTMLElement>('#notices')?.dataset.count) > 0), key, WAIT);
+  await page.waitForFunction(
+    (k) =>
+      k
+        ? document.querySelector(`.notice[data-key="${k}"]`) !== null ||
+          Number(document.querySelector<HTMLElement>('#notices')?.dataset.count) > 1
+        : Number(document.querySelector<HTMLElement>('#notices')?.dataset.count) > 0,
+    key,
+    WAIT,
+  );
   const more = page.locator('.notice-more[aria-expanded="false"]');
   if ((await more.count()) > 0) await more.click();
   return (await page.locator(key ? `.notice[data-key="${key}"] p` : '.notice p').allTextContents()).join(' | ');
@@ -79,7 +91,9 @@ describe('malformed input in the browser', () => {
       await expectWorkingPage(page);
       expect(await noticeTexts(page, 'rejected')).toMatch(malformed.message);
       expect(await page.locator('.notice[data-key="rejected"] button', { hasText: 'Export them' }).count()).toBe(1);
-      const kept = await page.evaluate(() => JSON.parse(localStorage.getItem('walker.v1.rejected') ?? '[]') as { key: string; text: string }[]);
+      const kept = await page.evaluate(
+        () => JSON.parse(localStorage.getItem('walker.v1.rejected') ?? '[]') as { key: string; text: string }[],
+      );
       expect(kept.map((k) => [k.key, k.text])).toEqual([[malformed.key, malformed.input]]);
       expect(unexpected(errors)).toEqual([]);
     });
@@ -91,7 +105,9 @@ describe('malformed input in the browser', () => {
     await noticeTexts(page, 'rejected');
     const download = page.waitForEvent('download');
     await page.locator('.notice[data-key="rejected"] button', { hasText: 'Export them' }).click();
-    const file = JSON.parse(await (await (await download).createReadStream()).toArray().then((chunks) => Buffer.concat(chunks).toString('utf8')));
+    const file = JSON.parse(
+      await (await (await download).createReadStream()).toArray().then((chunks) => Buffer.concat(chunks).toString('utf8')),
+    );
     expect(file.entries[0].text).toBe(PLAUSIBLE_BUT_WRONG);
     await page.selectOption('#type', '6');
     await page.selectOption('#optimizer', 'cmaes');
@@ -110,7 +126,8 @@ describe('malformed input in the browser', () => {
       await expectWorkingPage(page);
       expect(await noticeTexts(page)).toMatch(malformed.message);
       // A text that is no link of this page is not called one.
-      if (/not a share link|version 'v7'/.test(malformed.message.source)) expect(await page.textContent('#walker-source')).not.toMatch(/share link/);
+      if (/not a share link|version 'v7'/.test(malformed.message.source))
+        expect(await page.textContent('#walker-source')).not.toMatch(/share link/);
       expect(unexpected(errors)).toEqual([]);
     });
   }
@@ -120,7 +137,11 @@ describe('malformed input in the browser', () => {
       await openWith(page, {});
       await expectWorkingPage(page);
       const before = await page.evaluate(() => location.hash);
-      await page.setInputFiles('#import-genome', { name: 'walker.json', mimeType: 'application/json', buffer: Buffer.from(malformed.input as string, 'latin1') });
+      await page.setInputFiles('#import-genome', {
+        name: 'walker.json',
+        mimeType: 'application/json',
+        buffer: Buffer.from(malformed.input as string, 'latin1'),
+      });
       expect(await noticeTexts(page, 'import')).toMatch(malformed.message);
       expect(await page.evaluate(() => location.hash)).toBe(before);
       await expectWorkingPage(page);
@@ -131,12 +152,27 @@ describe('malformed input in the browser', () => {
   it('a good import after a bad one clears the error, and the form follows the imported walker', async () => {
     await openWith(page, {});
     await expectWorkingPage(page);
-    await page.setInputFiles('#import-genome', { name: 'bad.json', mimeType: 'application/json', buffer: Buffer.from('garbage') });
+    await page.setInputFiles('#import-genome', {
+      name: 'bad.json',
+      mimeType: 'application/json',
+      buffer: Buffer.from('garbage'),
+    });
     await page.locator('.notice[data-key="import"]').waitFor(WAIT);
     const preset = await page.evaluate(async () => (await (await fetch('./presets.json')).json())[0]);
-    const file = JSON.stringify({ format: 'walker-genome', version: 1, type: preset.type, settings: preset.settings, genes: preset.genes, fitness: null });
+    const file = JSON.stringify({
+      format: 'walker-genome',
+      version: 1,
+      type: preset.type,
+      settings: preset.settings,
+      genes: preset.genes,
+      fitness: null,
+    });
     await page.setInputFiles('#import-genome', { name: 'good.json', mimeType: 'application/json', buffer: Buffer.from(file) });
-    await page.waitForFunction(() => /Imported genome: good\.json/.test(document.querySelector('#walker-source')?.textContent ?? ''), null, WAIT);
+    await page.waitForFunction(
+      () => /Imported genome: good\.json/.test(document.querySelector('#walker-source')?.textContent ?? ''),
+      null,
+      WAIT,
+    );
     expect(await page.locator('.notice[data-key="import"]').count()).toBe(0);
     expect(await page.inputValue('#type')).toBe(String(preset.type));
     expect(Number(await page.inputValue('#seconds'))).toBe(preset.settings.seconds);
@@ -178,20 +214,32 @@ describe('two tabs on one run', () => {
       const handedOver = await generation(a);
       const bestBefore = Number(await a.getAttribute('#status', 'data-best'));
       await a.locator('.notice[data-key="elsewhere"]').waitFor(WAIT);
-      expect(await a.textContent('.notice[data-key="elsewhere"] p')).toMatch(/Another tab took the type-3 run over: here it is read-only now/);
+      expect(await a.textContent('.notice[data-key="elsewhere"] p')).toMatch(
+        /Another tab took the type-3 run over: here it is read-only now/,
+      );
       await b.waitForFunction(() => document.querySelector<HTMLElement>('#status')?.dataset.state === 'running', null, WAIT);
-      await b.waitForFunction((g) => Number(document.querySelector<HTMLElement>('#status')?.dataset.generation) >= g + 2, handedOver, WAIT);
+      await b.waitForFunction(
+        (g) => Number(document.querySelector<HTMLElement>('#status')?.dataset.generation) >= g + 2,
+        handedOver,
+        WAIT,
+      );
       await b.click('#start');
       await b.waitForFunction(() => document.querySelector<HTMLElement>('#status')?.dataset.state === 'paused', null, WAIT);
 
       // The saved run: every generation once, in order, the first tab's ones first.
       const final = await generation(b);
-      const stored = await b.evaluate(() => JSON.parse(localStorage.getItem('walker.v1.run.type3')!) as { history: { generation: number; best: number }[] });
+      const stored = await b.evaluate(
+        () => JSON.parse(localStorage.getItem('walker.v1.run.type3')!) as { history: { generation: number; best: number }[] },
+      );
       expect(stored.history.map((r) => r.generation)).toEqual(Array.from({ length: final }, (_, i) => i));
       expect(final).toBeGreaterThanOrEqual(handedOver + 2);
       expect(Math.max(...stored.history.slice(0, handedOver).map((r) => r.best))).toBe(bestBefore);
       // The first tab follows: it shows the whole run, and may take it back.
-      await a.waitForFunction((g) => Number(document.querySelector<HTMLElement>('#status')?.dataset.generation) === g, final, WAIT);
+      await a.waitForFunction(
+        (g) => Number(document.querySelector<HTMLElement>('#status')?.dataset.generation) === g,
+        final,
+        WAIT,
+      );
       expect(unexpected(errors)).toEqual([]);
     } finally {
       await context.close();

@@ -26,10 +26,14 @@ async function openPage(context: BrowserContext, hash = ''): Promise<{ page: Pag
 
 /** Waits until the F shown is that of the walker on screen, and returns it (all digits). */
 async function currentFitness(page: Page): Promise<string> {
-  await page.waitForFunction(() => {
-    const f = document.querySelector<HTMLElement>('#walker-fitness');
-    return f !== null && f.dataset.fitness !== '' && f.dataset.current === 'true' && f.dataset.link === location.hash.slice(1);
-  }, null, WAIT);
+  await page.waitForFunction(
+    () => {
+      const f = document.querySelector<HTMLElement>('#walker-fitness');
+      return f !== null && f.dataset.fitness !== '' && f.dataset.current === 'true' && f.dataset.link === location.hash.slice(1);
+    },
+    null,
+    WAIT,
+  );
   return (await page.getAttribute('#walker-fitness', 'data-fitness'))!;
 }
 
@@ -118,7 +122,11 @@ describe('the walker page', () => {
     expect(await page.inputValue('#population')).toBe('6');
     // It resumes where it stopped.
     await page.click('#start');
-    await page.waitForFunction((g) => Number(document.querySelector<HTMLElement>('#status')?.dataset.generation) > g, before, WAIT);
+    await page.waitForFunction(
+      (g) => Number(document.querySelector<HTMLElement>('#status')?.dataset.generation) > g,
+      before,
+      WAIT,
+    );
     await page.click('#start');
     expect(unexpected(errors)).toEqual([]);
     await page.close();
@@ -151,7 +159,10 @@ describe('the walker page', () => {
   });
 
   it('shows a message for a malformed link and shows the nearest valid walker', async () => {
-    const { page, errors } = await openPage(context, '#v1/t=3/s=4/dt=0.008333333333333333/tq=segment/ph=seed/kn=thesis/fall=0/g=1,2,oops');
+    const { page, errors } = await openPage(
+      context,
+      '#v1/t=3/s=4/dt=0.008333333333333333/tq=segment/ph=seed/kn=thesis/fall=0/g=1,2,oops',
+    );
     const message = page.locator('.notice.error');
     await message.waitFor(WAIT);
     expect(await message.textContent()).toMatch(/could not be read.*type 3 needs 34 genes, the link has 3.*nearest valid walker/);
@@ -180,7 +191,11 @@ describe('the walker page', () => {
       expect(await page.inputValue('#optimizer')).toBe(preset.type === 6 ? 'cmaes' : 'ga');
       expect(await page.textContent('#form-hint')).toMatch(/Start evolves walkers like it/);
       await page.selectOption('#type', '3');
-      await page.waitForFunction(() => Number(document.querySelector<HTMLElement>('#status')?.dataset.generation) >= 3, null, WAIT);
+      await page.waitForFunction(
+        () => Number(document.querySelector<HTMLElement>('#status')?.dataset.generation) >= 3,
+        null,
+        WAIT,
+      );
       expect(await page.inputValue('#optimizer')).toBe('ga');
       expect(await page.inputValue('#population')).toBe('6');
       expect(await page.isDisabled('#population')).toBe(true);
@@ -196,7 +211,7 @@ describe('the walker page', () => {
     await page.close();
   });
 
-  it('charts a CMA-ES run\'s step size σ per generation', async () => {
+  it("charts a CMA-ES run's step size σ per generation", async () => {
     const { page, errors } = await openPage(context);
     await currentFitness(page);
     await page.selectOption('#type', '1');

@@ -7,7 +7,9 @@ import { parseArgs } from 'node:util';
 import { launchChromium, useThesisGa } from './browser.ts';
 import { serveStatic } from './static-server.ts';
 
-const { values } = parseArgs({ options: { out: { type: 'string', default: 'docs/screenshots' }, generations: { type: 'string', default: '12' } } });
+const { values } = parseArgs({
+  options: { out: { type: 'string', default: 'docs/screenshots' }, generations: { type: 'string', default: '12' } },
+});
 const OUT = values.out;
 const WAIT = { timeout: 300_000 };
 mkdirSync(OUT, { recursive: true });
@@ -30,7 +32,11 @@ try {
   await page.fill('#population', '20');
   await page.fill('#seconds', '2');
   await page.click('#start');
-  await page.waitForFunction(`Number(document.querySelector('#status')?.dataset.generation) >= ${Number(values.generations)}`, null, WAIT);
+  await page.waitForFunction(
+    `Number(document.querySelector('#status')?.dataset.generation) >= ${Number(values.generations)}`,
+    null,
+    WAIT,
+  );
   await page.waitForFunction(`document.querySelector('#walker-fitness')?.dataset.current === 'true'`, null, WAIT);
   await page.waitForTimeout(2500);
   await page.screenshot({ path: join(OUT, 'evolving.png') });

@@ -45,7 +45,10 @@ export async function serveStatic(root: string, mount = '/walker/'): Promise<Sta
         response.writeHead(404).end('not found');
         return;
       }
-      response.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream', 'cache-control': 'no-cache' });
+      response.writeHead(200, {
+        'content-type': TYPES[extname(file)] ?? 'application/octet-stream',
+        'cache-control': 'no-cache',
+      });
       createReadStream(file).pipe(response);
     })();
   });

@@ -29,7 +29,8 @@ describe('verify.html', () => {
     expect(await page.textContent('#status')).toMatch(/^Done in /);
 
     // Each chart drawn: the three μ_d colours, grid and axes (a blank canvas reads as at most one colour).
-    for (const id of ['friction-v10', 'friction-v3', 'friction-v1']) expect(await canvasColourCount(page, `#${id} canvas`)).toBeGreaterThan(5);
+    for (const id of ['friction-v10', 'friction-v3', 'friction-v1'])
+      expect(await canvasColourCount(page, `#${id} canvas`)).toBeGreaterThan(5);
     // 3 speeds × 3 friction coefficients; 5 speeds × 3 restitutions; one loss speed per restitution.
     expect(await tableCells(page, '#friction-table')).toHaveLength(9);
     const restitution = await tableCells(page, '#restitution-table');

@@ -19,7 +19,9 @@ describe('determinism and memory', () => {
     const inProcess = simulate(ammo, 3, genes, settingsForType(3));
     const runOnce = () =>
       JSON.parse(
-        execFileSync('npx', ['tsx', 'src/cli/simulate.ts', '--type', '3', '--genes', genes.join(','), '--json'], { encoding: 'utf8' }),
+        execFileSync('npx', ['tsx', 'src/cli/simulate.ts', '--type', '3', '--genes', genes.join(','), '--json'], {
+          encoding: 'utf8',
+        }),
       ) as { fitness: number; modules: unknown; diagnostics: unknown };
     const first = runOnce();
     const second = runOnce();

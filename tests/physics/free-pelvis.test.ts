@@ -35,7 +35,8 @@ describe('a free pelvis with internal torques', () => {
         world.applyTorques(torques);
         world.step();
         world.sample(sample, (k + 1) * dt);
-        if (torqueMode === 'segment') netImpulse += (torques.leftThigh + torques.rightThigh + torques.leftShin + torques.rightShin) * dt;
+        if (torqueMode === 'segment')
+          netImpulse += (torques.leftThigh + torques.rightThigh + torques.leftShin + torques.rightShin) * dt;
         swing = Math.max(swing, Math.abs(sample.joints.leftHip), Math.abs(sample.joints.leftKnee));
         worst = Math.max(worst, Math.abs(world.pitchAngularMomentum() - start) / Math.abs(start));
       }
@@ -79,7 +80,9 @@ describe('a free pelvis with internal torques', () => {
 
   it('keeps the humanoid in its sagittal plane and lets the pelvis pitch', () => {
     const genes = randomGenes(3, new Random(5));
-    const { trace } = simulate(ammo, 3, genes, settingsForType(3, { pelvis: 'free', torqueMode: 'joint', seconds: 2 }), { trace: true });
+    const { trace } = simulate(ammo, 3, genes, settingsForType(3, { pelvis: 'free', torqueMode: 'joint', seconds: 2 }), {
+      trace: true,
+    });
     const start = trace![0]!;
     for (const s of trace!) {
       expect(Math.abs(s.pelvis[0] - start.pelvis[0])).toBeLessThan(1e-9);

@@ -130,8 +130,17 @@ describe('joint limits', () => {
         for (const genes of genomes(type, 8, rng)) {
           for (const s of simulate(ammo, type, genes, settings, { trace: true }).trace!) {
             const j = s.joints;
-            worstHip = Math.max(worstHip, Math.abs(j.leftHip) - JOINT_LIMITS.hip.high, Math.abs(j.rightHip) - JOINT_LIMITS.hip.high);
-            worstKnee = Math.max(worstKnee, j.leftKnee, j.rightKnee, -JOINT_LIMITS.anatomicalKnee.high - Math.min(j.leftKnee, j.rightKnee));
+            worstHip = Math.max(
+              worstHip,
+              Math.abs(j.leftHip) - JOINT_LIMITS.hip.high,
+              Math.abs(j.rightHip) - JOINT_LIMITS.hip.high,
+            );
+            worstKnee = Math.max(
+              worstKnee,
+              j.leftKnee,
+              j.rightKnee,
+              -JOINT_LIMITS.anatomicalKnee.high - Math.min(j.leftKnee, j.rightKnee),
+            );
           }
         }
       }
@@ -153,17 +162,26 @@ describe('joint limits', () => {
           const { trace } = simulate(ammo, type, genes, settings, { trace: true });
           for (const s of trace!) {
             const j = s.joints;
-            worstHip = Math.max(worstHip, Math.abs(j.leftHip) - JOINT_LIMITS.hip.high, Math.abs(j.rightHip) - JOINT_LIMITS.hip.high);
+            worstHip = Math.max(
+              worstHip,
+              Math.abs(j.leftHip) - JOINT_LIMITS.hip.high,
+              Math.abs(j.rightHip) - JOINT_LIMITS.hip.high,
+            );
             worstAnkle = Math.max(worstAnkle, Math.abs(j.leftAnkle), Math.abs(j.rightAnkle));
             // Anatomical: flexion is a negative angle, 0..−2.6 rad.
-            worstKnee = Math.max(worstKnee, j.leftKnee, j.rightKnee, -JOINT_LIMITS.anatomicalKnee.high - Math.min(j.leftKnee, j.rightKnee));
+            worstKnee = Math.max(
+              worstKnee,
+              j.leftKnee,
+              j.rightKnee,
+              -JOINT_LIMITS.anatomicalKnee.high - Math.min(j.leftKnee, j.rightKnee),
+            );
           }
         }
       }
       expect(worstHip).toBeLessThan(HIP_TOLERANCE);
       expect(worstAnkle).toBeLessThan(ANKLE_TOLERANCE);
       // The knee guard is harder (both bodies move): 0.13 rad measured at these extremes.
-      if (knee === "anatomical") expect(worstKnee).toBeLessThan(0.15);
+      if (knee === 'anatomical') expect(worstKnee).toBeLessThan(0.15);
     });
   }
 });
@@ -193,7 +211,8 @@ describe('speculative limits', () => {
     // Far from the limits an armed limit is a bound that does not bind: gentle torques give the
     // same motion as with the motor guard (which is off there) to within float32 solver noise.
     const gentle = { leftThigh: 5, rightThigh: -5, leftShin: 0, rightShin: 0 };
-    const hipsWith = (limits: 'motor' | 'speculative') => run(gentle, 0.2, resolveSettings({ limits })).samples.map((s) => s.joints.leftHip);
+    const hipsWith = (limits: 'motor' | 'speculative') =>
+      run(gentle, 0.2, resolveSettings({ limits })).samples.map((s) => s.joints.leftHip);
     const motor = hipsWith('motor');
     const speculative = hipsWith('speculative');
     expect(Math.max(...motor.map(Math.abs))).toBeLessThan(0.5);

@@ -76,7 +76,7 @@ describe('slopes', () => {
   });
 
   it('reject slopes beyond ±30° with a one-line message', () => {
-    expect(() => resolveSettings({ slope: 31 })).toThrow("slope 31° is beyond ±30°");
+    expect(() => resolveSettings({ slope: 31 })).toThrow('slope 31° is beyond ±30°');
     expect(() => resolveSettings({ slope: 'steep' })).toThrow(SettingsError);
   });
 });

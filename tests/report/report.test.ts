@@ -2,7 +2,16 @@ import { describe, expect, it } from 'vitest';
 import type { EvolutionRecord } from '../../src/core/evolution.ts';
 import type { GaitDiagnostics, IndividualType } from '../../src/core/types.ts';
 import { compareFigure, fitnessFigure, pelvisFigure } from '../../src/report/charts.ts';
-import { bestRunPerType, classifyRun, runFileProblem, type ConfigRuns, type ReplaySummary, type RunEntry, type RunFile, type SummaryEntry } from '../../src/report/runs.ts';
+import {
+  bestRunPerType,
+  classifyRun,
+  runFileProblem,
+  type ConfigRuns,
+  type ReplaySummary,
+  type RunEntry,
+  type RunFile,
+  type SummaryEntry,
+} from '../../src/report/runs.ts';
 import {
   bestSoFar,
   bestSoFarSeries,
@@ -28,7 +37,13 @@ function history(bests: number[], perGeneration = 10, secondsPerGeneration = 2):
   }));
 }
 
-function runFile(type: IndividualType, seed: number, bests: number[], optimizer: 'ga' | 'cmaes' = 'cmaes', perGeneration = 10): RunFile {
+function runFile(
+  type: IndividualType,
+  seed: number,
+  bests: number[],
+  optimizer: 'ga' | 'cmaes' = 'cmaes',
+  perGeneration = 10,
+): RunFile {
   const h = history(bests, perGeneration);
   return {
     version: 1,
@@ -37,7 +52,20 @@ function runFile(type: IndividualType, seed: number, bests: number[], optimizer:
       seed,
       optimizer,
       optimizerSettings: {},
-      simulation: { dt: 1 / 120, seconds: 10, solverIterations: 10, torqueMode: 'segment', phaseMode: 'seed', knee: 'anatomical', stopAtFall: true, gaitReward: true, limits: 'motor', pelvis: 'locked', pushes: '', slope: 0 },
+      simulation: {
+        dt: 1 / 120,
+        seconds: 10,
+        solverIterations: 10,
+        torqueMode: 'segment',
+        phaseMode: 'seed',
+        knee: 'anatomical',
+        stopAtFall: true,
+        gaitReward: true,
+        limits: 'motor',
+        pelvis: 'locked',
+        pushes: '',
+        slope: 0,
+      },
       workers: 2,
     },
     history: h,
@@ -65,7 +93,17 @@ const WALKING: GaitDiagnostics = {
 };
 const FALLEN: GaitDiagnostics = { ...WALKING, fallTime: 2 };
 
-const REPLAY: ReplaySummary = { seconds: 30, fitness: 0.5, distance: 20, steps: 50, alternatingSteps: 49, fallTime: null, minPelvisHeight: 0.8, stanceSlip: 3, gait: 'walking' };
+const REPLAY: ReplaySummary = {
+  seconds: 30,
+  fitness: 0.5,
+  distance: 20,
+  steps: 50,
+  alternatingSteps: 49,
+  fallTime: null,
+  minPelvisHeight: 0.8,
+  stanceSlip: 3,
+  gait: 'walking',
+};
 
 function summaryOf(run: RunFile, replay: ReplaySummary = REPLAY): SummaryEntry {
   return {
@@ -91,7 +129,11 @@ describe('series', () => {
   });
 
   it('takes step values', () => {
-    const steps = [{ x: 0, y: 1 }, { x: 10, y: 2 }, { x: 20, y: 3 }];
+    const steps = [
+      { x: 0, y: 1 },
+      { x: 10, y: 2 },
+      { x: 20, y: 3 },
+    ];
     expect(stepValueAt(steps, -1)).toBeUndefined();
     expect(stepValueAt(steps, 0)).toBe(1);
     expect(stepValueAt(steps, 15)).toBe(2);
@@ -99,9 +141,20 @@ describe('series', () => {
   });
 
   it('draws the median over seeds only where every seed has data', () => {
-    const a = [{ x: 0, y: 0.1 }, { x: 10, y: 0.5 }, { x: 20, y: 0.6 }];
-    const b = [{ x: 5, y: 0.2 }, { x: 15, y: 0.3 }];
-    const c = [{ x: 0, y: 0.0 }, { x: 12, y: 0.9 }, { x: 30, y: 1 }];
+    const a = [
+      { x: 0, y: 0.1 },
+      { x: 10, y: 0.5 },
+      { x: 20, y: 0.6 },
+    ];
+    const b = [
+      { x: 5, y: 0.2 },
+      { x: 15, y: 0.3 },
+    ];
+    const c = [
+      { x: 0, y: 0.0 },
+      { x: 12, y: 0.9 },
+      { x: 30, y: 1 },
+    ];
     // x from 5 (the latest start) to 15 (the earliest end).
     expect(medianStepSeries([a, b, c])).toEqual([
       { x: 5, y: 0.1 },
@@ -109,7 +162,11 @@ describe('series', () => {
       { x: 12, y: 0.5 },
       { x: 15, y: 0.5 },
     ]);
-    expect(medianByIndex([a, c])).toEqual([{ x: 0, y: 0.05 }, { x: 10, y: 0.7 }, { x: 20, y: 0.8 }]);
+    expect(medianByIndex([a, c])).toEqual([
+      { x: 0, y: 0.05 },
+      { x: 10, y: 0.7 },
+      { x: 20, y: 0.8 },
+    ]);
   });
 
   it('finds when the final best was found', () => {
@@ -161,12 +218,16 @@ describe('run status', () => {
     ];
     const config: ConfigRuns = { config: 'c', description: '', optimizer: 'cmaes', budget: 20, runs: entries, hasSummary: false };
     expect(bestRunPerType(config).map((e) => [e.type, e.seed])).toEqual([[1, 2]]);
-    expect(bestRunPerType(config, true).map((e) => [e.type, e.seed])).toEqual([[1, 2], [2, 1]]);
+    expect(bestRunPerType(config, true).map((e) => [e.type, e.seed])).toEqual([
+      [1, 2],
+      [2, 1],
+    ]);
   });
 });
 
 describe('charts', () => {
-  const complete = (type: IndividualType, seed: number, bests: number[]) => classifyRun('c', type, seed, runFile(type, seed, bests), 0, undefined);
+  const complete = (type: IndividualType, seed: number, bests: number[]) =>
+    classifyRun('c', type, seed, runFile(type, seed, bests), 0, undefined);
 
   it('draws best (solid) and mean (dashed) per type for one seed per type', () => {
     const figure = fitnessFigure('thesis', 'd.', [complete(1, 1, [0.1, 0.2]), complete(3, 1, [0.3, 0.1])]);
@@ -182,8 +243,18 @@ describe('charts', () => {
 
   it('uses a colour per seed for one type, and medians for several types and seeds', () => {
     const seeds = fitnessFigure('walk', 'd.', [complete(6, 1, [0.1]), complete(6, 2, [0.2])]);
-    expect(seeds.panels[0]!.data.datasets.map((d) => d.label)).toEqual(['seed 1 best', 'seed 1 mean', 'seed 2 best', 'seed 2 mean']);
-    const medians = fitnessFigure('compare-ga', 'd.', [complete(1, 1, [0.1, 0.2]), complete(1, 2, [0.3, 0.3]), complete(2, 1, [0.5]), complete(2, 2, [0.7])]);
+    expect(seeds.panels[0]!.data.datasets.map((d) => d.label)).toEqual([
+      'seed 1 best',
+      'seed 1 mean',
+      'seed 2 best',
+      'seed 2 mean',
+    ]);
+    const medians = fitnessFigure('compare-ga', 'd.', [
+      complete(1, 1, [0.1, 0.2]),
+      complete(1, 2, [0.3, 0.3]),
+      complete(2, 1, [0.5]),
+      complete(2, 2, [0.7]),
+    ]);
     const datasets = medians.panels[0]!.data.datasets;
     expect(datasets.map((d) => d.label)).toEqual(['type 1 best', 'type 1 mean', 'type 2 best', 'type 2 mean']);
     expect(datasets[0]!.data.map((p) => p.y)).toEqual([0.2, 0.25]);
@@ -209,9 +280,28 @@ describe('charts', () => {
 
   it('plots pelvis speed and height with the reference lines', () => {
     const entry = complete(3, 1, [0.4]);
-    const figure = pelvisFigure('thesis', [{ entry, t: [0, 1], speed: [0.5, 0.6], height: [0.9, 0.8], startHeight: 0.9, fallHeight: 0.45, gait: 'fallen', distance: 1, fallTime: 0.5 }], 0.7);
+    const figure = pelvisFigure(
+      'thesis',
+      [
+        {
+          entry,
+          t: [0, 1],
+          speed: [0.5, 0.6],
+          height: [0.9, 0.8],
+          startHeight: 0.9,
+          fallHeight: 0.45,
+          gait: 'fallen',
+          distance: 1,
+          fallTime: 0.5,
+        },
+      ],
+      0.7,
+    );
     const [speed, height] = figure.panels;
-    expect(speed!.data.datasets[0]!.data).toEqual([{ x: 0, y: 0.5 }, { x: 1, y: 0.6 }]);
+    expect(speed!.data.datasets[0]!.data).toEqual([
+      { x: 0, y: 0.5 },
+      { x: 1, y: 0.6 },
+    ]);
     expect(speed!.data.datasets.at(-1)!.data.map((p) => p.y)).toEqual([0.7, 0.7]);
     expect(height!.data.datasets.map((d) => d.label)).toEqual(['', 'start height h0 = 0.900 m', 'fall threshold 0.450 m']);
   });
@@ -221,7 +311,11 @@ describe('tables', () => {
   it('writes a row per run, replays from summary.json or the report (†)', () => {
     const a = runFile(6, 1, Array(24).fill(0.5));
     const b = runFile(6, 2, Array(24).fill(0.6));
-    const runs = [classifyRun('walk', 6, 1, a, 240, summaryOf(a)), classifyRun('walk', 6, 2, b, 240, undefined), classifyRun('walk', 6, 3, undefined, 240, undefined)];
+    const runs = [
+      classifyRun('walk', 6, 1, a, 240, summaryOf(a)),
+      classifyRun('walk', 6, 2, b, 240, undefined),
+      classifyRun('walk', 6, 3, undefined, 240, undefined),
+    ];
     const config: ConfigRuns = { config: 'walk', description: '', optimizer: 'cmaes', budget: 240, runs, hasSummary: true };
     const own = new Map([[runKey(runs[1]!), { ...REPLAY, gait: 'sliding' as const }]]);
     const table = configTable(config, replayLookup(own));
@@ -245,7 +339,12 @@ describe('tables', () => {
     });
     // The CMA-ES run records its best's gait per generation: it first walks at generation 2.
     c.history.forEach((h, i) => (h.bestDiagnostics = i < 2 ? FALLEN : WALKING));
-    const text = compareTables(config('compare-ga', g, { ...REPLAY, gait: 'fallen' }), config('compare-cmaes', c, REPLAY), replayLookup(new Map()), { ga: H0, cmaes: H0 });
+    const text = compareTables(
+      config('compare-ga', g, { ...REPLAY, gait: 'fallen' }),
+      config('compare-cmaes', c, REPLAY),
+      replayLookup(new Map()),
+      { ga: H0, cmaes: H0 },
+    );
     expect(text).toContain('| 1 | GA | 1 | ? | – | – | 0 of 1 | 0.3000 | 6 s |');
     expect(text).toContain('| 1 | CMA-ES | 1 | 1 of 1 | 30 | 6 s | 1 of 1 | 0.5000 | 6 s |');
     expect(text).toContain('| 1 | GA | 1 | 0.3000 | ? | ? | fallen | no | 20 | 4 s | 6 s | 2 |');

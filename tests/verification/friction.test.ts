@@ -9,8 +9,7 @@ beforeAll(async () => {
   results = FRICTION_THESIS_CASES.map((frictionCase) => runFrictionCase(ammo, frictionCase));
 });
 
-const resultsAt = (speed: number): FrictionResult[] =>
-  results.filter((result) => result.frictionCase.initialSpeed === speed);
+const resultsAt = (speed: number): FrictionResult[] => results.filter((result) => result.frictionCase.initialSpeed === speed);
 
 /**
  * Tolerance on the stop distance, m: one step of travel v_i·Δt, plus 1 % of the distance.

@@ -57,7 +57,13 @@ describe("Table 1's slow rows with Δt = 0.01 s", () => {
   it('are lost where the thesis lost them, and give its v_f = 0.3 m/s at −3.5 m/s, e = 0.8', () => {
     const run = (initialVelocity: number, restitution: number) =>
       runRestitutionCase(ammo, { initialVelocity, restitution }, { timeStep: 0.01 });
-    for (const [initialVelocity, restitution] of [[-0.5, 0.2], [-0.5, 0.5], [-0.5, 0.8], [-3.5, 0.2], [-3.5, 0.5]] as const) {
+    for (const [initialVelocity, restitution] of [
+      [-0.5, 0.2],
+      [-0.5, 0.5],
+      [-0.5, 0.8],
+      [-3.5, 0.2],
+      [-3.5, 0.5],
+    ] as const) {
       expect(run(initialVelocity, restitution).bounced).toBe(false);
     }
     const thesis = thesisTable1Row(-3.5, 0.8);

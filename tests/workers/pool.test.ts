@@ -20,7 +20,12 @@ function settings(overrides: Partial<EvolutionSettings> = {}): EvolutionSettings
   };
 }
 
-async function evolve(pool: EvaluatorPool, s: EvolutionSettings, generations: number, onGeneration?: (run: EvolutionRun) => void) {
+async function evolve(
+  pool: EvaluatorPool,
+  s: EvolutionSettings,
+  generations: number,
+  onGeneration?: (run: EvolutionRun) => void,
+) {
   let run = createRun(s);
   for (let g = 0; g < generations; g++) {
     run = await evolveGeneration(run, (genomes) => pool.evaluate(s.type, s.simulation, genomes));
@@ -111,7 +116,9 @@ describe('the evaluator pool', () => {
       },
     });
     const s = settings();
-    const evaluations = await p.evaluate(3, s.simulation, [createRun(s).state.bounds.min.map((m, i) => (m + createRun(s).state.bounds.max[i]!) / 2)]);
+    const evaluations = await p.evaluate(3, s.simulation, [
+      createRun(s).state.bounds.min.map((m, i) => (m + createRun(s).state.bounds.max[i]!) / 2),
+    ]);
     expect(evaluations).toHaveLength(1);
     expect(Number.isFinite(evaluations[0]!.fitness)).toBe(true);
     expect(failures).toEqual(['no answer within 3 s']);

@@ -125,15 +125,21 @@ export function createBalanceController(params: BalanceParams) {
       const left = phase.stance === 'left';
       const stanceFoot = left ? state.leftFoot : state.rightFoot;
       const distance = state.pelvis[2] - stanceFoot[2];
-      const swingTarget = params.swingThigh[k] + params.feedbackDistance * distance + params.feedbackVelocity * state.pelvisVelocity[2];
+      const swingTarget =
+        params.swingThigh[k] + params.feedbackDistance * distance + params.feedbackVelocity * state.pelvisVelocity[2];
 
       // The torque the pelvis needs comes first: the hips apply −(stance + swing) to it, so the
       // swing hip gets what is left within the stance hip's limit.
       const pelvisTorque = clamp(params.pelvisKp * (params.pelvisTarget - pelvis) - params.pelvisKd * pelvisRate);
-      const swingWanted = params.hipKp * (swingTarget - (left ? rightThigh : leftThigh)) - params.hipKd * (left ? rightThighRate : leftThighRate);
-      const swingTorque = Math.max(-BALANCE_TORQUE_LIMIT - pelvisTorque, Math.min(BALANCE_TORQUE_LIMIT - pelvisTorque, clamp(swingWanted)));
+      const swingWanted =
+        params.hipKp * (swingTarget - (left ? rightThigh : leftThigh)) - params.hipKd * (left ? rightThighRate : leftThighRate);
+      const swingTorque = Math.max(
+        -BALANCE_TORQUE_LIMIT - pelvisTorque,
+        Math.min(BALANCE_TORQUE_LIMIT - pelvisTorque, clamp(swingWanted)),
+      );
       const stanceTorque = -pelvisTorque - swingTorque;
-      const knee = (target: number, angle: number, kneeRate: number) => clamp(params.kneeKp * (target - angle) - params.kneeKd * kneeRate);
+      const knee = (target: number, angle: number, kneeRate: number) =>
+        clamp(params.kneeKp * (target - angle) - params.kneeKd * kneeRate);
       torques.leftThigh = left ? stanceTorque : swingTorque;
       torques.rightThigh = left ? swingTorque : stanceTorque;
       torques.leftShin = knee(left ? params.stanceKnee[k] : params.swingKnee[k], j.leftKnee, leftKneeRate);

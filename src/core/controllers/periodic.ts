@@ -28,7 +28,10 @@ const START_FUNCTION_SEGMENTS: readonly { name: SegmentName; segment: Segment; l
 
 type RangeKind = keyof ActuatorRanges;
 
-const PHASE_AND_CONSTANT: readonly [string, RangeKind][] = [['phase', 'phase'], ['constant', 'constant']];
+const PHASE_AND_CONSTANT: readonly [string, RangeKind][] = [
+  ['phase', 'phase'],
+  ['constant', 'constant'],
+];
 
 /** Gene names and the Table 4/5 column of their range, in genome order (docs/MODEL.md §5). */
 function actuatorGeneLayout(kind: ActuatorKind): readonly [name: string, range: RangeKind][] {
@@ -72,7 +75,9 @@ export function periodicGenes(actuator: ActuatorKind, hasStartFunction: boolean)
   if (hasStartFunction) {
     for (const s of START_FUNCTION_SEGMENTS) {
       const ranges = GENE_RANGES.startFunction[s.segment];
-      genes.push(...actuatorGenes('generic', 'startFunction', ranges, s.segment, `start.${s.name}`, `Start function · ${s.label}`));
+      genes.push(
+        ...actuatorGenes('generic', 'startFunction', ranges, s.segment, `start.${s.name}`, `Start function · ${s.label}`),
+      );
     }
   }
   genes.push(...actuatorGenes(actuator, actuator, GENE_RANGES[actuator].thigh, 'thigh', 'thigh', 'Thigh actuator'));
@@ -92,7 +97,14 @@ export interface DecodedGenome {
 }
 
 function decodeGeneric(genes: readonly number[], at: number): GenericParams {
-  const [a1, a2, w1, w2, phase, constant] = genes.slice(at, at + GENERIC_GENE_COUNT) as [number, number, number, number, number, number];
+  const [a1, a2, w1, w2, phase, constant] = genes.slice(at, at + GENERIC_GENE_COUNT) as [
+    number,
+    number,
+    number,
+    number,
+    number,
+    number,
+  ];
   return { a1, a2, w1, w2, phase, constant };
 }
 
@@ -130,7 +142,12 @@ export function decodePeriodic(
     at = GENERIC_GENE_COUNT * START_FUNCTION_SEGMENTS.length;
   }
   const cyclicGeneCount = (genes.length - at) / 2;
-  return { type, startFunction, thigh: decodeActuator(actuator, genes, at), shin: decodeActuator(actuator, genes, at + cyclicGeneCount) };
+  return {
+    type,
+    startFunction,
+    thigh: decodeActuator(actuator, genes, at),
+    shin: decodeActuator(actuator, genes, at + cyclicGeneCount),
+  };
 }
 
 /** The periodic controller: turns time into the four segments' torques for one genome. */

@@ -85,7 +85,9 @@ function pd(kp: number, kd: number, target: number, angle: number, rate: number)
  * The controller: call torquesAt once per physics step, in order, with the state at the step's
  * start. It keeps its phase and the previous joint angles (for the PD rates) between calls.
  */
-export function createStateMachineController(params: StateMachineParams): WalkerController & { readonly phase: StateMachinePhase } {
+export function createStateMachineController(
+  params: StateMachineParams,
+): WalkerController & { readonly phase: StateMachinePhase } {
   const torques: SegmentTorques = { leftThigh: 0, rightThigh: 0, leftShin: 0, rightShin: 0 };
   const phase: StateMachinePhase = { stance: 'left', elapsed: 0, switches: 0 };
   let lastT: number | null = null;
@@ -130,7 +132,8 @@ export function createStateMachineController(params: StateMachineParams): Walker
       const k = phase.elapsed >= params.earlyDuration ? 1 : 0;
       const stanceFoot = phase.stance === 'left' ? state.leftFoot : state.rightFoot;
       const distance = state.pelvis[2] - stanceFoot[2];
-      const swingHipTarget = params.swingHip[k] + params.balanceDistance * distance + params.balanceVelocity * state.pelvisVelocity[2];
+      const swingHipTarget =
+        params.swingHip[k] + params.balanceDistance * distance + params.balanceVelocity * state.pelvisVelocity[2];
       const hipKp = params.hipKp;
       const stanceKp = hipKp * params.stanceHipGain;
       const stanceKd = params.hipKd * params.stanceHipGain;

@@ -117,12 +117,7 @@ export function breedPair(
 }
 
 /** The next generation of an evaluated population: its elites, then children of selected parents. */
-export function nextPopulation(
-  population: readonly Individual[],
-  bounds: Bounds,
-  settings: GaSettings,
-  rng: Random,
-): GaMember[] {
+export function nextPopulation(population: readonly Individual[], bounds: Bounds, settings: GaSettings, rng: Random): GaMember[] {
   const fitness = population.map((member) => member.fitness);
   const select =
     settings.selection === 'roulette'
@@ -196,7 +191,13 @@ export const geneticAlgorithm: Optimizer<GaState, GaSettings> = {
     });
     const evaluations = state.evaluations + fitness.length;
     const { best, mean } = summarise(evaluated.map((member) => member.fitness));
-    const fittest = evaluated[eliteIndices(evaluated.map((member) => member.fitness), 1)[0]!]!;
+    const fittest =
+      evaluated[
+        eliteIndices(
+          evaluated.map((member) => member.fitness),
+          1,
+        )[0]!
+      ]!;
     const rng = Random.fromState(state.rng);
     const population = nextPopulation(evaluated, state.bounds, state.settings, rng);
     return {

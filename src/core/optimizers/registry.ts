@@ -26,7 +26,8 @@ export const OPTIMIZER_KINDS: readonly OptimizerKind[] = ['ga', 'cmaes'];
 
 /** The optimiser of a kind. */
 export function createOptimizer<K extends OptimizerKind>(kind: K): Optimizer<StateOf[K], SettingsOf[K]> {
-  if (!Object.hasOwn(OPTIMIZERS, kind)) throw new RangeError(`unknown optimizer '${String(kind)}'; one of ${OPTIMIZER_KINDS.join(', ')}`);
+  if (!Object.hasOwn(OPTIMIZERS, kind))
+    throw new RangeError(`unknown optimizer '${String(kind)}'; one of ${OPTIMIZER_KINDS.join(', ')}`);
   return OPTIMIZERS[kind];
 }
 

@@ -1,5 +1,11 @@
 import { describe, expect, it } from 'vitest';
-import { BALANCE_GENES, BALANCE_TORQUE_LIMIT, createBalanceController, decodeBalance, type BalanceParams } from '../../../src/core/controllers/balance.ts';
+import {
+  BALANCE_GENES,
+  BALANCE_TORQUE_LIMIT,
+  createBalanceController,
+  decodeBalance,
+  type BalanceParams,
+} from '../../../src/core/controllers/balance.ts';
 import { FOOT_CONTACT } from '../../../src/core/constants.ts';
 import { typeInfo, validateGenes } from '../../../src/core/genome.ts';
 import { Random } from '../../../src/core/random.ts';

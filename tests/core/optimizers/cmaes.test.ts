@@ -58,9 +58,14 @@ describe('bounds', () => {
     const f = (x: readonly number[]) => x.reduce((s, v, i) => s + (v - centre[i]!) ** 2, 0);
     const clamped = centre.map((c) => Math.min(1, Math.max(-1, c)));
     let outOfRange = 0;
-    const end = run(cmaes.init(box(8, 1), {}, 1), (g) => -f(g), { maxEvaluations: 8000 }, (genomes) => {
-      for (const genes of genomes) for (const gene of genes) if (gene < -1 || gene > 1) outOfRange++;
-    });
+    const end = run(
+      cmaes.init(box(8, 1), {}, 1),
+      (g) => -f(g),
+      { maxEvaluations: 8000 },
+      (genomes) => {
+        for (const genes of genomes) for (const gene of genes) if (gene < -1 || gene > 1) outOfRange++;
+      },
+    );
     expect(outOfRange).toBe(0);
     // Measured: f within 1e-10 of the optimum after ~5,000 evaluations (5 seeds, 4,720–5,650).
     expect(-end.best!.fitness - f(clamped)).toBeLessThan(1e-10);

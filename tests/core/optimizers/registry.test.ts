@@ -11,11 +11,7 @@ const peak = (g: readonly number[]) => Math.exp(-((g[0]! - 0.3) ** 2 + (g[1]! - 
 
 /** Evaluates each genome after a random delay, so results arrive out of order; returns them in ask order. */
 const evaluateOutOfOrder = (genomes: number[][]) =>
-  Promise.all(
-    genomes.map(
-      (genes, i) => new Promise<number>((resolve) => setTimeout(() => resolve(peak(genes)), (i * 7) % 5)),
-    ),
-  );
+  Promise.all(genomes.map((genes, i) => new Promise<number>((resolve) => setTimeout(() => resolve(peak(genes)), (i * 7) % 5))));
 
 describe('registry', () => {
   it('gives each kind its optimiser', () => {
