@@ -8,14 +8,12 @@
 //  - the swing hip tracks a target angle of the thigh in the world, not relative to the pelvis,
 //    moved by the pelvis's distance from the stance foot and its speed (balance feedback);
 //  - the knees' targets are flexion only (the anatomical knee).
-import { FOOT_CONTACT } from '../constants.ts';
 import type { SegmentTorques, TraceSample } from '../types.ts';
-import type { GeneSpec } from './controller.ts';
+import type { GeneSpec, WalkerController } from './controller.ts';
+import { createStanceSwitch, type StancePhase } from './stance-switch.ts';
 
 /** Largest torque at any joint, N·m: the thesis's largest actuator torque (its Table 4, 50 + 30). */
 export const BALANCE_TORQUE_LIMIT = 80;
-/** A half-cycle lasts at most this long, s, even without a touch-down (chosen). */
-export const BALANCE_MAX_HALF_CYCLE = 1.2;
 
 /** Gene layout and ranges (chosen). Angles in rad: thigh + = forward, knee − = flexion; the
  *  pelvis target is its pitch in the world (+ = leaning forward). */
@@ -79,12 +77,12 @@ const clamp = (torque: number) => Math.max(-BALANCE_TORQUE_LIMIT, Math.min(BALAN
  * The controller: call torquesAt once per physics step, in order, with the state at the step's
  * start. Its torques are meant for joint mode (each acts on the child, its opposite on the parent).
  */
-export function createBalanceController(params: BalanceParams) {
+export function createBalanceController(params: BalanceParams): WalkerController & { readonly phase: StancePhase } {
   const torques: SegmentTorques = { leftThigh: 0, rightThigh: 0, leftShin: 0, rightShin: 0 };
-  const phase = { stance: 'left' as 'left' | 'right', elapsed: 0, switches: 0 };
+  const stanceSwitch = createStanceSwitch(params.earlyDuration);
+  const phase = stanceSwitch.phase;
   let lastT: number | null = null;
   const last = { pelvis: 0, leftThigh: 0, rightThigh: 0, leftKnee: 0, rightKnee: 0 };
-  const contact = { left: true, right: true };
 
   return {
     phase,
@@ -105,23 +103,7 @@ export function createBalanceController(params: BalanceParams) {
       Object.assign(last, { pelvis, leftThigh, rightThigh, leftKnee: j.leftKnee, rightKnee: j.rightKnee });
       lastT = t;
 
-      const touched = { left: false, right: false };
-      for (const side of ['left', 'right'] as const) {
-        const clearance = side === 'left' ? state.leftFootClearance : state.rightFootClearance;
-        if (contact[side] && clearance > FOOT_CONTACT.liftOffClearance) contact[side] = false;
-        else if (!contact[side] && clearance < FOOT_CONTACT.touchDownClearance) {
-          contact[side] = true;
-          touched[side] = true;
-        }
-      }
-      phase.elapsed += dt;
-      const swing = phase.stance === 'left' ? 'right' : 'left';
-      if ((phase.elapsed >= params.earlyDuration && touched[swing]) || phase.elapsed >= BALANCE_MAX_HALF_CYCLE) {
-        phase.stance = swing;
-        phase.elapsed = 0;
-        phase.switches++;
-      }
-      const k = phase.elapsed >= params.earlyDuration ? 1 : 0;
+      const k = stanceSwitch.update(dt, state);
       const left = phase.stance === 'left';
       const stanceFoot = left ? state.leftFoot : state.rightFoot;
       const distance = state.pelvis[2] - stanceFoot[2];

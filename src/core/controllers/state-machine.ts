@@ -4,14 +4,14 @@
 // down. Each half-cycle has an early and a late part with their own target angles; PD torques hold
 // the targets, and the swing hip's target moves with the pelvis's position and speed over the
 // stance foot (the balance feedback that lets a step catch a fall).
-import { FOOT_CONTACT } from '../constants.ts';
 import type { SegmentTorques, TraceSample } from '../types.ts';
 import type { GeneSpec, WalkerController } from './controller.ts';
+import { createStanceSwitch, MAX_HALF_CYCLE, type StancePhase } from './stance-switch.ts';
 
 /** Largest torque the controller applies, N·m (chosen: the double cosine's largest thigh torque, 50 + 30). */
 export const STATE_MACHINE_TORQUE_LIMIT = 80;
-/** A half-cycle lasts at most this long, s, even without a touch-down (chosen). */
-export const STATE_MACHINE_MAX_HALF_CYCLE = 1.2;
+/** A half-cycle lasts at most this long, s, even without a touch-down (src/core/controllers/stance-switch.ts). */
+export const STATE_MACHINE_MAX_HALF_CYCLE = MAX_HALF_CYCLE;
 
 /** Gene layout and ranges (chosen). Angles in rad: hip + = thigh forward; knee − = flexion. */
 export const STATE_MACHINE_GENES: readonly GeneSpec[] = [
@@ -66,14 +66,7 @@ export function decodeStateMachine(genes: readonly number[]): StateMachineParams
   };
 }
 
-export interface StateMachinePhase {
-  /** Which leg is in stance. */
-  stance: 'left' | 'right';
-  /** Time since the stance began, s. */
-  elapsed: number;
-  /** Touch-downs that switched the stance. */
-  switches: number;
-}
+export type StateMachinePhase = StancePhase;
 
 /** PD torque toward a target angle, clamped to the controller's limit. */
 function pd(kp: number, kd: number, target: number, angle: number, rate: number): number {
@@ -89,11 +82,10 @@ export function createStateMachineController(
   params: StateMachineParams,
 ): WalkerController & { readonly phase: StateMachinePhase } {
   const torques: SegmentTorques = { leftThigh: 0, rightThigh: 0, leftShin: 0, rightShin: 0 };
-  const phase: StateMachinePhase = { stance: 'left', elapsed: 0, switches: 0 };
+  const stanceSwitch = createStanceSwitch(params.earlyDuration);
+  const phase = stanceSwitch.phase;
   let lastT: number | null = null;
   const last = { leftHip: 0, rightHip: 0, leftKnee: 0, rightKnee: 0 };
-  // Contact with hysteresis, as the gait diagnostics read it; both feet start on the ground.
-  const contact = { left: true, right: true };
 
   return {
     phase,
@@ -112,24 +104,7 @@ export function createStateMachineController(
       last.rightKnee = j.rightKnee;
       lastT = t;
 
-      const touched = { left: false, right: false };
-      for (const side of ['left', 'right'] as const) {
-        const clearance = side === 'left' ? state.leftFootClearance : state.rightFootClearance;
-        if (contact[side] && clearance > FOOT_CONTACT.liftOffClearance) contact[side] = false;
-        else if (!contact[side] && clearance < FOOT_CONTACT.touchDownClearance) {
-          contact[side] = true;
-          touched[side] = true;
-        }
-      }
-      phase.elapsed += dt;
-      const swing = phase.stance === 'left' ? 'right' : 'left';
-      const late = phase.elapsed >= params.earlyDuration;
-      if ((late && touched[swing]) || phase.elapsed >= STATE_MACHINE_MAX_HALF_CYCLE) {
-        phase.stance = swing;
-        phase.elapsed = 0;
-        phase.switches++;
-      }
-      const k = phase.elapsed >= params.earlyDuration ? 1 : 0;
+      const k = stanceSwitch.update(dt, state);
       const stanceFoot = phase.stance === 'left' ? state.leftFoot : state.rightFoot;
       const distance = state.pelvis[2] - stanceFoot[2];
       const swingHipTarget =
