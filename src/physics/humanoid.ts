@@ -67,12 +67,6 @@ export interface HumanoidOptions {
   ground?: boolean;
 }
 
-/** Mass (kg) and moment of inertia about the pitch axis through the centre of mass (kg·m²) of a body. */
-interface BodyMass {
-  mass: number;
-  pitchInertia: number;
-}
-
 /** A hinge with limits that the guard keeps: its state as last read. */
 interface LimitedJoint {
   hinge: Hinge;
@@ -95,6 +89,9 @@ interface Segment {
   body: RigidBody;
   /** Pitch at start, rad. */
   startPitch: number;
+  /** kg, and the moment of inertia about the pitch axis through its centre of mass, kg·m² (0 when locked). */
+  mass: number;
+  pitchInertia: number;
 }
 
 /** One world with one humanoid. Create, step, read, then `destroy()`: it owns every ammo object. */
@@ -125,8 +122,8 @@ export class HumanoidWorld {
   /** The tilted ground's unit normal; null on level ground (y = 0). */
   private readonly groundNormal: Point | null;
   private readonly pushList: Push[];
-  /** Per body, in bodyPoses order: pelvis, left thigh, right thigh, left shin, right shin. */
-  private readonly masses: BodyMass[] = [];
+  /** The five bodies in pose order (POSE_BODY_ORDER). */
+  private readonly segments: Segment[];
   /** Simulated time, s. */
   private elapsed = 0;
   private destroyed = false;
@@ -171,7 +168,6 @@ export class HumanoidWorld {
       IDENTITY,
       locked,
     );
-    this.masses.push({ mass: pelvis.mass, pitchInertia: locked ? Infinity : pelvisInertia });
 
     const thighInertia = capsuleInertia(thigh.mass, thigh.radius, thigh.length);
     const thighAboutHip = thighInertia.transverse + thigh.mass * (thigh.length / 2) ** 2;
@@ -182,10 +178,6 @@ export class HumanoidWorld {
     // Facing +Z with Y up, the left side is +X.
     this.leftThigh = this.segment(thighShape, thigh.mass, thighInertiaLocal, [side, thighCentreY, 0], IDENTITY);
     this.rightThigh = this.segment(thighShape, thigh.mass, thighInertiaLocal, [-side, thighCentreY, 0], IDENTITY);
-    this.masses.push(
-      { mass: thigh.mass, pitchInertia: thighInertia.transverse },
-      { mass: thigh.mass, pitchInertia: thighInertia.transverse },
-    );
 
     // Shin and foot: one compound body at its exact centre of mass and principal axes.
     const { frame, toLocal, shinOffset, footOffset, footSegment } = SHIN_FOOT;
@@ -204,8 +196,7 @@ export class HumanoidWorld {
     const shinCentre = (x: number): Point => [x, ANKLE_HEIGHT + frame.y, frame.z];
     this.leftShin = this.segment(shinFootShape, frame.mass, frame.inertia, shinCentre(side), shinRotation);
     this.rightShin = this.segment(shinFootShape, frame.mass, frame.inertia, shinCentre(-side), shinRotation);
-    // The shin+foot's principal frame is turned about X only, so X stays a principal axis.
-    this.masses.push({ mass: frame.mass, pitchInertia: frame.inertia[0] }, { mass: frame.mass, pitchInertia: frame.inertia[0] });
+    this.segments = POSE_BODY_ORDER.map((name) => this[name]);
     if (!locked) this.keepInSagittalPlane();
 
     const hip = JOINT_LIMITS.hip;
@@ -360,7 +351,7 @@ export class HumanoidWorld {
   /** Poses for drawing: position and rotation [x,y,z,w] of each body, in a fixed order. */
   bodyPoses(out: Float64Array): void {
     for (let i = 0; i < POSE_BODY_ORDER.length; i++) {
-      const transform = this[POSE_BODY_ORDER[i]!].body.getWorldTransform();
+      const transform = this.segments[i]!.body.getWorldTransform();
       const o = transform.getOrigin();
       const q = transform.getRotation();
       const at = i * POSE_STRIDE;
@@ -377,36 +368,14 @@ export class HumanoidWorld {
   /** Total angular momentum about the pitch axis (+ forward, as the joint angles) through the
    *  humanoid's centre of mass, kg·m²/s: each body's spin plus its orbit, Σ I·ω + m·(r − c) × v. */
   pitchAngularMomentum(): number {
-    const bodies = [this.pelvis, this.leftThigh, this.rightThigh, this.leftShin, this.rightShin];
-    let mass = 0;
-    let cy = 0;
-    let cz = 0;
-    let vy = 0;
-    let vz = 0;
-    for (let i = 0; i < bodies.length; i++) {
-      const m = this.masses[i]!.mass;
-      const o = bodies[i]!.body.getWorldTransform().getOrigin();
-      const v = bodies[i]!.body.getLinearVelocity();
-      mass += m;
-      cy += m * o.y();
-      cz += m * o.z();
-      vy += m * v.y();
-      vz += m * v.z();
-    }
-    cy /= mass;
-    cz /= mass;
-    vy /= mass;
-    vz /= mass;
+    const { y: cy, z: cz, vy, vz } = this.centreOfMass();
     let momentum = 0;
-    for (let i = 0; i < bodies.length; i++) {
-      const { mass: m, pitchInertia } = this.masses[i]!;
-      const body = bodies[i]!.body;
+    for (const { body, mass, pitchInertia } of this.segments) {
       const o = body.getWorldTransform().getOrigin();
       const v = body.getLinearVelocity();
-      const spin = Number.isFinite(pitchInertia) ? pitchInertia * body.getAngularVelocity().x() : 0;
       // About +X: (r × v)_x = r_y v_z − r_z v_y, relative to the centre of mass and its velocity.
-      const orbit = m * ((o.y() - cy) * (v.z() - vz) - (o.z() - cz) * (v.y() - vy));
-      momentum += spin + orbit;
+      momentum +=
+        pitchInertia * body.getAngularVelocity().x() + mass * ((o.y() - cy) * (v.z() - vz) - (o.z() - cz) * (v.y() - vy));
     }
     // The pitch axis is −X.
     return PITCH_AXIS[0] * momentum;
@@ -414,36 +383,38 @@ export class HumanoidWorld {
 
   /** Total linear momentum along Z (forward), kg·m/s. */
   linearMomentumZ(): number {
-    const bodies = [this.pelvis, this.leftThigh, this.rightThigh, this.leftShin, this.rightShin];
-    let momentum = 0;
-    for (let i = 0; i < bodies.length; i++) momentum += this.masses[i]!.mass * bodies[i]!.body.getLinearVelocity().z();
-    return momentum;
+    return this.centreOfMass().vz * this.segments.reduce((total, s) => total + s.mass, 0);
   }
 
   /** For tests of conservation laws: sets the whole humanoid turning rigidly in pitch at `rate`
    *  rad/s (+ forward) about its centre of mass. */
   setRigidPitchRate(rate: number): void {
-    const bodies = [this.pelvis, this.leftThigh, this.rightThigh, this.leftShin, this.rightShin];
-    let mass = 0;
-    let cy = 0;
-    let cz = 0;
-    for (let i = 0; i < bodies.length; i++) {
-      const o = bodies[i]!.body.getWorldTransform().getOrigin();
-      mass += this.masses[i]!.mass;
-      cy += this.masses[i]!.mass * o.y();
-      cz += this.masses[i]!.mass * o.z();
-    }
-    cy /= mass;
-    cz /= mass;
+    const { y: cy, z: cz } = this.centreOfMass();
     // ω about +X is −rate; v = ω × (r − c) = (0, −ω_x (z − c_z), ω_x (y − c_y)).
     const wx = PITCH_AXIS[0] * rate;
-    for (const segment of bodies) {
-      const o = segment.body.getWorldTransform().getOrigin();
+    for (const { body } of this.segments) {
+      const o = body.getWorldTransform().getOrigin();
       this.scratch.setValue(wx, 0, 0);
-      segment.body.setAngularVelocity(this.scratch);
+      body.setAngularVelocity(this.scratch);
       this.scratch.setValue(0, -wx * (o.z() - cz), wx * (o.y() - cy));
-      segment.body.setLinearVelocity(this.scratch);
+      body.setLinearVelocity(this.scratch);
     }
+  }
+
+  /** The centre of mass in the sagittal plane, m, and its velocity, m/s. */
+  private centreOfMass(): { y: number; z: number; vy: number; vz: number } {
+    let mass = 0;
+    const c = { y: 0, z: 0, vy: 0, vz: 0 };
+    for (const segment of this.segments) {
+      const o = segment.body.getWorldTransform().getOrigin();
+      const v = segment.body.getLinearVelocity();
+      mass += segment.mass;
+      c.y += segment.mass * o.y();
+      c.z += segment.mass * o.z();
+      c.vy += segment.mass * v.y();
+      c.vz += segment.mass * v.z();
+    }
+    return { y: c.y / mass, z: c.z / mass, vy: c.vy / mass, vz: c.vz / mass };
   }
 
   destroy(): void {
@@ -459,7 +430,7 @@ export class HumanoidWorld {
    *  yaw (angular Y, Z). They zero those components of each velocity update, so they add no force
    *  and no torque in the plane: pitch moves as if they were not there. */
   private keepInSagittalPlane(): void {
-    for (const segment of [this.pelvis, this.leftThigh, this.rightThigh, this.leftShin, this.rightShin]) {
+    for (const segment of this.segments) {
       this.scratch.setValue(0, 1, 1);
       segment.body.setLinearFactor(this.scratch);
       this.scratch.setValue(1, 0, 0);
@@ -508,7 +479,9 @@ export class HumanoidWorld {
       this.scratch.setValue(0, 0, 0);
       body.setAngularFactor(this.scratch);
     }
-    return { body, startPitch: pitchOf(rotation[0], rotation[3]) };
+    // Each body's inertia is given in axes turned about X only (the shin+foot's principal frame
+    // too), so X is a principal axis and its first moment is the pitch inertia.
+    return { body, startPitch: pitchOf(rotation[0], rotation[3]), mass, pitchInertia: locked ? 0 : inertia[0] };
   }
 
   private hinge(parent: Segment, child: Segment, jointWorld: Point, limits: { low: number; high: number } | null): Hinge {
