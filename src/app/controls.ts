@@ -51,10 +51,9 @@ export class EvolutionForm {
   private readonly gaitReward = byId<HTMLInputElement>('gait-reward');
   private readonly gaFields = byId<HTMLFieldSetElement>('ga-settings');
   private readonly cmaFields = byId<HTMLFieldSetElement>('cmaes-settings');
-  /** Not on the form: kept from the settings last written, so that reading gives them back. */
-  private solverIterations = DEFAULT_SETTINGS.solverIterations;
-  private limits = DEFAULT_SETTINGS.limits;
-  private pelvis = DEFAULT_SETTINGS.pelvis;
+  /** The simulation settings last written: those not on the form (solver iterations, limits,
+   *  pelvis, pushes, slope, and any added later) are read back from here. */
+  private written: SimulationSettings = DEFAULT_SETTINGS;
   /** Fields that define a run: locked once it has generations. */
   private readonly runFields: (HTMLInputElement | HTMLSelectElement)[];
 
@@ -111,11 +110,9 @@ export class EvolutionForm {
       try {
         const hz = number(this.stepsPerSecond, 'physics steps per second');
         return resolveSettings({
+          ...this.written,
           seconds: number(this.seconds, 'evaluation seconds'),
           dt: 1 / hz,
-          solverIterations: this.solverIterations,
-          limits: this.limits,
-          pelvis: this.pelvis,
           torqueMode: this.torqueMode.value,
           phaseMode: this.phaseMode.value,
           knee: this.knee.value,
@@ -175,9 +172,7 @@ export class EvolutionForm {
   private writeSimulation(s: SimulationSettings): void {
     this.seconds.value = String(s.seconds);
     this.stepsPerSecond.value = String(Number((1 / s.dt).toPrecision(12)));
-    this.solverIterations = s.solverIterations;
-    this.limits = s.limits;
-    this.pelvis = s.pelvis;
+    this.written = s;
     this.torqueMode.value = s.torqueMode;
     this.phaseMode.value = s.phaseMode;
     this.knee.value = s.knee;
