@@ -7,7 +7,7 @@
 import { JOINT_LIMITS } from '../core/constants.ts';
 import { randomGenes, typeInfo } from '../core/genome.ts';
 import { Random } from '../core/random.ts';
-import { DEFAULT_DT, settingsForType, type SimulationSettings } from '../core/settings.ts';
+import { settingsForType, type SimulationSettings } from '../core/settings.ts';
 import type { IndividualType } from '../core/types.ts';
 import { INDIVIDUAL_TYPES } from '../core/types.ts';
 import { loadAmmoNode } from '../physics/ammo-node.ts';
@@ -184,7 +184,7 @@ runMain('bench', async () => {
   const defaultRate = defaultWorkers === workers ? all : defaultWorkers === 1 ? one : await poolRate(defaultWorkers);
   const thesisRunSeconds = THESIS_RUN_EVALUATIONS / defaultRate;
   log(
-    `a thesis-sized run (type 3, 1000 generations of 50, 4 s at dt 1/${Math.round(1 / DEFAULT_DT[3])} s) with the default ${defaultWorkers} workers: ` +
+    `a thesis-sized run (type 3, 1000 generations of 50, 4 s at dt 1/${Math.round(1 / settings.dt)} s) with the default ${defaultWorkers} workers: ` +
       `about ${(thesisRunSeconds / 60).toFixed(1)} min at ${defaultRate.toFixed(1)} evaluations/s`,
   );
   if (args.json) {

@@ -2,7 +2,7 @@
 // of SimulationSettings is a flag (so that a setting added later is a flag without edits here), named
 // in kebab-case unless it has had a shorter name since the first CLI. resolveSettings checks values.
 import { INDIVIDUAL_TYPE_TABLE } from '../core/individual-types.ts';
-import { DEFAULT_SETTINGS, type SimulationSettings } from '../core/settings.ts';
+import { DEFAULT_SETTINGS, NEW_RUN_SETTINGS, type SimulationSettings } from '../core/settings.ts';
 import { INDIVIDUAL_TYPES } from '../core/types.ts';
 import type { Flag, FlagTable } from './cli.ts';
 
@@ -56,10 +56,12 @@ export function simulationFlags(): FlagTable {
   for (const [setting, value] of Object.entries(DEFAULT_SETTINGS) as [SettingName, unknown][]) {
     const name = flagName(setting);
     const help = HELP[setting]?.help ?? `the ${setting} setting`;
-    // A new walk or run takes these from its type's entry (src/core/individual-types.ts).
+    // A new walk or run takes these from NEW_RUN_SETTINGS or its type's entry (src/core/individual-types.ts);
+    // a file made before a setting existed means the setting's first default.
+    const newRun = NEW_RUN_SETTINGS[setting];
     const typeDefault =
-      setting === 'limits'
-        ? 'speculative; motor in files made before it'
+      newRun !== undefined
+        ? `${defaultText(newRun)}; ${defaultText(value)} in files made before it`
         : TYPE_DEFAULTS.has(setting)
           ? `the type's, else ${defaultText(value)}`
           : undefined;

@@ -1,6 +1,6 @@
 // Simulation settings: plain data shared by the CLI, the workers and the page.
 import { INDIVIDUAL_TYPE_TABLE } from './individual-types.ts';
-import { INDIVIDUAL_TYPES, type IndividualType, type PhaseMode, type TorqueMode } from './types.ts';
+import type { IndividualType, PhaseMode, TorqueMode } from './types.ts';
 
 export type KneeMode = 'thesis' | 'anatomical';
 
@@ -72,12 +72,8 @@ export const DEFAULT_SETTINGS: Readonly<SimulationSettings> = Object.freeze({
   slope: 0,
 });
 
-/** The physics step of a new run of each type, s (its entry in src/core/individual-types.ts). */
-export const DEFAULT_DT: Readonly<Record<IndividualType, number>> = Object.freeze(
-  Object.fromEntries(
-    INDIVIDUAL_TYPES.map((type) => [type, INDIVIDUAL_TYPE_TABLE[type].simulation.dt ?? DEFAULT_SETTINGS.dt]),
-  ) as Record<IndividualType, number>,
-);
+/** What every new walk and run takes over DEFAULT_SETTINGS, whatever its type. */
+export const NEW_RUN_SETTINGS: Readonly<Partial<SimulationSettings>> = Object.freeze({ limits: 'speculative' });
 
 /** Settings for a new run of `type`: speculative limits, the type's own defaults (its step, and for
  *  type 7 a free pelvis with internal torques and anatomical knees), the thesis's values for the
@@ -86,7 +82,7 @@ export function settingsForType(
   type: IndividualType,
   partial: Partial<Record<keyof SimulationSettings, unknown>> = {},
 ): SimulationSettings {
-  return resolveSettings({ limits: 'speculative', ...INDIVIDUAL_TYPE_TABLE[type].simulation, ...stripUndefined(partial) });
+  return resolveSettings({ ...NEW_RUN_SETTINGS, ...INDIVIDUAL_TYPE_TABLE[type].simulation, ...stripUndefined(partial) });
 }
 
 export class SettingsError extends Error {

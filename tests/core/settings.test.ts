@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { DEFAULT_DT, DEFAULT_SETTINGS, resolveSettings, SettingsError, settingsForType } from '../../src/core/settings.ts';
+import { typeInfo } from '../../src/core/genome.ts';
+import { DEFAULT_SETTINGS, resolveSettings, SettingsError, settingsForType } from '../../src/core/settings.ts';
 import { INDIVIDUAL_TYPES } from '../../src/core/types.ts';
 
 describe('settings', () => {
@@ -13,11 +14,11 @@ describe('settings', () => {
   it("give a new run its type's default step and speculative limits, unless told otherwise", () => {
     for (const type of INDIVIDUAL_TYPES) {
       const settings = settingsForType(type);
-      expect(settings.dt).toBe(DEFAULT_DT[type]);
+      expect(settings.dt).toBe(typeInfo(type).simulation.dt);
       expect(settings.limits).toBe('speculative');
     }
     expect(settingsForType(3, { dt: 1 / 240, limits: 'motor' })).toMatchObject({ dt: 1 / 240, limits: 'motor' });
-    expect(settingsForType(3, { dt: undefined })).toMatchObject({ dt: DEFAULT_DT[3] });
+    expect(settingsForType(3, { dt: undefined })).toMatchObject({ dt: typeInfo(3).simulation.dt });
   });
 
   it('reject an unknown limit mode with a one-line message', () => {

@@ -4,7 +4,7 @@ import { createWalkerController, randomGenes, typeInfo } from '../../src/core/ge
 import { gaitFromTrace } from '../../src/core/diagnostics.ts';
 import { fitnessFromTrace } from '../../src/core/fitness.ts';
 import { Random } from '../../src/core/random.ts';
-import { DEFAULT_DT, DEFAULT_SETTINGS, resolveSettings, settingsForType } from '../../src/core/settings.ts';
+import { DEFAULT_SETTINGS, resolveSettings, settingsForType } from '../../src/core/settings.ts';
 import { INDIVIDUAL_TYPES, THESIS_TYPES, type IndividualType, type SegmentTorques } from '../../src/core/types.ts';
 import type { AmmoModule } from '../../src/physics/ammo.ts';
 import { HumanoidWorld } from '../../src/physics/humanoid.ts';
@@ -126,7 +126,7 @@ describe('joint limits', () => {
       for (const type of INDIVIDUAL_TYPES) {
         const settings = settingsForType(type, { knee });
         expect(settings.limits).toBe('speculative');
-        expect(settings.dt).toBe(DEFAULT_DT[type]);
+        expect(settings.dt).toBe(typeInfo(type).simulation.dt);
         for (const genes of genomes(type, 8, rng)) {
           for (const s of simulate(ammo, type, genes, settings, { trace: true }).trace!) {
             const j = s.joints;
