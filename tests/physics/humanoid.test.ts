@@ -4,7 +4,7 @@ import { createWalkerController, randomGenes, typeInfo } from '../../src/core/ge
 import { gaitFromTrace } from '../../src/core/diagnostics.ts';
 import { fitnessFromTrace } from '../../src/core/fitness.ts';
 import { Random } from '../../src/core/random.ts';
-import { DEFAULT_SETTINGS, resolveSettings, settingsForType } from '../../src/core/settings.ts';
+import { DEFAULT_SETTINGS, resolveSettings, settingsForType, type SimulationSettings } from '../../src/core/settings.ts';
 import { INDIVIDUAL_TYPES, THESIS_TYPES, type IndividualType, type SegmentTorques } from '../../src/core/types.ts';
 import type { AmmoModule } from '../../src/physics/ammo.ts';
 import { HumanoidWorld } from '../../src/physics/humanoid.ts';
@@ -118,70 +118,56 @@ describe('joint limits', () => {
     });
   }
 
+  /** The worst overruns over whole evaluations of 8 random genomes per type at the largest torques. */
+  function worstOverruns(settingsOf: (type: IndividualType) => SimulationSettings, rng: Random) {
+    const worst = { hip: 0, ankle: 0, knee: 0 };
+    for (const type of INDIVIDUAL_TYPES) {
+      const settings = settingsOf(type);
+      for (const genes of genomes(type, 8, rng)) {
+        for (const s of simulate(ammo, type, genes, settings, { trace: true }).trace!) {
+          const j = s.joints;
+          worst.hip = Math.max(
+            worst.hip,
+            Math.abs(j.leftHip) - JOINT_LIMITS.hip.high,
+            Math.abs(j.rightHip) - JOINT_LIMITS.hip.high,
+          );
+          worst.ankle = Math.max(worst.ankle, Math.abs(j.leftAnkle), Math.abs(j.rightAnkle));
+          // Anatomical: flexion is a negative angle, 0..−2.6 rad.
+          worst.knee = Math.max(
+            worst.knee,
+            j.leftKnee,
+            j.rightKnee,
+            -JOINT_LIMITS.anatomicalKnee.high - Math.min(j.leftKnee, j.rightKnee),
+          );
+        }
+      }
+    }
+    return worst;
+  }
+
   for (const knee of ['thesis', 'anatomical'] as const) {
     it(`hold with speculative limits at each type's default step, random genomes at the largest torques (${knee} knee)`, () => {
-      const rng = new Random(2025);
-      let worstHip = 0;
-      let worstKnee = 0;
-      for (const type of INDIVIDUAL_TYPES) {
+      const worst = worstOverruns((type) => {
         const settings = settingsForType(type, { knee });
         expect(settings.limits).toBe('speculative');
         expect(settings.dt).toBe(typeInfo(type).simulation.dt);
-        for (const genes of genomes(type, 8, rng)) {
-          for (const s of simulate(ammo, type, genes, settings, { trace: true }).trace!) {
-            const j = s.joints;
-            worstHip = Math.max(
-              worstHip,
-              Math.abs(j.leftHip) - JOINT_LIMITS.hip.high,
-              Math.abs(j.rightHip) - JOINT_LIMITS.hip.high,
-            );
-            worstKnee = Math.max(
-              worstKnee,
-              j.leftKnee,
-              j.rightKnee,
-              -JOINT_LIMITS.anatomicalKnee.high - Math.min(j.leftKnee, j.rightKnee),
-            );
-          }
-        }
-      }
-      expect(worstHip).toBeLessThan(HIP_TOLERANCE);
+        return settings;
+      }, new Random(2025));
+      expect(worst.hip).toBeLessThan(HIP_TOLERANCE);
+      expect(worst.ankle).toBeLessThan(ANKLE_TOLERANCE);
       // 0.18 rad measured at these extremes (README "Joint limits"): the price of splitting only
       // steps that move more than 0.2 rad, 4 % of them.
-      if (knee === 'anatomical') expect(worstKnee).toBeLessThan(0.25);
+      if (knee === 'anatomical') expect(worst.knee).toBeLessThan(0.25);
     });
 
     it(`hold with the motor guard at 1/120 s over whole evaluations of random genomes of every type at the largest torques (${knee} knee)`, () => {
       const settings = resolveSettings({ knee });
       expect(settings.limits).toBe('motor');
-      const rng = new Random(2024);
-      let worstHip = 0;
-      let worstAnkle = 0;
-      let worstKnee = 0;
-      for (const type of INDIVIDUAL_TYPES) {
-        for (const genes of genomes(type, 8, rng)) {
-          const { trace } = simulate(ammo, type, genes, settings, { trace: true });
-          for (const s of trace!) {
-            const j = s.joints;
-            worstHip = Math.max(
-              worstHip,
-              Math.abs(j.leftHip) - JOINT_LIMITS.hip.high,
-              Math.abs(j.rightHip) - JOINT_LIMITS.hip.high,
-            );
-            worstAnkle = Math.max(worstAnkle, Math.abs(j.leftAnkle), Math.abs(j.rightAnkle));
-            // Anatomical: flexion is a negative angle, 0..−2.6 rad.
-            worstKnee = Math.max(
-              worstKnee,
-              j.leftKnee,
-              j.rightKnee,
-              -JOINT_LIMITS.anatomicalKnee.high - Math.min(j.leftKnee, j.rightKnee),
-            );
-          }
-        }
-      }
-      expect(worstHip).toBeLessThan(HIP_TOLERANCE);
-      expect(worstAnkle).toBeLessThan(ANKLE_TOLERANCE);
+      const worst = worstOverruns(() => settings, new Random(2024));
+      expect(worst.hip).toBeLessThan(HIP_TOLERANCE);
+      expect(worst.ankle).toBeLessThan(ANKLE_TOLERANCE);
       // The knee guard is harder (both bodies move): 0.13 rad measured at these extremes.
-      if (knee === 'anatomical') expect(worstKnee).toBeLessThan(0.15);
+      if (knee === 'anatomical') expect(worst.knee).toBeLessThan(0.15);
     });
   }
 });
