@@ -48,6 +48,18 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     simulation: resolveSettings({}),
     evaluations: 49_001,
   },
+  'thesis-3-seeds': {
+    name: 'thesis-3-seeds',
+    description:
+      "The thesis's configuration, 3 seeds per type (15 runs), at the new runs' settings (types 1–5: Δt 1/100 s, speculative joint limits): the baseline of docs/RESULTS.md §1.",
+    types: THESIS_TYPES,
+    seeds: [1, 2, 3],
+    optimizer: 'ga',
+    optimizerSettings: {},
+    // Types 1–5 share one simulation default in the type table, so the first stands for all.
+    simulation: settingsForType(1),
+    evaluations: 49_001,
+  },
   walk: {
     name: 'walk',
     description:
