@@ -1,14 +1,15 @@
 // npm run bench [-- --json] [--repeats N] [--evaluations N] [--workers W]
 // Speed figures (medians of several repeats; the machine is shared and noisy, so read ratios):
-// single-thread evaluations/s and µs per physics step per type at its default step, beside a bare
-// ammo.js loop of the same world (bare · project · bare in each repeat), the worst joint-limit
+// single-thread evaluations/s and µs per physics step per type at its default step, in CPU time,
+// beside a bare ammo.js loop of the same world (bare · project · bare in each repeat), driven by
+// sines and by the evaluations' own torques, the worst joint-limit
 // overrun, the cost of building and freeing one world, evaluations/s with 1 worker and with all
 // workers with the parallel efficiency, and the wall time of a thesis-sized run.
 import { JOINT_LIMITS } from '../core/constants.ts';
 import { randomGenes, typeInfo } from '../core/genome.ts';
 import { Random } from '../core/random.ts';
 import { settingsForType, type SimulationSettings } from '../core/settings.ts';
-import type { IndividualType } from '../core/types.ts';
+import type { IndividualType, SegmentTorques } from '../core/types.ts';
 import { INDIVIDUAL_TYPES } from '../core/types.ts';
 import { loadAmmoNode } from '../physics/ammo-node.ts';
 import { HumanoidWorld } from '../physics/humanoid.ts';
@@ -22,6 +23,13 @@ import { numberOption, parseCommand, runMain } from './cli.ts';
 const BARE_TORQUE = 80;
 /** A thesis-sized GA run: 1000 generations of 50, the elite of each generation after the first kept. */
 const THESIS_RUN_EVALUATIONS = 50 * 1000 - 999;
+
+/** This thread's CPU time, ms: steadier than wall time on a shared machine, and the same
+ *  clock for the project and the bare loop (one thread each, so it is the work done). */
+function cpuMilliseconds(): number {
+  const { user, system } = process.cpuUsage();
+  return (user + system) / 1000;
+}
 
 runMain('bench', async () => {
   const args = parseCommand(process.argv.slice(2), {
@@ -49,7 +57,7 @@ runMain('bench', async () => {
   const bareEvaluation = (settings: SimulationSettings): number => {
     const steps = Math.round(settings.seconds / settings.dt);
     const torques = { leftThigh: 0, rightThigh: 0, leftShin: 0, rightShin: 0 };
-    const start = performance.now();
+    const start = cpuMilliseconds();
     const world = new HumanoidWorld(ammo, settings);
     try {
       for (let k = 0; k < steps; k++) {
@@ -64,7 +72,23 @@ runMain('bench', async () => {
     } finally {
       world.destroy();
     }
-    return performance.now() - start;
+    return cpuMilliseconds() - start;
+  };
+
+  /** The same floor driven by the very torques an evaluation applied (its trace's), so that the
+   *  two move alike: what is left between them is the project's own work. Returns ms. */
+  const bareReplay = (settings: SimulationSettings, torques: readonly SegmentTorques[]): number => {
+    const start = cpuMilliseconds();
+    const world = new HumanoidWorld(ammo, settings);
+    try {
+      for (const step of torques) {
+        world.applyTorques(step);
+        world.stepUnguarded();
+      }
+    } finally {
+      world.destroy();
+    }
+    return cpuMilliseconds() - start;
   };
 
   const single: Record<
@@ -75,40 +99,52 @@ runMain('bench', async () => {
       microsecondsPerStep: number;
       bareEvaluationsPerSecond: number;
       ratioToBare: number;
+      ratioToBareSameTorques: number;
     }
   > = {};
   for (const type of INDIVIDUAL_TYPES) {
     const settings = settingsForType(type);
     const steps = Math.round(settings.seconds / settings.dt);
     const genomes = Array.from({ length: perRepeat }, () => randomGenes(type, rng));
-    simulate(ammo, type, genomes[0]!, settings);
+    const appliedTorques = genomes.map((genes) =>
+      simulate(ammo, type, genes, settings, { trace: true }).trace!.map((s) => s.torques),
+    );
     bareEvaluation(settings);
     const project: number[] = [];
     const bare: number[] = [];
+    const bareSameTorques: number[] = [];
     const bareBatch = () => {
       let total = 0;
-      for (let i = 0; i < perRepeat; i++) total += bareEvaluation(settings);
+      let replayed = 0;
+      for (let i = 0; i < perRepeat; i++) {
+        total += bareEvaluation(settings);
+        replayed += bareReplay(settings, appliedTorques[i]!);
+      }
       bare.push(total / perRepeat);
+      bareSameTorques.push(replayed / perRepeat);
     };
     for (let r = 0; r < repeats; r++) {
       bareBatch();
-      const start = performance.now();
+      const start = cpuMilliseconds();
       for (const genes of genomes) simulate(ammo, type, genes, settings);
-      project.push((performance.now() - start) / perRepeat);
+      project.push((cpuMilliseconds() - start) / perRepeat);
       bareBatch();
     }
     const ms = median(project);
     const bareMs = median(bare);
+    const sameTorquesMs = median(bareSameTorques);
     single[type] = {
       dt: settings.dt,
       evaluationsPerSecond: 1000 / ms,
       microsecondsPerStep: (ms * 1000) / steps,
       bareEvaluationsPerSecond: 1000 / bareMs,
       ratioToBare: bareMs / ms,
+      ratioToBareSameTorques: sameTorquesMs / ms,
     };
     log(
       `type ${type} at dt 1/${Math.round(1 / settings.dt)} s: ${(1000 / ms).toFixed(1)} evaluations/s on one thread (${((ms * 1000) / steps).toFixed(1)} µs per step); ` +
-        `bare loop ${(1000 / bareMs).toFixed(1)}; ratio ${(bareMs / ms).toFixed(2)}`,
+        `bare loop ${(1000 / bareMs).toFixed(1)}; ratio ${(bareMs / ms).toFixed(2)}; ` +
+        `ratio to the bare loop with the same torques ${(sameTorquesMs / ms).toFixed(2)}`,
     );
   }
 

@@ -6,6 +6,7 @@ import { parsePushes, type KneeMode, type LimitMode, type PelvisMode, type Push 
 import type { SegmentTorques, TorqueMode, TraceReference, TraceSample, Vec3 } from '../core/types.ts';
 import type { AmmoModule } from './ammo.ts';
 import { AmmoOwner } from './ammo-owner.ts';
+import { bodyStateView, originOf, rotationOf, type BodyStateView } from './body-state.ts';
 import { ANKLE_HEIGHT, HIP_HEIGHT, KNEE_HEIGHT, POSE_BODY_ORDER, POSE_STRIDE, SHIN_FOOT } from './body-layout.ts';
 import { capsuleInertia } from './inertia.ts';
 import {
@@ -45,6 +46,8 @@ const SOLVER_ERP = 0.2;
 /** Speculative limits: a step in which a limited joint may move more than this (rad) is split in
  *  LIMIT_SUBSTEPS (chosen, measured: README "Joint limits"). */
 const FAST_STEP = 0.2;
+
+const AXES = [0, 1, 2] as const;
 
 /** Hinge axis in world: −X, so that a positive angle or torque swings the child segment forward. */
 const PITCH_AXIS: Point = [-1, 0, 0];
@@ -87,6 +90,11 @@ interface LimitedJoint {
 
 interface Segment {
   body: RigidBody;
+  /** Where its state lives in the wasm heap (read without a call per number). */
+  state: BodyStateView;
+  /** Its rotation [x, y, z, w] as of world state `rotationVersion` (read once per step). */
+  rotation: Quat;
+  rotationVersion: number;
   /** Pitch at start, rad. */
   startPitch: number;
   /** kg, and the moment of inertia about the pitch axis through its centre of mass, kg·m² (0 when locked). */
@@ -112,8 +120,6 @@ export class HumanoidWorld {
   /** Foot capsule end-sphere centres in the shin body's frame (for clearance). */
   private readonly footEnds: [Point, Point];
   private readonly kneeLimits: { low: number; high: number } | null;
-  /** Scratch for readFoot, which runs every step. */
-  private readonly footRotation: Quat = [0, 0, 0, 1];
   private readonly footBack: Point = [0, 0, 0];
   private readonly footFront: Point = [0, 0, 0];
   private readonly bodies: RigidBody[] = [];
@@ -126,6 +132,8 @@ export class HumanoidWorld {
   private readonly segments: Segment[];
   /** Simulated time, s. */
   private elapsed = 0;
+  /** Counts the world's steps: the bodies' cached rotations are of this state or older. */
+  private stateVersion = 0;
   private destroyed = false;
 
   constructor(
@@ -242,8 +250,9 @@ export class HumanoidWorld {
   private stepWithMotorGuard(): void {
     const dt = this.options.dt;
     let near = false;
+    const heap = this.ammo.HEAPF32;
     for (const joint of this.limited) {
-      this.read(joint);
+      this.read(heap, joint);
       near ||= nearLimit(joint, dt);
     }
     const substeps = near ? LIMIT_SUBSTEPS : 1;
@@ -252,10 +261,11 @@ export class HumanoidWorld {
     for (let k = 0; k < substeps; k++) {
       this.applyActuatorTorques();
       for (const limited of this.limited) {
-        if (k > 0) this.read(limited);
+        if (k > 0) this.read(this.ammo.HEAPF32, limited);
         limitGuard(limited, tq[limited.torque], subDt);
       }
       this.world.stepSimulation(subDt, 0);
+      this.stateVersion++;
       this.elapsed += subDt;
     }
   }
@@ -265,8 +275,9 @@ export class HumanoidWorld {
   private stepSpeculative(): void {
     const dt = this.options.dt;
     let fast = false;
+    const heap = this.ammo.HEAPF32;
     for (const joint of this.limited) {
-      this.read(joint);
+      this.read(heap, joint);
       fast ||= Math.abs(joint.velocity) * dt + Math.abs(joint.acceleration) * dt * dt > FAST_STEP;
     }
     const substeps = fast ? LIMIT_SUBSTEPS : 1;
@@ -275,8 +286,9 @@ export class HumanoidWorld {
       this.applyActuatorTorques();
       for (const joint of this.limited) armSpeculativeLimit(joint);
       this.world.stepSimulation(subDt, 0);
+      this.stateVersion++;
       this.elapsed += subDt;
-      if (k + 1 < substeps) for (const joint of this.limited) this.read(joint);
+      if (k + 1 < substeps) for (const joint of this.limited) this.read(this.ammo.HEAPF32, joint);
     }
   }
 
@@ -303,30 +315,31 @@ export class HumanoidWorld {
   stepUnguarded(): void {
     this.applyActuatorTorques();
     this.world.stepSimulation(this.options.dt, 0);
+    this.stateVersion++;
     this.elapsed += this.options.dt;
   }
 
   /** Fills `out` with the current state at time t (reuses its arrays: no allocation). */
   sample(out: TraceSample, t: number): void {
     out.t = t;
-    const pelvis = this.pelvis.body;
-    readOrigin(pelvis, out.pelvis);
-    const v = pelvis.getLinearVelocity();
-    out.pelvisVelocity[0] = v.x();
-    out.pelvisVelocity[1] = v.y();
-    out.pelvisVelocity[2] = v.z();
+    const heap = this.ammo.HEAPF32;
+    const pelvis = this.pelvis.state;
+    for (const axis of AXES) {
+      out.pelvis[axis] = originOf(heap, pelvis, axis);
+      out.pelvisVelocity[axis] = heap[pelvis.linearVelocity + axis]!;
+    }
     out.pelvisHeight = this.groundNormal ? this.heightAboveGround(out.pelvis) : out.pelvis[1];
-    out.leftFootClearance = this.readFoot(this.leftShin.body, out.leftFoot);
-    out.rightFootClearance = this.readFoot(this.rightShin.body, out.rightFoot);
-    const pelvisPitch = this.pitch(this.pelvis);
+    out.leftFootClearance = this.readFoot(heap, this.leftShin, out.leftFoot);
+    out.rightFootClearance = this.readFoot(heap, this.rightShin, out.rightFoot);
+    const pelvisPitch = this.pitch(heap, this.pelvis);
     out.pelvisPitch = pelvisPitch;
-    const leftThigh = this.pitch(this.leftThigh);
-    const rightThigh = this.pitch(this.rightThigh);
+    const leftThigh = this.pitch(heap, this.leftThigh);
+    const rightThigh = this.pitch(heap, this.rightThigh);
     const j = out.joints;
     j.leftHip = wrapAngle(leftThigh - pelvisPitch);
     j.rightHip = wrapAngle(rightThigh - pelvisPitch);
-    j.leftKnee = wrapAngle(this.pitch(this.leftShin) - leftThigh);
-    j.rightKnee = wrapAngle(this.pitch(this.rightShin) - rightThigh);
+    j.leftKnee = wrapAngle(this.pitch(heap, this.leftShin) - leftThigh);
+    j.rightKnee = wrapAngle(this.pitch(heap, this.rightShin) - rightThigh);
     // Shin and foot are one rigid body: the ankle cannot bend.
     j.leftAnkle = 0;
     j.rightAnkle = 0;
@@ -350,18 +363,14 @@ export class HumanoidWorld {
 
   /** Poses for drawing: position and rotation [x,y,z,w] of each body, in a fixed order. */
   bodyPoses(out: Float64Array): void {
+    const heap = this.ammo.HEAPF32;
     for (let i = 0; i < POSE_BODY_ORDER.length; i++) {
-      const transform = this.segments[i]!.body.getWorldTransform();
-      const o = transform.getOrigin();
-      const q = transform.getRotation();
+      const segment = this.segments[i]!;
+      const state = segment.state;
+      const q = this.rotation(heap, segment);
       const at = i * POSE_STRIDE;
-      out[at] = o.x();
-      out[at + 1] = o.y();
-      out[at + 2] = o.z();
-      out[at + 3] = q.x();
-      out[at + 4] = q.y();
-      out[at + 5] = q.z();
-      out[at + 6] = q.w();
+      for (const axis of AXES) out[at + axis] = originOf(heap, state, axis);
+      for (let c = 0; c < 4; c++) out[at + 3 + c] = q[c]!;
     }
   }
 
@@ -481,7 +490,15 @@ export class HumanoidWorld {
     }
     // Each body's inertia is given in axes turned about X only (the shin+foot's principal frame
     // too), so X is a principal axis and its first moment is the pitch inertia.
-    return { body, startPitch: pitchOf(rotation[0], rotation[3]), mass, pitchInertia: locked ? 0 : inertia[0] };
+    return {
+      body,
+      state: bodyStateView(this.ammo, body),
+      rotation: [0, 0, 0, 1],
+      rotationVersion: -1,
+      startPitch: pitchOf(rotation[0], rotation[3]),
+      mass,
+      pitchInertia: locked ? 0 : inertia[0],
+    };
   }
 
   private hinge(parent: Segment, child: Segment, jointWorld: Point, limits: { low: number; high: number } | null): Hinge {
@@ -522,10 +539,10 @@ export class HumanoidWorld {
   }
 
   /** Reads a limited joint's angle and rate, and its acceleration since the last reading. */
-  private read(joint: LimitedJoint): void {
-    const angle = wrapAngle(this.pitch(joint.child) - this.pitch(joint.parent));
+  private read(heap: Float32Array, joint: LimitedJoint): void {
+    const angle = wrapAngle(this.pitch(heap, joint.child) - this.pitch(heap, joint.parent));
     // Rates about the pitch axis (−X).
-    const velocity = PITCH_AXIS[0] * (joint.child.body.getAngularVelocity().x() - joint.parent.body.getAngularVelocity().x());
+    const velocity = PITCH_AXIS[0] * (heap[joint.child.state.angularVelocity]! - heap[joint.parent.state.angularVelocity]!);
     const elapsed = this.elapsed - joint.time;
     joint.acceleration = elapsed > 0 ? (velocity - joint.velocity) / elapsed : 0;
     joint.angle = angle;
@@ -533,28 +550,34 @@ export class HumanoidWorld {
     joint.time = this.elapsed;
   }
 
-  private pitch(segment: Segment): number {
-    const r = segment.body.getWorldTransform().getRotation();
-    return pitchOf(r.x(), r.w()) - segment.startPitch;
+  private pitch(heap: Float32Array, segment: Segment): number {
+    const r = this.rotation(heap, segment);
+    return pitchOf(r[0], r[3]) - segment.startPitch;
+  }
+
+  /** The segment's rotation now, computed once per world state. */
+  private rotation(heap: Float32Array, segment: Segment): Quat {
+    if (segment.rotationVersion !== this.stateVersion) {
+      rotationOf(heap, segment.state, segment.rotation);
+      segment.rotationVersion = this.stateVersion;
+    }
+    return segment.rotation;
   }
 
   /** Foot centre into `out`; returns the height of the foot's lowest point above the ground, m. */
-  private readFoot(shin: RigidBody, out: Vec3): number {
-    const t = shin.getWorldTransform();
-    const o = t.getOrigin();
-    const r = t.getRotation();
-    const q = this.footRotation;
-    q[0] = r.x();
-    q[1] = r.y();
-    q[2] = r.z();
-    q[3] = r.w();
+  private readFoot(heap: Float32Array, segment: Segment, out: Vec3): number {
+    const q = this.rotation(heap, segment);
+    const shin = segment.state;
     const back = rotateInto(q, this.footEnds[0], this.footBack);
     const front = rotateInto(q, this.footEnds[1], this.footFront);
-    out[0] = o.x() + (back[0] + front[0]) / 2;
-    out[1] = o.y() + (back[1] + front[1]) / 2;
-    out[2] = o.z() + (back[2] + front[2]) / 2;
-    if (!this.groundNormal) return o.y() + Math.min(back[1], front[1]) - BODY.foot.radius;
-    const end = (r: Point): Point => [o.x() + r[0], o.y() + r[1], o.z() + r[2]];
+    const ox = originOf(heap, shin, 0);
+    const oy = originOf(heap, shin, 1);
+    const oz = originOf(heap, shin, 2);
+    out[0] = ox + (back[0] + front[0]) / 2;
+    out[1] = oy + (back[1] + front[1]) / 2;
+    out[2] = oz + (back[2] + front[2]) / 2;
+    if (!this.groundNormal) return oy + Math.min(back[1], front[1]) - BODY.foot.radius;
+    const end = (r: Point): Point => [ox + r[0], oy + r[1], oz + r[2]];
     return Math.min(this.distanceToGround(end(back)), this.distanceToGround(end(front))) - BODY.foot.radius;
   }
 
@@ -605,11 +628,4 @@ function armSpeculativeLimit(joint: LimitedJoint): void {
     const bias = (joint.low - angle) / (SOLVER_ERP * SPECULATIVE_OFFSET);
     joint.hinge.setLimit(angle + SPECULATIVE_OFFSET, joint.high, LIMIT_SOFTNESS, bias, 0);
   }
-}
-
-function readOrigin(body: RigidBody, out: Vec3): void {
-  const o = body.getWorldTransform().getOrigin();
-  out[0] = o.x();
-  out[1] = o.y();
-  out[2] = o.z();
 }

@@ -1,0 +1,78 @@
+import { beforeAll, describe, expect, it } from 'vitest';
+import { Random } from '../../src/core/random.ts';
+import type { AmmoModule } from '../../src/physics/ammo.ts';
+import { AmmoOwner } from '../../src/physics/ammo-owner.ts';
+import { bodyStateView, originOf, rotationOf } from '../../src/physics/body-state.ts';
+import type { Quat } from '../../src/physics/rotation.ts';
+import { ammoPromise } from './ammo.ts';
+
+let ammo: AmmoModule;
+beforeAll(async () => {
+  ammo = await ammoPromise;
+});
+
+describe('body state read from the heap', () => {
+  it('gives the bindings’ rotation, origin and velocities bit for bit, over every branch of getRotation', () => {
+    const A = ammo;
+    const owner = new AmmoOwner(A);
+    try {
+      const shape = owner.own(new A.btSphereShape(0.1));
+      const transform = owner.own(new A.btTransform());
+      transform.setIdentity();
+      const motion = owner.own(new A.btDefaultMotionState(transform));
+      const inertia = owner.own(new A.btVector3(1, 1, 1));
+      const info = owner.own(new A.btRigidBodyConstructionInfo(1, motion, shape, inertia));
+      const body = owner.own(new A.btRigidBody(info));
+      const view = bodyStateView(A, body);
+      const rng = new Random(7);
+      const quaternion = owner.own(new A.btQuaternion(0, 0, 0, 1));
+      const vector = owner.own(new A.btVector3(0, 0, 0));
+      const fromHeap: Quat = [0, 0, 0, 0];
+      // Which branch of Bullet's getRotation each rotation took (trace > 0, else the largest diagonal).
+      const branches = new Set<string>();
+      for (let n = 0; n < 20_000; n++) {
+        // Uniform rotations, and half of them planar about X (the walker's), up to a half turn.
+        const planar = n % 2 === 0;
+        const angle = (rng.next() * 2 - 1) * Math.PI;
+        const q: Quat = planar
+          ? [Math.sin(angle / 2), 0, 0, Math.cos(angle / 2)]
+          : [rng.next() - 0.5, rng.next() - 0.5, rng.next() - 0.5, rng.next() - 0.5];
+        quaternion.setValue(...q);
+        quaternion.normalize();
+        const t = body.getWorldTransform();
+        t.setRotation(quaternion);
+        vector.setValue(rng.next() * 10 - 5, rng.next(), rng.next() * 100);
+        t.setOrigin(vector);
+        body.setLinearVelocity(vector);
+        vector.setValue(rng.next() - 0.5, rng.next() * 20 - 10, 3);
+        body.setAngularVelocity(vector);
+        const heap = A.HEAPF32;
+        rotationOf(heap, view, fromHeap);
+        const r = t.getRotation();
+        expect([...fromHeap]).toEqual([r.x(), r.y(), r.z(), r.w()]);
+        const o = t.getOrigin();
+        expect([originOf(heap, view, 0), originOf(heap, view, 1), originOf(heap, view, 2)]).toEqual([o.x(), o.y(), o.z()]);
+        const v = body.getLinearVelocity();
+        const w = body.getAngularVelocity();
+        const at = (i: number) => heap[i]!;
+        expect([at(view.linearVelocity), at(view.linearVelocity + 1), at(view.linearVelocity + 2)]).toEqual([
+          v.x(),
+          v.y(),
+          v.z(),
+        ]);
+        expect([at(view.angularVelocity), at(view.angularVelocity + 1), at(view.angularVelocity + 2)]).toEqual([
+          w.x(),
+          w.y(),
+          w.z(),
+        ]);
+        const b = t.getBasis();
+        const d = [b.getRow(0).x(), b.getRow(1).y(), b.getRow(2).z()];
+        const trace = d[0]! + d[1]! + d[2]!;
+        branches.add(trace > 0 ? 'trace' : `diagonal ${d.indexOf(Math.max(...d))}`);
+      }
+      expect([...branches].sort()).toEqual(['diagonal 0', 'diagonal 1', 'diagonal 2', 'trace']);
+    } finally {
+      owner.release();
+    }
+  });
+});
