@@ -14,6 +14,22 @@ export interface AmmoSource {
 
 type ImportTable = Record<string, unknown>;
 
+/** A wasm function `() -> f64` that returns 0: a call from wasm to wasm, not across into JS (which
+ *  costs about 1 % of an evaluation at Bullet's rate of clock reads; README "Speed"). */
+function constantClock(): () => number {
+  // The whole module: type () -> f64; one function; exported as "now"; its body `f64.const 0`.
+  // biome-ignore format: the module's sections, one a line
+  const bytes = new Uint8Array([
+    0x00, 0x61, 0x73, 0x6d, 0x01, 0x00, 0x00, 0x00,
+    0x01, 0x05, 0x01, 0x60, 0x00, 0x01, 0x7c,
+    0x03, 0x02, 0x01, 0x00,
+    0x07, 0x07, 0x01, 0x03, 0x6e, 0x6f, 0x77, 0x00, 0x00,
+    0x0a, 0x0d, 0x01, 0x0b, 0x00, 0x44, 0, 0, 0, 0, 0, 0, 0, 0, 0x0b,
+  ]);
+  const instance = new WebAssembly.Instance(new WebAssembly.Module(bytes));
+  return instance.exports.now as () => number;
+}
+
 /** Bullet's built-in profiler (BT_PROFILE, compiled into ammo.js) reads the wall clock several
  *  times per stepSimulation through a wasm → JS call to Date.now(): 8 % of an evaluation's time,
  *  measured with `node --cpu-prof` (README "Speed"). The profile is never read and nothing in the
@@ -28,7 +44,7 @@ export function silenceProfilerClock(imports: Record<string, ImportTable>): stri
         value.length === 0 &&
         /^function\s*\(\)\s*\{\s*return Date\.now\(\)\s*;?\s*\}$/.test(String(value))
       ) {
-        table[name] = () => 0;
+        table[name] = constantClock();
         replaced.push(`${moduleName}.${name}`);
       }
     }

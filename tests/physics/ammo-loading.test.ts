@@ -20,6 +20,8 @@ describe('loading ammo.js', () => {
     const imports = { a: { d: clock, e: other, f: withArgument, g: 7 } };
     expect(silenceProfilerClock(imports)).toEqual(['a.d']);
     expect((imports.a.d as () => number)()).toBe(0);
+    // A wasm function (native code), so the clock read stays inside wasm.
+    expect(String(imports.a.d)).toMatch(/\[native code\]/);
     expect(imports.a.e).toBe(other);
     expect(imports.a.f).toBe(withArgument);
     expect(imports.a.g).toBe(7);
