@@ -40,6 +40,8 @@ const SHORT_KEYS: Partial<Record<keyof SimulationSettings, string>> = {
   pelvis: 'pv',
   pushes: 'push',
   slope: 'sl',
+  targetSpeed: 'vt',
+  trials: 'tr',
 };
 
 /** Settings every v1 link carries; the others were added later and default when absent. */

@@ -30,6 +30,8 @@ const HELP: Partial<Record<SettingName, { help: string; value?: string }>> = {
   pelvis: { help: "locked (the thesis's) or free (turns in pitch)", value: 'MODE' },
   pushes: { help: "pushes on the pelvis, 'T:F:D,…' (s, N, s)", value: 'LIST' },
   slope: { help: 'ground slope, degrees', value: 'DEG' },
+  targetSpeed: { help: "V's target speed, m/s", value: 'M/S' },
+  trials: { help: "more trials per evaluation (F their mean), 'push=T:F:D+…,slope=DEG;…'", value: 'LIST' },
 };
 
 /** Settings that a type's entry may set for its new walks and runs. */

@@ -16,8 +16,8 @@ export function heightTerm(sample: TraceSample, ref: TraceReference): number {
 }
 
 /** V, eq. 17: exp(−C·(v_z − 0.7)²), v_z the pelvis velocity along +Z, m/s; 1 at the target speed. */
-export function speedTerm(sample: TraceSample): number {
-  const dv = sample.pelvisVelocity[2] - FITNESS.targetSpeed;
+export function speedTerm(sample: TraceSample, targetSpeed: number = FITNESS.targetSpeed): number {
+  const dv = sample.pelvisVelocity[2] - targetSpeed;
   return Math.exp(-C * dv * dv);
 }
 
@@ -91,6 +91,7 @@ export function sampleIsFinite(sample: TraceSample): boolean {
  */
 export class FitnessAccumulator {
   private readonly ref: TraceReference;
+  private readonly targetSpeed: number;
   private count = 0;
   private sumH = 0;
   private sumV = 0;
@@ -99,8 +100,10 @@ export class FitnessAccumulator {
   private sumPA = 0;
   private nonFinite = false;
 
-  constructor(ref: TraceReference) {
+  /** `targetSpeed`, m/s: V's target (eq. 17's 0.7 unless the settings say otherwise). */
+  constructor(ref: TraceReference, targetSpeed: number = FITNESS.targetSpeed) {
     this.ref = ref;
+    this.targetSpeed = targetSpeed;
   }
 
   add(sample: TraceSample): void {
@@ -111,7 +114,7 @@ export class FitnessAccumulator {
     }
     this.count++;
     this.sumH += heightTerm(sample, this.ref);
-    this.sumV += speedTerm(sample);
+    this.sumV += speedTerm(sample, this.targetSpeed);
     this.sumD += directionTerm(sample);
     this.sumS += symmetryTerm(sample);
     this.sumPA += feetDownTerm(sample, this.ref);
@@ -151,8 +154,9 @@ export class FitnessAccumulator {
 export function fitnessFromTrace(
   trace: readonly TraceSample[],
   ref: TraceReference,
+  targetSpeed: number = FITNESS.targetSpeed,
 ): { modules: FitnessModules; fitness: number } {
-  const accumulator = new FitnessAccumulator(ref);
+  const accumulator = new FitnessAccumulator(ref, targetSpeed);
   for (const sample of trace) accumulator.add(sample);
   return { modules: accumulator.modules(), fitness: accumulator.fitness() };
 }

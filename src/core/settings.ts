@@ -1,4 +1,5 @@
 // Simulation settings: plain data shared by the CLI, the workers and the page.
+import { FITNESS } from './constants.ts';
 import { INDIVIDUAL_TYPE_TABLE } from './individual-types.ts';
 import type { IndividualType, PhaseMode, TorqueMode } from './types.ts';
 
@@ -23,6 +24,18 @@ export interface Push {
   force: number;
   duration: number;
 }
+
+/** One more run of an evaluation under other conditions (a robust walker's): its pushes and slope
+ *  replace the settings' own. */
+export interface Trial {
+  pushes: string;
+  slope: number;
+}
+
+/** Most trials an evaluation may have (chosen: each one is a whole evaluation more). */
+export const MAX_TRIALS = 8;
+/** V's target speed may range over this, m/s (chosen: a slow walk to a run). */
+export const TARGET_SPEED_RANGE = { min: 0.1, max: 3 } as const;
 
 /** The steepest slope a run may have, degrees (chosen: steeper than any walker here manages). */
 export const MAX_SLOPE_DEGREES = 30;
@@ -53,6 +66,12 @@ export interface SimulationSettings {
   /** The ground's tilt about X, degrees: + is uphill along +Z. Heights are measured from the
    *  ground under the pelvis. */
   slope: number;
+  /** V's target speed along +Z, m/s (eq. 17: the thesis's 0.7). */
+  targetSpeed: number;
+  /** Further trials of each evaluation, ";"-separated, each "push=T:F:D+T:F:D…,slope=DEG" (either
+   *  part may be left out); "" for none. F is the mean of the evaluation's F and each trial's; what
+   *  else it reports is the evaluation's own (docs/MODEL.md §6). */
+  trials: string;
 }
 
 /** The thesis's configuration, and what any setting missing from a link, file or saved run means:
@@ -70,6 +89,8 @@ export const DEFAULT_SETTINGS: Readonly<SimulationSettings> = Object.freeze({
   pelvis: 'locked',
   pushes: '',
   slope: 0,
+  targetSpeed: FITNESS.targetSpeed,
+  trials: '',
 });
 
 /** What every new walk and run takes over DEFAULT_SETTINGS, whatever its type. */
@@ -125,7 +146,46 @@ export function resolveSettings(partial: Partial<Record<keyof SimulationSettings
     pelvis: choice(merged.pelvis, 'pelvis', CHOICES.pelvis),
     pushes: pushText(merged.pushes),
     slope: slopeDegrees(merged.slope),
+    targetSpeed: targetSpeedOf(merged.targetSpeed),
+    trials: trialsText(merged.trials),
   };
+}
+
+/** "push=T:F:D+T:F:D,slope=DEG;…" read into trials; @throws SettingsError naming the bad part. */
+export function parseTrials(text: string): Trial[] {
+  if (text.trim() === '') return [];
+  const trials = text.split(';').map((part) => {
+    const trial: Trial = { pushes: '', slope: 0 };
+    const fields = part
+      .split(',')
+      .map((f) => f.trim())
+      .filter((f) => f !== '');
+    if (fields.length === 0) throw new SettingsError(`trial '${part.trim()}' is empty: write push=T:F:D and/or slope=DEG`);
+    for (const field of fields) {
+      const [key, value, extra] = field.split('=');
+      if (extra !== undefined || value === undefined) throw new SettingsError(`trial part '${field}' must be key=value`);
+      if (key === 'push') trial.pushes = pushText(value.split('+').join(','));
+      else if (key === 'slope') trial.slope = slopeDegrees(value);
+      else throw new SettingsError(`trial part '${field}': unknown key '${key}' (push or slope)`);
+    }
+    return trial;
+  });
+  if (trials.length > MAX_TRIALS) throw new SettingsError(`at most ${MAX_TRIALS} trials, got ${trials.length}`);
+  return trials;
+}
+
+function trialsText(value: unknown): string {
+  if (typeof value !== 'string') throw new SettingsError(`trials must be text, got '${String(value)}'`);
+  parseTrials(value);
+  return value.trim();
+}
+
+function targetSpeedOf(value: unknown): number {
+  const n = typeof value === 'string' && value.trim() !== '' ? Number(value) : value;
+  const { min, max } = TARGET_SPEED_RANGE;
+  if (typeof n !== 'number' || !Number.isFinite(n) || n < min || n > max)
+    throw new SettingsError(`targetSpeed must be a number of m/s in ${min}..${max}, got '${String(value)}'`);
+  return n;
 }
 
 /** "T:F:D[,T:F:D…]" read into pushes, in time order; @throws SettingsError naming the bad part. */

@@ -20,7 +20,8 @@ export function replayWalker(
   settings: SimulationSettings,
   options: { trace?: boolean } = {},
 ): { result: SimulationResult; summary: ReplaySummary } {
-  const result = simulate(ammo, type, genes, { ...settings, seconds: REPLAY_SECONDS, stopAtFall: false }, options);
+  // The walker's own walk: the trials it was optimised under are for its F, not for its replay.
+  const result = simulate(ammo, type, genes, { ...settings, seconds: REPLAY_SECONDS, stopAtFall: false, trials: '' }, options);
   const d = result.diagnostics;
   return {
     result,

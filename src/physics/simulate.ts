@@ -4,7 +4,7 @@ import { FALL_HEIGHT_FRACTION } from '../core/constants.ts';
 import { GaitAccumulator } from '../core/diagnostics.ts';
 import { FitnessAccumulator, evaluationFitness } from '../core/fitness.ts';
 import { createWalkerController } from '../core/genome.ts';
-import type { SimulationSettings } from '../core/settings.ts';
+import { parseTrials, type SimulationSettings } from '../core/settings.ts';
 import type { FitnessModules, GaitDiagnostics, IndividualType, TraceReference, TraceSample } from '../core/types.ts';
 import type { AmmoModule } from './ammo.ts';
 import { POSE_BODIES, POSE_STRIDE } from './body-layout.ts';
@@ -32,9 +32,13 @@ export interface SimulationResult {
   trace?: TraceSample[];
   /** Frames of POSE_BODIES × POSE_STRIDE floats; frame k is at time k·posesEvery·dt. */
   poses?: Float32Array;
+  /** With `trials`: each trial's F, in order (the evaluation's own F is the first term of the mean). */
+  trialFitness?: number[];
 }
 
-/** Runs one evaluation. Genes and settings must be valid (see validateGenes, resolveSettings). */
+/** Runs one evaluation, and its trials if the settings have any (F is then the mean of the
+ *  evaluation's F and theirs; the rest is the evaluation's own). Genes and settings must be valid
+ *  (see validateGenes, resolveSettings). */
 export function simulate(
   ammo: AmmoModule,
   type: IndividualType,
@@ -42,13 +46,30 @@ export function simulate(
   settings: SimulationSettings,
   options: SimulationOptions = {},
 ): SimulationResult {
+  const result = simulateOnce(ammo, type, genes, settings, options);
+  if (settings.trials === '') return result;
+  const trialFitness = parseTrials(settings.trials).map(
+    (trial) => simulateOnce(ammo, type, genes, { ...settings, ...trial, trials: '' }, {}).fitness,
+  );
+  result.trialFitness = trialFitness;
+  result.fitness = trialFitness.reduce((sum, f) => sum + f, result.fitness) / (trialFitness.length + 1);
+  return result;
+}
+
+function simulateOnce(
+  ammo: AmmoModule,
+  type: IndividualType,
+  genes: readonly number[],
+  settings: SimulationSettings,
+  options: SimulationOptions,
+): SimulationResult {
   const controller = createWalkerController(type, genes, settings.phaseMode);
   const { dt } = settings;
   const steps = Math.round(settings.seconds / dt);
   const world = new HumanoidWorld(ammo, settings);
   try {
     const reference = world.reference;
-    const fitness = new FitnessAccumulator(reference);
+    const fitness = new FitnessAccumulator(reference, settings.targetSpeed);
     const gait = new GaitAccumulator(reference);
     const trace: TraceSample[] | undefined = options.trace ? [] : undefined;
     const posesEvery = options.posesEvery;

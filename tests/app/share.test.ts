@@ -66,9 +66,9 @@ describe('share links', () => {
   it('are compact and readable', () => {
     const link = encodeShareLink(walkOf(1));
     expect(link).toMatch(
-      /^v1\/t=1\/s=4\/dt=0\.008333333333333333\/it=10\/tq=segment\/ph=seed\/kn=thesis\/fall=0\/gr=0\/lim=motor\/pv=locked\/push=\/sl=0\/g=/,
+      /^v1\/t=1\/s=4\/dt=0\.008333333333333333\/it=10\/tq=segment\/ph=seed\/kn=thesis\/fall=0\/gr=0\/lim=motor\/pv=locked\/push=\/sl=0\/vt=0\.7\/tr=\/g=/,
     );
-    expect(link.length).toBeLessThan(350);
+    expect(link.length).toBeLessThan(380);
   });
 
   it('made before the limit and pelvis modes replay with the motor guard and locked pelvis they were made with', () => {

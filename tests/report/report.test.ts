@@ -65,6 +65,8 @@ function runFile(
         pelvis: 'locked',
         pushes: '',
         slope: 0,
+        targetSpeed: 0.7,
+        trials: '',
       },
       workers: 2,
     },

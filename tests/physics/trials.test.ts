@@ -1,0 +1,74 @@
+import { beforeAll, describe, expect, it } from 'vitest';
+import { FITNESS } from '../../src/core/constants.ts';
+import { fitnessFromTrace, speedTerm } from '../../src/core/fitness.ts';
+import { randomGenes } from '../../src/core/genome.ts';
+import { Random } from '../../src/core/random.ts';
+import { parseTrials, resolveSettings, SettingsError, settingsForType } from '../../src/core/settings.ts';
+import type { AmmoModule } from '../../src/physics/ammo.ts';
+import { replayWalker } from '../../src/physics/replay.ts';
+import { simulate } from '../../src/physics/simulate.ts';
+import { ammoPromise } from './ammo.ts';
+
+let ammo: AmmoModule;
+beforeAll(async () => {
+  ammo = await ammoPromise;
+});
+
+describe('trials', () => {
+  it('read "push=T:F:D+…,slope=DEG;…" lists and reject malformed ones with a one-line message', () => {
+    expect(parseTrials('')).toEqual([]);
+    expect(parseTrials('push=3:150:0.2+6:-150:0.2, slope=5; slope=-5')).toEqual([
+      { pushes: '3:150:0.2,6:-150:0.2', slope: 5 },
+      { pushes: '', slope: -5 },
+    ]);
+    for (const [bad, message] of [
+      ['slope=5;;slope=-5', /empty/],
+      ['push=3:150', /T:F:D/],
+      ['slope=40', /beyond ±30°/],
+      ['tilt=5', /unknown key 'tilt'/],
+      ['slope', /key=value/],
+      [Array.from({ length: 9 }, () => 'slope=1').join(';'), /at most 8 trials/],
+    ] as const) {
+      expect(() => parseTrials(bad)).toThrow(SettingsError);
+      expect(() => parseTrials(bad)).toThrow(message);
+      expect(() => resolveSettings({ trials: bad })).toThrow(/\S/);
+    }
+    expect(() => resolveSettings({ targetSpeed: 0 })).toThrow(/targetSpeed must be a number of m\/s in 0\.1\.\.3/);
+    expect(() => resolveSettings({ targetSpeed: 'fast' })).toThrow(/targetSpeed/);
+  });
+
+  it("give F as the mean of the evaluation's F and each trial's, run as evaluations of their own", () => {
+    const settings = settingsForType(7, { seconds: 3 });
+    const genes = randomGenes(7, new Random(4));
+    const trials = 'push=1:300:0.2;slope=-5,push=1.5:-200:0.3';
+    const withTrials = simulate(ammo, 7, genes, { ...settings, trials });
+    const alone = simulate(ammo, 7, genes, settings);
+    const pushed = simulate(ammo, 7, genes, { ...settings, pushes: '1:300:0.2' });
+    const downhill = simulate(ammo, 7, genes, { ...settings, slope: -5, pushes: '1.5:-200:0.3' });
+    expect(withTrials.trialFitness).toEqual([pushed.fitness, downhill.fitness]);
+    expect(withTrials.fitness).toBe((alone.fitness + pushed.fitness + downhill.fitness) / 3);
+    // Everything else is the evaluation's own.
+    expect(withTrials.diagnostics).toEqual(alone.diagnostics);
+    expect(withTrials.modules).toEqual(alone.modules);
+    // The trials perturb: at least one trial's F differs from the evaluation's.
+    expect(new Set([alone.fitness, pushed.fitness, downhill.fitness]).size).toBeGreaterThan(1);
+    // A replay is the walker's own walk, without its trials.
+    const replay = replayWalker(ammo, 7, genes, { ...settings, trials }).result;
+    expect(replay.trialFitness).toBeUndefined();
+    expect(replay.fitness).toBe(replayWalker(ammo, 7, genes, settings).result.fitness);
+  });
+
+  it('measure V against the target speed of the settings (the thesis’s 0.7 m/s unless set)', () => {
+    const sample = { pelvisVelocity: [0, 0, 1] } as Parameters<typeof speedTerm>[0];
+    expect(speedTerm(sample)).toBe(Math.exp(-FITNESS.sharpness * (1 - FITNESS.targetSpeed) ** 2));
+    expect(speedTerm(sample, 1)).toBe(1);
+    const settings = settingsForType(3, { seconds: 2 });
+    const genes = randomGenes(3, new Random(2));
+    const fast = simulate(ammo, 3, genes, { ...settings, targetSpeed: 1.2 }, { trace: true });
+    const thesis = simulate(ammo, 3, genes, settings, { trace: true });
+    expect(fast.trace).toEqual(thesis.trace);
+    expect(fast.modules.V).toBe(fitnessFromTrace(fast.trace!, fast.reference, 1.2).modules.V);
+    expect(thesis.modules.V).toBe(fitnessFromTrace(thesis.trace!, thesis.reference).modules.V);
+    expect(fast.modules.V).not.toBe(thesis.modules.V);
+  });
+});
