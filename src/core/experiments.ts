@@ -112,6 +112,23 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     simulation: settingsForType(7, { stopAtFall: true, gaitReward: true, seconds: 10 }),
     evaluations: 6_000,
   },
+  'walk-robust': {
+    name: 'walk-robust',
+    description:
+      'walk-free-pelvis made robust: each evaluation also walks pushed twice (150 N for 0.2 s, three pushes each, forward and back, at staggered times) and on ±5° slopes, F the mean of the five; V aims at 0.9 m/s.',
+    types: [7],
+    seeds: [1, 2, 3],
+    optimizer: 'cmaes',
+    optimizerSettings: {},
+    simulation: settingsForType(7, {
+      stopAtFall: true,
+      gaitReward: true,
+      seconds: 10,
+      targetSpeed: 0.9,
+      trials: 'push=2.5:150:0.2+5:-150:0.2+7.5:150:0.2;push=3.7:-150:0.2+6.2:150:0.2+8.7:-150:0.2;slope=5;slope=-5',
+    }),
+    evaluations: 3_500,
+  },
   'compare-ga': {
     name: 'compare-ga',
     description: 'GA (thesis settings) on every type under the walk fitness, for the GA / CMA-ES comparison.',

@@ -1,0 +1,162 @@
+// How a walker holds up (issue "walk on its own"): its 30 s walk read from the trace, pushes at
+// spread times, slopes, and the largest push it survives. Every figure comes from a replay of the
+// walker (no stop at a fall), so what is measured is what the body does.
+import { FOOT_CONTACT } from '../core/constants.ts';
+import { MAX_PUSH_FORCE, type SimulationSettings } from '../core/settings.ts';
+import type { IndividualType } from '../core/types.ts';
+import type { AmmoModule } from './ammo.ts';
+import { REPLAY_SECONDS } from './replay.ts';
+import { simulate, type SimulationResult } from './simulate.ts';
+
+/** The pushes of the issue's test: this many replays, each pushed once, of this force (N) and
+ *  duration (s), at times spread evenly over [first, last] s, alternately forward and back. */
+export const PUSH_TEST = { replays: 10, force: 150, duration: 0.2, first: 5, last: 25 } as const;
+/** The slopes walked, degrees. */
+export const SLOPE_TEST = [5, -5] as const;
+/** The largest push: at this time (s; mid-walk), found to within this many newtons. */
+export const LARGEST_PUSH = { time: 10, resolution: 5 } as const;
+
+export interface WalkFigures {
+  /** Pelvis travel along +Z, m. */
+  distance: number;
+  /** Lowest pelvis height over h0 (from the ground under it). */
+  minPelvisHeightRatio: number;
+  /** Largest |pelvis pitch|, rad. */
+  maxPelvisPitch: number;
+  touchdowns: number;
+  /** Share of touch-downs after the first on the other foot than the one before. */
+  alternatingShare: number;
+  /** The least any foot rose (its lowest point, m) between two of its touch-downs; null with fewer. */
+  minLift: number | null;
+  fallTime: number | null;
+  /** The feet's travel while down (the old foot-centre measure), over the distance. */
+  stanceSlipShare: number;
+}
+
+export interface PushOutcome {
+  time: number;
+  force: number;
+  survived: boolean;
+  distance: number;
+}
+
+export interface RobustnessReport {
+  walk: WalkFigures;
+  pushes: PushOutcome[];
+  slopes: { slope: number; distance: number; fallTime: number | null }[];
+  /** The largest push survived at LARGEST_PUSH.time, N, forward (+) and back (a positive number). */
+  largestPush: { forward: number; back: number };
+}
+
+/** The figures of one replay (with its trace): the gait diagnostics' counts, and from the trace
+ *  the largest pelvis pitch and the least lift of a foot between two of its touch-downs. */
+export function walkFigures(result: SimulationResult): WalkFigures {
+  const trace = result.trace ?? [];
+  const d = result.diagnostics;
+  let maxPitch = 0;
+  for (const s of trace) maxPitch = Math.max(maxPitch, Math.abs(s.pelvisPitch));
+  let minLift: number | null = null;
+  // Touch-down and lift-off as the gait diagnostics tell them (FOOT_CONTACT's clearances).
+  for (const side of ['left', 'right'] as const) {
+    let down = true;
+    let highest = 0;
+    let touched = false;
+    for (const s of trace) {
+      const clearance = side === 'left' ? s.leftFootClearance : s.rightFootClearance;
+      if (down) {
+        if (clearance > FOOT_CONTACT.liftOffClearance) {
+          down = false;
+          highest = clearance;
+        }
+      } else {
+        highest = Math.max(highest, clearance);
+        if (clearance < FOOT_CONTACT.touchDownClearance) {
+          down = true;
+          if (touched) minLift = minLift === null ? highest : Math.min(minLift, highest);
+          touched = true;
+        }
+      }
+    }
+  }
+  return {
+    distance: d.distance,
+    minPelvisHeightRatio: d.minPelvisHeight / result.reference.pelvisHeight,
+    maxPelvisPitch: maxPitch,
+    touchdowns: d.steps,
+    alternatingShare: d.steps > 1 ? d.alternatingSteps / (d.steps - 1) : 0,
+    minLift,
+    fallTime: d.fallTime,
+    stanceSlipShare: d.stanceSlip / Math.max(1, Math.abs(d.distance)),
+  };
+}
+
+/** The replays' settings: 30 s, no stop at a fall, no trials, no pushes or slope of its own. */
+function replaySettings(settings: SimulationSettings): SimulationSettings {
+  return { ...settings, seconds: REPLAY_SECONDS, stopAtFall: false, trials: '', pushes: '', slope: 0 };
+}
+
+/** Walks 30 s pushed once with `force` N at `time` s; survived when it never falls. */
+export function pushOutcome(
+  ammo: AmmoModule,
+  type: IndividualType,
+  genes: readonly number[],
+  settings: SimulationSettings,
+  time: number,
+  force: number,
+): PushOutcome {
+  const pushes = `${time}:${force}:${PUSH_TEST.duration}`;
+  const d = simulate(ammo, type, genes, { ...replaySettings(settings), pushes }).diagnostics;
+  return { time, force, survived: d.fallTime === null, distance: d.distance };
+}
+
+/** The largest force (N, in `direction`) of a push at LARGEST_PUSH.time that the walker survives,
+ *  by bisection between 0 and MAX_PUSH_FORCE (0 when it falls unpushed). Survival need not be
+ *  monotonic in the force: this is the bisection's answer. */
+export function largestPush(
+  ammo: AmmoModule,
+  type: IndividualType,
+  genes: readonly number[],
+  settings: SimulationSettings,
+  direction: 1 | -1,
+): number {
+  const survives = (force: number) => pushOutcome(ammo, type, genes, settings, LARGEST_PUSH.time, direction * force).survived;
+  if (!survives(0)) return 0;
+  if (survives(MAX_PUSH_FORCE)) return MAX_PUSH_FORCE;
+  let low = 0;
+  let high: number = MAX_PUSH_FORCE;
+  while (high - low > LARGEST_PUSH.resolution) {
+    const middle = (low + high) / 2;
+    if (survives(middle)) low = middle;
+    else high = middle;
+  }
+  return low;
+}
+
+/** Everything above for one walker. */
+export function robustnessReport(
+  ammo: AmmoModule,
+  type: IndividualType,
+  genes: readonly number[],
+  settings: SimulationSettings,
+): RobustnessReport {
+  const base = replaySettings(settings);
+  const walk = simulate(ammo, type, genes, base, { trace: true });
+  const { replays, first, last, force } = PUSH_TEST;
+  const pushes = Array.from({ length: replays }, (_, i) => {
+    const time = first + ((last - first) * (i + 0.5)) / replays;
+    return pushOutcome(ammo, type, genes, settings, time, i % 2 === 0 ? force : -force);
+  });
+  const slopes = SLOPE_TEST.map((slope) => {
+    const d = simulate(ammo, type, genes, { ...base, slope }).diagnostics;
+    return { slope, distance: d.distance, fallTime: d.fallTime };
+  });
+  return {
+    walk: walkFigures(walk),
+    pushes,
+    slopes,
+    largestPush: {
+      forward: largestPush(ammo, type, genes, settings, 1),
+      back: largestPush(ammo, type, genes, settings, -1),
+    },
+  };
+}

@@ -1,0 +1,57 @@
+import { beforeAll, describe, expect, it } from 'vitest';
+import { gaitFromTrace } from '../../src/core/diagnostics.ts';
+import { readFileSync } from 'node:fs';
+import type { Preset } from '../../src/core/presets.ts';
+import { resolveSettings } from '../../src/core/settings.ts';
+import type { TraceSample } from '../../src/core/types.ts';
+import type { AmmoModule } from '../../src/physics/ammo.ts';
+import { LARGEST_PUSH, largestPush, pushOutcome, walkFigures } from '../../src/physics/robustness.ts';
+import type { SimulationResult } from '../../src/physics/simulate.ts';
+import { DT, REFERENCE, sample } from '../core/trace-fixtures.ts';
+import { ammoPromise } from './ammo.ts';
+
+let ammo: AmmoModule;
+beforeAll(async () => {
+  ammo = await ammoPromise;
+});
+
+/** A made-up walk: feet lifting in turn, the left to 6 cm and the right to 4 cm, the pelvis
+ *  pitching ±0.2 rad. */
+function madeUpWalk(): SimulationResult {
+  const trace: TraceSample[] = [];
+  for (let k = 0; k < 600; k++) {
+    const t = k * DT;
+    const phase = (t % 1) / 1;
+    const left = phase < 0.5 ? 0.06 * Math.sin(2 * Math.PI * phase) : 0;
+    const right = phase >= 0.5 ? 0.04 * Math.sin(2 * Math.PI * (phase - 0.5)) : 0;
+    const s = sample({ t, pelvis: [0, 0.9, 0.5 * t], leftFootClearance: left, rightFootClearance: right });
+    s.pelvisPitch = 0.2 * Math.sin(2 * Math.PI * t);
+    trace.push(s);
+  }
+  return { trace, reference: REFERENCE, diagnostics: gaitFromTrace(trace, REFERENCE) } as unknown as SimulationResult;
+}
+
+describe('robustness figures', () => {
+  it("read the pelvis's pitch and each foot's lift between its touch-downs from the trace", () => {
+    const result = madeUpWalk();
+    const figures = walkFigures(result);
+    expect(figures.maxPelvisPitch).toBeCloseTo(0.2, 3);
+    // The right foot rises less: its 4 cm (to the sampling of the sine) is the least lift.
+    expect(figures.minLift).toBeGreaterThan(0.039);
+    expect(figures.minLift).toBeLessThanOrEqual(0.04);
+    expect(figures.touchdowns).toBe(result.diagnostics.steps);
+    expect(figures.alternatingShare).toBe(1);
+    expect(figures.distance).toBeCloseTo(0.5 * 599 * DT, 9);
+  });
+
+  it('find a push the walker survives and one just above that it does not (bisection)', () => {
+    const presets = JSON.parse(readFileSync(new URL('../../public/presets.json', import.meta.url), 'utf8')) as Preset[];
+    const { type, genes, settings: stated } = presets[0]!;
+    const settings = resolveSettings(stated);
+    const force = largestPush(ammo, type, genes, settings, -1);
+    expect(force).toBeGreaterThan(0);
+    expect(pushOutcome(ammo, type, genes, settings, LARGEST_PUSH.time, -force).survived).toBe(true);
+    // Within the stated resolution above it, a push it does not survive.
+    expect(pushOutcome(ammo, type, genes, settings, LARGEST_PUSH.time, -(force + LARGEST_PUSH.resolution)).survived).toBe(false);
+  });
+});
