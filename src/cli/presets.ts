@@ -1,8 +1,11 @@
 // npm run presets [-- --runs runs --out public/presets.json]
 // The gallery: the best genome of each type from the thesis baseline, and the best walker of each
-// walk configuration, each replayed for 30 s; ordered walking first, then by distance without a
-// fall, so that the page opens on the best walker. Writes a small JSON file that the page and a test read.
-import { existsSync, readdirSync, writeFileSync } from 'node:fs';
+// walk configuration, each replayed for 30 s; ordered walkers that stand on their own (free pelvis)
+// first, then walking, then by distance without a fall, so that the page opens on the best walker
+// that needs no help. Writes a small JSON file that the page and a test read. A configuration with no
+// runs here keeps its presets from the file as they were (the runs of every configuration need not
+// be on one machine).
+import { existsSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import type { EvolutionRun } from '../core/evolution.ts';
 import type { Preset } from '../core/presets.ts';
@@ -15,6 +18,17 @@ import { readRun } from './run-file.ts';
 
 /** Configurations whose best walker goes into the gallery, with the name it gets there. */
 const SOURCES: { config: string; name: (type: number) => string; description: string }[] = [
+  {
+    config: 'walk-robust',
+    name: () => 'Walker on its own, trained pushed (type 7)',
+    description:
+      'Free pelvis, internal torques, anatomical knees; a balancing state machine, CMA-ES, each evaluation also pushed and on ±5° slopes.',
+  },
+  {
+    config: 'walk-free-pelvis',
+    name: () => 'Walker on its own (type 7)',
+    description: 'Free pelvis, internal torques, anatomical knees: nothing holds it up; a balancing state machine, CMA-ES.',
+  },
   {
     config: 'walk',
     name: () => 'Walker (type 6, walk)',
@@ -45,10 +59,17 @@ runMain('presets', async () => {
   const runsDirectory = args.runs ?? 'runs';
   const out = args.out ?? 'public/presets.json';
   const ammo = await loadAmmoNode();
+  const before: Preset[] = existsSync(out) ? (JSON.parse(readFileSync(out, 'utf8')) as Preset[]) : [];
   const presets: Preset[] = [];
   for (const source of SOURCES) {
     const directory = join(runsDirectory, source.config);
-    if (!existsSync(directory)) continue;
+    if (!existsSync(directory)) {
+      const kept = before.filter((p) => p.name === source.name(p.type));
+      presets.push(...kept);
+      if (kept.length > 0)
+        process.stdout.write(`${source.config}: no runs in ${runsDirectory}; kept its ${kept.length} preset(s)\n`);
+      continue;
+    }
     const runs = readdirSync(directory)
       .filter((f) => /^type\d+-seed\d+\.json$/.test(f))
       .map((f) => readRun(join(directory, f)))
@@ -73,9 +94,14 @@ runMain('presets', async () => {
   process.stdout.write(`wrote ${presets.length} presets to ${out}\n`);
 });
 
-/** Walking first, then distance without falling. */
+/** Walking on its own (a free pelvis) first, then walking, then distance without falling. */
 function rank(p: Preset): number {
-  return (p.replay.gait === 'walking' ? 1000 : 0) + (p.replay.fallTime === null ? 100 : 0) + p.replay.distance;
+  return (
+    (p.settings.pelvis === 'free' && p.replay.gait === 'walking' ? 10_000 : 0) +
+    (p.replay.gait === 'walking' ? 1000 : 0) +
+    (p.replay.fallTime === null ? 100 : 0) +
+    p.replay.distance
+  );
 }
 
 function toPreset(
