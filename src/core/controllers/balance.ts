@@ -73,6 +73,16 @@ export function decodeBalance(genes: readonly number[]): BalanceParams {
 
 const clamp = (torque: number) => Math.max(-BALANCE_TORQUE_LIMIT, Math.min(BALANCE_TORQUE_LIMIT, torque));
 
+/** (now − before)/dt, rad/s; 0 on the first step. */
+function rate(now: number, before: number, dt: number): number {
+  return dt > 0 ? (now - before) / dt : 0;
+}
+
+/** A knee's PD torque towards `target`, within the cap, N·m. */
+function kneeTorque(params: BalanceParams, target: number, angle: number, kneeRate: number): number {
+  return clamp(params.kneeKp * (target - angle) - params.kneeKd * kneeRate);
+}
+
 /**
  * The controller: call torquesAt once per physics step, in order, with the state at the step's
  * start. Its torques are meant for joint mode (each acts on the child, its opposite on the parent).
@@ -94,13 +104,17 @@ export function createBalanceController(params: BalanceParams): WalkerController
       // The thighs' pitch in the world: the pelvis's plus the hip angle.
       const leftThigh = pelvis + j.leftHip;
       const rightThigh = pelvis + j.rightHip;
-      const rate = (now: number, before: number) => (dt > 0 ? (now - before) / dt : 0);
-      const pelvisRate = rate(pelvis, last.pelvis);
-      const leftThighRate = rate(leftThigh, last.leftThigh);
-      const rightThighRate = rate(rightThigh, last.rightThigh);
-      const leftKneeRate = rate(j.leftKnee, last.leftKnee);
-      const rightKneeRate = rate(j.rightKnee, last.rightKnee);
-      Object.assign(last, { pelvis, leftThigh, rightThigh, leftKnee: j.leftKnee, rightKnee: j.rightKnee });
+      // Rates by finite differences (no closures or objects made here: this runs every step).
+      const pelvisRate = rate(pelvis, last.pelvis, dt);
+      const leftThighRate = rate(leftThigh, last.leftThigh, dt);
+      const rightThighRate = rate(rightThigh, last.rightThigh, dt);
+      const leftKneeRate = rate(j.leftKnee, last.leftKnee, dt);
+      const rightKneeRate = rate(j.rightKnee, last.rightKnee, dt);
+      last.pelvis = pelvis;
+      last.leftThigh = leftThigh;
+      last.rightThigh = rightThigh;
+      last.leftKnee = j.leftKnee;
+      last.rightKnee = j.rightKnee;
       lastT = t;
 
       const k = stanceSwitch.update(dt, state);
@@ -120,12 +134,10 @@ export function createBalanceController(params: BalanceParams): WalkerController
         Math.min(BALANCE_TORQUE_LIMIT - pelvisTorque, clamp(swingWanted)),
       );
       const stanceTorque = -pelvisTorque - swingTorque;
-      const knee = (target: number, angle: number, kneeRate: number) =>
-        clamp(params.kneeKp * (target - angle) - params.kneeKd * kneeRate);
       torques.leftThigh = left ? stanceTorque : swingTorque;
       torques.rightThigh = left ? swingTorque : stanceTorque;
-      torques.leftShin = knee(left ? params.stanceKnee[k] : params.swingKnee[k], j.leftKnee, leftKneeRate);
-      torques.rightShin = knee(left ? params.swingKnee[k] : params.stanceKnee[k], j.rightKnee, rightKneeRate);
+      torques.leftShin = kneeTorque(params, left ? params.stanceKnee[k] : params.swingKnee[k], j.leftKnee, leftKneeRate);
+      torques.rightShin = kneeTorque(params, left ? params.swingKnee[k] : params.stanceKnee[k], j.rightKnee, rightKneeRate);
       return torques;
     },
   };
