@@ -10,10 +10,18 @@ import { FITNESS } from '../core/constants.ts';
 import { EXPERIMENTS } from '../core/experiments.ts';
 import { loadAmmoNode } from '../physics/ammo-node.ts';
 import type { AmmoModule } from '../physics/ammo.ts';
-import { compareFigure, fitnessFigure, pelvisFigure, type FigureSpec, type PelvisReplay } from '../report/charts.ts';
+import {
+  balanceFigure,
+  compareFigure,
+  fitnessFigure,
+  pelvisFigure,
+  type FigureSpec,
+  type PelvisReplay,
+} from '../report/charts.ts';
+import { LARGEST_PUSH, PUSH_TEST } from '../physics/robustness.ts';
 import { loadConfig } from '../report/load.ts';
 import { FigureRenderer } from '../report/render.ts';
-import { REPLAY_SECONDS, replayBest, startHeight } from '../report/replay.ts';
+import { REPLAY_SECONDS, pushedReplays, replayBest, startHeight } from '../report/replay.ts';
 import { bestRunPerType, usable, type ConfigRuns, type ReplaySummary } from '../report/runs.ts';
 import { compareTables, configTable, replayLookup, runKey, statusLine } from '../report/tables.ts';
 import { UsageError, parseCommand, runMain } from './cli.ts';
@@ -99,6 +107,14 @@ runMain('report', async () => {
     const replays = pelvis.get(c.config);
     if (replays && replays.length > 0)
       figures.push({ config: c.config, figure: pelvisFigure(c.config, replays, FITNESS.targetSpeed) });
+    // A walker on a free pelvis balances itself: its pitch, and how it takes a push.
+    const best = replays?.[0];
+    if (best && EXPERIMENTS[c.config]!.simulation.pelvis === 'free') {
+      ammo ??= await loadAmmoNode();
+      const { force, duration } = PUSH_TEST;
+      const pushed = pushedReplays(ammo, best.entry, [force, -force], LARGEST_PUSH.time, duration);
+      figures.push({ config: c.config, figure: balanceFigure(c.config, best, pushed) });
+    }
   }
   const ga = configs.find((c) => c.config === 'compare-ga');
   const cmaes = configs.find((c) => c.config === 'compare-cmaes');

@@ -208,6 +208,8 @@ export interface PelvisReplay {
   t: number[];
   speed: number[];
   height: number[];
+  /** Pelvis pitch, rad (+ forward). */
+  pitch: number[];
   /** h0: pelvis height at the start pose, m. */
   startHeight: number;
   fallHeight: number;
@@ -269,6 +271,67 @@ export function pelvisFigure(config: string, replays: readonly PelvisReplay[], t
     panels: [
       lineChart(speed, { title: 'pelvis forward speed (along +Z)', x: 'time (s)', y: 'speed (m/s)', xMin: 0, xMax: end }),
       lineChart(height, { title: 'pelvis height', x: 'time (s)', y: 'height above ground (m)', xMin: 0, xMax: end, yMin: 0 }),
+    ],
+  };
+}
+
+/** A replay pushed once: forward speed and pelvis pitch per physics step. */
+export interface PushedReplay {
+  /** N, + forward; 0 for the unpushed walk. */
+  force: number;
+  time: number;
+  duration: number;
+  t: number[];
+  speed: number[];
+  pitch: number[];
+  fallTime: number | null;
+}
+
+/** Bars of the free-pelvis issue drawn as reference lines: pitch within ±this, rad. */
+const PITCH_BOUND = 0.5;
+const PUSH_COLOURS = ['#5d6d7e', '#2e8540', '#b3261e'];
+
+/** A balancing walker: its pelvis pitch over the 30 s replay, and its response to a push forward
+ *  and back (forward speed and pitch around the push, beside the unpushed walk). */
+export function balanceFigure(config: string, replay: PelvisReplay, pushed: readonly PushedReplay[]): FigureSpec {
+  const end = replay.t.at(-1) ?? 0;
+  const pitch: LineDataset[] = [
+    line(
+      pelvisLabel(replay),
+      thin(
+        replay.t.map((t, i) => ({ x: t, y: replay.pitch[i]! })),
+        MAX_POINTS,
+      ),
+      SEED_COLOURS[0]!,
+      {
+        width: 1.2,
+      },
+    ),
+    referenceLine(`±${PITCH_BOUND} rad`, PITCH_BOUND, 0, end, [6, 4]),
+    referenceLine('', -PITCH_BOUND, 0, end, [6, 4]),
+  ];
+  const push = pushed.find((p) => p.force !== 0);
+  const from = push ? Math.max(0, push.time - 2) : 0;
+  const to = push ? Math.min(end, push.time + 6) : end;
+  const window = (p: PushedReplay, values: number[]) =>
+    p.t.map((t, i) => ({ x: t, y: values[i]! })).filter((point) => point.x >= from && point.x <= to);
+  const label = (p: PushedReplay) =>
+    p.force === 0
+      ? 'not pushed'
+      : `${Math.abs(p.force)} N ${p.force > 0 ? 'forward' : 'back'} at ${p.time} s for ${p.duration} s (${p.fallTime === null ? 'walks on' : `falls at ${p.fallTime.toFixed(1)} s`})`;
+  const speed = pushed.map((p, i) => line(label(p), window(p, p.speed), PUSH_COLOURS[i % PUSH_COLOURS.length]!, { width: 1.4 }));
+  const pushedPitch = pushed.map((p, i) => line('', window(p, p.pitch), PUSH_COLOURS[i % PUSH_COLOURS.length]!, { width: 1.4 }));
+  return {
+    file: `balance-${config}.png`,
+    title: `${config}: pelvis pitch over a 30 s replay, and the response to a push`,
+    subtitle: 'The best genome of the best run. Pushes act on the pelvis centre along ±Z.',
+    columns: 1,
+    panelWidth: 1000,
+    panelHeight: 360,
+    panels: [
+      lineChart(pitch, { title: 'pelvis pitch (30 s, no push)', x: 'time (s)', y: 'pitch (rad, + forward)', xMin: 0, xMax: end }),
+      lineChart(speed, { title: 'pelvis forward speed around the push', x: 'time (s)', y: 'speed (m/s)', xMin: from, xMax: to }),
+      lineChart(pushedPitch, { title: 'pelvis pitch around the push', x: 'time (s)', y: 'pitch (rad)', xMin: from, xMax: to }),
     ],
   };
 }

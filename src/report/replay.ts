@@ -6,7 +6,7 @@ import { resolveSettings, type SimulationSettings } from '../core/settings.ts';
 import type { AmmoModule } from '../physics/ammo.ts';
 import { HumanoidWorld } from '../physics/humanoid.ts';
 import { REPLAY_SECONDS, replayWalker } from '../physics/replay.ts';
-import type { PelvisReplay } from './charts.ts';
+import type { PelvisReplay, PushedReplay } from './charts.ts';
 import type { ReplaySummary, RunEntry } from './runs.ts';
 
 export { REPLAY_SECONDS };
@@ -26,6 +26,7 @@ export function replayBest(ammo: AmmoModule, entry: RunEntry): { pelvis: PelvisR
       t: trace.map((s) => s.t),
       speed: trace.map((s) => s.pelvisVelocity[2]),
       height: trace.map((s) => s.pelvis[1]),
+      pitch: trace.map((s) => s.pelvisPitch),
       startHeight: h0,
       fallHeight: FALL_HEIGHT_FRACTION * h0,
       gait: summary.gait,
@@ -34,6 +35,34 @@ export function replayBest(ammo: AmmoModule, entry: RunEntry): { pelvis: PelvisR
     },
     replay: summary,
   };
+}
+
+/** The run's best walker replayed 30 s unpushed and pushed once with each of `forces` (N) at
+ *  `time` s for `duration` s: forward speed and pelvis pitch, for the balance figure. */
+export function pushedReplays(
+  ammo: AmmoModule,
+  entry: RunEntry,
+  forces: readonly number[],
+  time: number,
+  duration: number,
+): PushedReplay[] {
+  const run = entry.run!;
+  const genes = validateGenes(run.settings.type, run.best!.genes);
+  const settings = resolveSettings(run.settings.simulation);
+  return [0, ...forces].map((force) => {
+    const pushes = force === 0 ? '' : `${time}:${force}:${duration}`;
+    const { result } = replayWalker(ammo, run.settings.type, genes, { ...settings, pushes, slope: 0 }, { trace: true });
+    const trace = result.trace!;
+    return {
+      force,
+      time,
+      duration,
+      t: trace.map((s) => s.t),
+      speed: trace.map((s) => s.pelvisVelocity[2]),
+      pitch: trace.map((s) => s.pelvisPitch),
+      fallTime: result.diagnostics.fallTime,
+    };
+  });
 }
 
 /** h0, the pelvis height of the start pose under these settings, m (what classifyGait measures against). */

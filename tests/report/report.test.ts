@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import type { EvolutionRecord } from '../../src/core/evolution.ts';
 import type { GaitDiagnostics, IndividualType } from '../../src/core/types.ts';
-import { compareFigure, fitnessFigure, pelvisFigure } from '../../src/report/charts.ts';
+import { balanceFigure, compareFigure, fitnessFigure, pelvisFigure, type LineConfig } from '../../src/report/charts.ts';
 import {
   bestRunPerType,
   classifyRun,
@@ -280,6 +280,50 @@ describe('charts', () => {
     expect(marked.legend?.at(-1)?.dot).toBe(true);
   });
 
+  it("plots a balancing walker's pitch with the ±0.5 rad bars, and its speed and pitch around a push", () => {
+    const entry = complete(7, 1, [0.4]);
+    const t = Array.from({ length: 3001 }, (_, i) => i / 100);
+    const replay = {
+      entry,
+      t,
+      speed: t.map(() => 0.9),
+      height: t.map(() => 0.9),
+      pitch: t.map((x) => 0.1 * Math.sin(x)),
+      startHeight: 0.9,
+      fallHeight: 0.45,
+      gait: 'walking',
+      distance: 27,
+      fallTime: null,
+    };
+    const pushed = [0, 150, -150].map((force) => ({
+      force,
+      time: 10,
+      duration: 0.2,
+      t,
+      speed: t.map((x) => (force !== 0 && x > 10 ? 0.9 + force / 1000 : 0.9)),
+      pitch: replay.pitch,
+      fallTime: force < 0 ? 14.5 : null,
+    }));
+    const figure = balanceFigure('walk-robust', replay, pushed);
+    expect(figure.file).toBe('balance-walk-robust.png');
+    expect(figure.panels).toHaveLength(3);
+    const [pitch, speed] = figure.panels as [LineConfig, LineConfig];
+    const bars = pitch.data.datasets.slice(1).map((d) => d.data.map((p) => p.y));
+    expect(bars).toEqual([
+      [0.5, 0.5],
+      [-0.5, -0.5],
+    ]);
+    expect(speed.data.datasets.map((d) => d.label)).toEqual([
+      'not pushed',
+      '150 N forward at 10 s for 0.2 s (walks on)',
+      '150 N back at 10 s for 0.2 s (falls at 14.5 s)',
+    ]);
+    // Around the push only: from 2 s before it to 6 s after.
+    const xs = speed.data.datasets[0]!.data.map((p) => p.x);
+    expect(Math.min(...xs)).toBe(8);
+    expect(Math.max(...xs)).toBe(16);
+  });
+
   it('plots pelvis speed and height with the reference lines', () => {
     const entry = complete(3, 1, [0.4]);
     const figure = pelvisFigure(
@@ -290,6 +334,7 @@ describe('charts', () => {
           t: [0, 1],
           speed: [0.5, 0.6],
           height: [0.9, 0.8],
+          pitch: [0, 0.1],
           startHeight: 0.9,
           fallHeight: 0.45,
           gait: 'fallen',
