@@ -67,6 +67,18 @@ export interface HumanoidOptions {
   ground?: boolean;
 }
 
+/** How a humanoid joins a world that others share (src/physics/race.ts): the race builds the world,
+ *  its gravity, solver and ground, and steps it; the humanoid adds its bodies there, moved rigidly
+ *  by `offset` (m) from the usual start, each body's user index set to `tag` (to tell whose body a
+ *  contact touches) and in collision group `group`, colliding with `mask`. */
+export interface SharedPlacement {
+  world: InstanceType<Ammo['btDiscreteDynamicsWorld']>;
+  offset: Point;
+  tag: number;
+  group: number;
+  mask: number;
+}
+
 /** A hinge with limits that the guard keeps: its state as last read. */
 interface LimitedJoint {
   hinge: Hinge;
@@ -127,23 +139,25 @@ export class HumanoidWorld {
   /** Simulated time, s. */
   private elapsed = 0;
   private destroyed = false;
+  /** Set when the humanoid lives in a world it shares (a race), which it then neither owns nor steps. */
+  private readonly shared: SharedPlacement | null;
 
   constructor(
     private readonly ammo: Ammo,
     private readonly options: HumanoidOptions,
+    shared?: SharedPlacement,
   ) {
     const A = ammo;
     const owner = new AmmoOwner(ammo);
     this.owner = owner;
-    const config = owner.own(new A.btDefaultCollisionConfiguration());
-    const dispatcher = owner.own(new A.btCollisionDispatcher(config));
-    const broadphase = owner.own(new A.btDbvtBroadphase());
-    const solver = owner.own(new A.btSequentialImpulseConstraintSolver());
-    const world = owner.own(new A.btDiscreteDynamicsWorld(dispatcher, broadphase, solver, config));
+    this.shared = shared ?? null;
+    const world = shared?.world ?? createWorld(A, owner);
     this.world = world;
     this.scratch = owner.own(new A.btVector3(0, -(options.gravity ?? GRAVITY), 0));
-    world.setGravity(this.scratch);
-    world.getSolverInfo().set_m_numIterations(options.solverIterations);
+    if (!shared) {
+      world.setGravity(this.scratch);
+      world.getSolverInfo().set_m_numIterations(options.solverIterations);
+    }
 
     // Ground: a static plane through the origin, tilted about X by the slope (+ rises along +Z).
     const slope = (options.slope * Math.PI) / 180;
@@ -152,7 +166,7 @@ export class HumanoidWorld {
     if (this.groundNormal) this.scratch.setValue(...this.groundNormal);
     else this.scratch.setValue(0, 1, 0);
     const groundShape = owner.own(new A.btStaticPlaneShape(this.scratch, 0));
-    if (options.ground ?? true) this.addBody(groundShape, 0, [0, 0, 0], [0, 0, 0], IDENTITY, CONTACT.groundFriction);
+    if ((options.ground ?? true) && !shared) this.addBody(groundShape, 0, [0, 0, 0], [0, 0, 0], IDENTITY, CONTACT.groundFriction);
 
     const { pelvis, thigh, shin, foot } = BODY;
     const pelvisShape = owner.own(new A.btSphereShape(pelvis.radius));
@@ -215,6 +229,7 @@ export class HumanoidWorld {
       this.guard(this.leftKnee, this.leftThigh, this.leftShin, this.kneeLimits, shinAboutKnee, 'leftShin');
       this.guard(this.rightKnee, this.rightThigh, this.rightShin, this.kneeLimits, shinAboutKnee, 'rightShin');
     }
+    if (shared) this.translate(shared.offset);
 
     const start = this.emptySample();
     this.sample(start, 0);
@@ -417,6 +432,55 @@ export class HumanoidWorld {
     return { y: c.y / mass, z: c.z / mass, vy: c.vy / mass, vz: c.vz / mass };
   }
 
+  // --- A race (src/physics/race.ts): several humanoids in one world, which the race steps once per
+  // (sub)step for all of them. These three are step()'s phases, the same calls in the same order
+  // (tests/physics/race.test.ts checks that one humanoid raced this way moves bit for bit as step()
+  // moves it); the race takes the most substeps any humanoid wants.
+
+  /** Reads the limited joints, as a step begins; returns the substeps this humanoid wants. */
+  raceSubstepsWanted(): number {
+    const dt = this.options.dt;
+    let split = false;
+    for (const joint of this.limited) {
+      this.read(joint);
+      split ||=
+        this.options.limits === 'speculative'
+          ? Math.abs(joint.velocity) * dt + Math.abs(joint.acceleration) * dt * dt > FAST_STEP
+          : nearLimit(joint, dt);
+    }
+    return split ? LIMIT_SUBSTEPS : 1;
+  }
+
+  /** Before substep k (of `subDt` s): the actuator torques, and the limits armed or guarded. */
+  raceBeforeSubstep(k: number, subDt: number): void {
+    this.applyActuatorTorques();
+    if (this.options.limits === 'speculative') {
+      for (const joint of this.limited) armSpeculativeLimit(joint);
+      return;
+    }
+    for (const joint of this.limited) {
+      if (k > 0) this.read(joint);
+      limitGuard(joint, this.torques[joint.torque], subDt);
+    }
+  }
+
+  /** After the world stepped substep k of `substeps`: the clock, and the joints read for the next. */
+  raceAfterSubstep(k: number, substeps: number, subDt: number): void {
+    this.elapsed += subDt;
+    if (this.options.limits === 'speculative' && k + 1 < substeps) for (const joint of this.limited) this.read(joint);
+  }
+
+  /** Moves every body rigidly by `offset`, m (the joints' frames are in the bodies' own frames). */
+  private translate(offset: Point): void {
+    for (const { body } of this.segments) {
+      const transform = body.getWorldTransform();
+      const o = transform.getOrigin();
+      o.setValue(o.x() + offset[0], o.y() + offset[1], o.z() + offset[2]);
+      body.setCenterOfMassTransform(transform);
+      body.getMotionState().setWorldTransform(transform);
+    }
+  }
+
   destroy(): void {
     if (this.destroyed) return;
     this.destroyed = true;
@@ -460,7 +524,10 @@ export class HumanoidWorld {
     const body = owner.own(new A.btRigidBody(info));
     body.setFriction(friction);
     body.setRestitution(CONTACT.restitution);
-    this.world.addRigidBody(body);
+    if (this.shared) {
+      body.setUserIndex(this.shared.tag);
+      this.world.addRigidBody(body, this.shared.group, this.shared.mask);
+    } else this.world.addRigidBody(body);
     this.bodies.push(body);
     return body;
   }
@@ -569,6 +636,15 @@ export class HumanoidWorld {
     const n = this.groundNormal!;
     return p[1] + (p[2] * n[2]) / n[1];
   }
+}
+
+/** A world of its own: collision configuration, dispatcher, broadphase, solver, in this order. */
+function createWorld(A: Ammo, owner: AmmoOwner): InstanceType<Ammo['btDiscreteDynamicsWorld']> {
+  const config = owner.own(new A.btDefaultCollisionConfiguration());
+  const dispatcher = owner.own(new A.btCollisionDispatcher(config));
+  const broadphase = owner.own(new A.btDbvtBroadphase());
+  const solver = owner.own(new A.btSequentialImpulseConstraintSolver());
+  return owner.own(new A.btDiscreteDynamicsWorld(dispatcher, broadphase, solver, config));
 }
 
 /** Could the joint pass a limit within this step, moving as it does now, with a margin? */

@@ -1,0 +1,103 @@
+// Several humanoids in one world (src/physics/race.ts): one humanoid raced alone moves bit for bit as
+// simulate() moves it; two in one lane collide (contacts read from the manifolds, and a momentum
+// exchange that is not there with collisions off); walkers in their own lanes never touch.
+import { readFileSync } from 'node:fs';
+import { beforeAll, describe, expect, it } from 'vitest';
+import { randomGenes } from '../../src/core/genome.ts';
+import type { Preset } from '../../src/core/presets.ts';
+import { Random } from '../../src/core/random.ts';
+import { resolveSettings, settingsForType, type SimulationSettings } from '../../src/core/settings.ts';
+import type { IndividualType, TraceSample } from '../../src/core/types.ts';
+import type { AmmoModule } from '../../src/physics/ammo.ts';
+import { RaceWorld, type RaceEntrant, type RaceOptions } from '../../src/physics/race.ts';
+import { simulate } from '../../src/physics/simulate.ts';
+import { ammoPromise } from './ammo.ts';
+
+const presets = JSON.parse(readFileSync(new URL('../../public/presets.json', import.meta.url), 'utf8')) as Preset[];
+
+let ammo: AmmoModule;
+beforeAll(async () => {
+  ammo = await ammoPromise;
+});
+
+function entrant(name: string, type: IndividualType, genes: readonly number[], settings: SimulationSettings): RaceEntrant {
+  return { name, type, genes, settings };
+}
+
+/** The state that matters of a sample, as plain numbers. */
+function state(s: Readonly<TraceSample>): number[] {
+  return [...s.pelvis, ...s.pelvisVelocity, s.pelvisPitch, ...s.leftFoot, ...s.rightFoot, ...Object.values(s.joints)];
+}
+
+/** Runs a race for `seconds`; returns every step's states of each walker, and the contact count. */
+function race(entrants: RaceEntrant[], options: RaceOptions, seconds: number) {
+  const world = new RaceWorld(ammo, entrants, options);
+  try {
+    const states: number[][][] = entrants.map(() => []);
+    const momentum: number[][] = entrants.map(() => []);
+    const steps = Math.round(seconds / world.dt);
+    for (let step = 0; step < steps; step++) {
+      world.step();
+      entrants.forEach((_, i) => {
+        states[i]!.push(state(world.sampleOf(i)));
+        momentum[i]!.push(world.momentumZ(i));
+      });
+    }
+    return { states, momentum, contacts: world.contactsBetweenHumanoids, notes: world.notes };
+  } finally {
+    world.destroy();
+  }
+}
+
+describe('a race world of one humanoid', () => {
+  const cases: [string, IndividualType, () => SimulationSettings][] = [
+    ['type 3, motor limits, locked pelvis (the thesis gallery)', 3, () => resolveSettings({ seconds: 3 })],
+    ['type 6, speculative limits, anatomical knee', 6, () => settingsForType(6, { seconds: 3, knee: 'anatomical' })],
+    ['type 7, free pelvis, internal torques', 7, () => settingsForType(7, { seconds: 3 })],
+  ];
+  for (const [name, type, settingsOf] of cases) {
+    it(`moves bit for bit as simulate() does: ${name}`, () => {
+      const settings = settingsOf();
+      const genes = randomGenes(type, new Random(7));
+      const alone = simulate(ammo, type, genes, { ...settings, stopAtFall: false }, { trace: true });
+      const raced = race([entrant('one', type, genes, settings)], { lanes: 'lanes', collide: true }, settings.seconds);
+      expect(raced.states[0]!.length).toBe(alone.trace!.length);
+      expect(raced.states[0]).toEqual(alone.trace!.map(state));
+      expect(raced.contacts).toBe(0);
+      expect(raced.notes).toEqual([]);
+    });
+  }
+});
+
+describe('two humanoids in one world', () => {
+  // The gallery's best walker twice: the one behind is pushed forward into the one ahead.
+  const walker = presets[0]!;
+  const settings = resolveSettings(walker.settings);
+  const front = entrant('front', walker.type, walker.genes, settings);
+  const pushed = entrant('behind, pushed', walker.type, walker.genes, { ...settings, pushes: '0.5:500:0.4' });
+  const SECONDS = 3;
+
+  it('collide in one lane: contacts between their bodies, and the one ahead is shoved forward', () => {
+    const on = race([front, pushed], { lanes: 'one-lane', collide: true }, SECONDS);
+    const off = race([front, pushed], { lanes: 'one-lane', collide: false }, SECONDS);
+    expect(off.contacts).toBe(0);
+    expect(on.contacts).toBeGreaterThan(0);
+    // With collisions the walker ahead gains forward momentum from the one that runs into it, which
+    // loses some (kg·m/s, against the same race without collisions; measured: +96 and −75).
+    const change = (i: number) => on.momentum[i]!.map((p, k) => p - off.momentum[i]![k]!);
+    expect(Math.max(...change(0))).toBeGreaterThan(10);
+    expect(Math.min(...change(1))).toBeLessThan(-10);
+  });
+
+  it('in lanes side by side never touch, and say what the shared world changed', () => {
+    const thesis = presets.find((p) => p.type === 3)!;
+    const type6AtOwnStep = entrant('type 6 at 1/100 s', 6, walker.genes, { ...settings, dt: 1 / 100 });
+    const result = race(
+      [front, entrant('thesis type 3', 3, thesis.genes, resolveSettings(thesis.settings)), type6AtOwnStep],
+      { lanes: 'lanes', collide: true },
+      SECONDS,
+    );
+    expect(result.contacts).toBe(0);
+    expect(result.notes).toEqual(['type 6 at 1/100 s steps at 1/120 s here (its own: 1/100 s)']);
+  });
+});
