@@ -10,15 +10,21 @@ const EMPTY_MODULES = { H: 0, V: 0, D: 0, S: 0, PA: 0 };
 /** Handles one request; returns the response and the buffers to transfer with it. */
 export function handleRequest(ammo: AmmoModule, request: WorkerRequest): { response: WorkerResponse; transfer: ArrayBuffer[] } {
   if (request.op === 'evaluate') {
+    // Poses are read, never written: recording them leaves the evaluation's physics as it is.
+    const posesEvery = request.posesEvery;
+    const poses: Float32Array[] = [];
     const evaluations = request.genomes.map((genes): Evaluation => {
       try {
-        const { fitness, modules, diagnostics } = simulate(ammo, request.type, genes, request.settings);
-        return { fitness, modules, diagnostics };
+        const result = simulate(ammo, request.type, genes, request.settings, posesEvery ? { posesEvery } : {});
+        if (posesEvery) poses.push(result.poses!.slice());
+        return { fitness: result.fitness, modules: result.modules, diagnostics: result.diagnostics };
       } catch (error) {
+        if (posesEvery) poses.push(new Float32Array(0));
         return { fitness: 0, modules: EMPTY_MODULES, diagnostics: emptyGaitDiagnostics(), error: messageOf(error) };
       }
     });
-    return { response: { op: 'evaluated', id: request.id, evaluations }, transfer: [] };
+    if (!posesEvery) return { response: { op: 'evaluated', id: request.id, evaluations }, transfer: [] };
+    return { response: { op: 'evaluated', id: request.id, evaluations, poses }, transfer: poses.map((p) => p.buffer as ArrayBuffer) };
   }
   const options: { trace?: boolean; posesEvery?: number } = {};
   if (request.trace) options.trace = true;

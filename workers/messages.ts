@@ -22,6 +22,7 @@ const requestSchema = v.variant('op', [
     type: individualTypeSchema,
     settings: simulationSettingsSchema,
     genomes: v.array(genes),
+    posesEvery: v.optional(v.pipe(v.number(), v.integer(), v.minValue(1))),
   }),
   v.strictObject({
     op: v.literal('simulate'),
@@ -42,7 +43,12 @@ const evaluationSchema = v.strictObject({
 });
 
 const responseSchema = v.variant('op', [
-  v.strictObject({ op: v.literal('evaluated'), id, evaluations: v.array(evaluationSchema) }),
+  v.strictObject({
+    op: v.literal('evaluated'),
+    id,
+    evaluations: v.array(evaluationSchema),
+    poses: v.optional(v.array(v.instance(Float32Array))),
+  }),
   v.strictObject({
     op: v.literal('simulated'),
     id,

@@ -87,22 +87,46 @@ export class EvaluatorPool {
 
   /** F, modules and diagnostics of each genome, in the order given, whichever worker ran it. */
   async evaluate(type: IndividualType, settings: SimulationSettings, genomes: readonly number[][]): Promise<Evaluation[]> {
-    if (genomes.length === 0) return [];
+    return (await this.evaluateBatch(type, settings, genomes, undefined)).evaluations;
+  }
+
+  /** As evaluate(), with each evaluation's body poses every `posesEvery` steps (the same evaluations:
+   *  recording poses does not change the physics). */
+  evaluateWithPoses(
+    type: IndividualType,
+    settings: SimulationSettings,
+    genomes: readonly number[][],
+    posesEvery: number,
+  ): Promise<{ evaluations: Evaluation[]; poses: Float32Array[] }> {
+    return this.evaluateBatch(type, settings, genomes, posesEvery) as Promise<{ evaluations: Evaluation[]; poses: Float32Array[] }>;
+  }
+
+  private async evaluateBatch(
+    type: IndividualType,
+    settings: SimulationSettings,
+    genomes: readonly number[][],
+    posesEvery: number | undefined,
+  ): Promise<{ evaluations: Evaluation[]; poses?: Float32Array[] }> {
+    if (genomes.length === 0) return posesEvery ? { evaluations: [], poses: [] } : { evaluations: [] };
     const chunk = this.options.chunkSize ?? Math.max(1, Math.ceil(genomes.length / (this.slots.length * 4)));
     const stepsPerGenome = Math.round(settings.seconds / settings.dt);
-    const parts: Promise<Evaluation[]>[] = [];
+    const parts: Promise<{ evaluations: Evaluation[]; poses?: Float32Array[] }>[] = [];
     for (let start = 0; start < genomes.length; start += chunk) {
       const slice = genomes.slice(start, start + chunk).map((g) => [...g]);
-      const body: RequestBody = { op: 'evaluate', type, settings, genomes: slice };
+      const body: RequestBody = { op: 'evaluate', type, settings, genomes: slice, ...(posesEvery ? { posesEvery } : {}) };
       parts.push(
         this.submit(body, stepsPerGenome * slice.length, false).then((response) => {
           if (response.op !== 'evaluated')
             throw new PoolError(response.op === 'error' ? response.message : 'unexpected response');
-          return response.evaluations;
+          if (posesEvery && response.poses?.length !== response.evaluations.length)
+            throw new PoolError('an answer without the poses asked for');
+          return response;
         }),
       );
     }
-    return (await Promise.all(parts)).flat();
+    const answers = await Promise.all(parts);
+    const evaluations = answers.flatMap((a) => a.evaluations);
+    return posesEvery ? { evaluations, poses: answers.flatMap((a) => a.poses!) } : { evaluations };
   }
 
   /** One full simulation (trace, poses), ahead of queued evaluations: the page's replay and sliders. */

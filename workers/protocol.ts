@@ -10,6 +10,8 @@ export interface EvaluateRequest {
   type: IndividualType;
   settings: SimulationSettings;
   genomes: number[][];
+  /** Record body poses every this many steps of each evaluation (the page's population view). */
+  posesEvery?: number;
 }
 
 /** One full simulation, with trace and poses on request (the page's replay and sliders). */
@@ -31,6 +33,8 @@ export interface EvaluateResponse {
   op: 'evaluated';
   id: number;
   evaluations: Evaluation[];
+  /** With `posesEvery`: each evaluation's poses (POSE_BODIES × POSE_STRIDE floats a frame), in order. */
+  poses?: Float32Array[];
 }
 
 export interface SimulateResponse {

@@ -1,6 +1,7 @@
 import { afterEach, describe, expect, it } from 'vitest';
-import { createRun, evolveGeneration, type EvolutionRun, type EvolutionSettings } from '../../src/core/evolution.ts';
+import { createRun, evolveGeneration, pendingGenomes, type EvolutionRun, type EvolutionSettings } from '../../src/core/evolution.ts';
 import { resolveSettings } from '../../src/core/settings.ts';
+import { POSE_BODIES, POSE_STRIDE } from '../../src/physics/body-layout.ts';
 import { EvaluatorPool, type WorkerHandle } from '../../workers/pool.ts';
 import { spawnNodeWorker } from '../../workers/spawn-node.ts';
 
@@ -122,6 +123,25 @@ describe('the evaluator pool', () => {
     expect(evaluations).toHaveLength(1);
     expect(Number.isFinite(evaluations[0]!.fitness)).toBe(true);
     expect(failures).toEqual(['no answer within 3 s']);
+  });
+
+  it('evaluates with poses (the population view) to the same F, bit for bit, each with its frames', async () => {
+    const s = settings({ simulation: resolveSettings({ seconds: 1, stopAtFall: true }) });
+    const genomes = pendingGenomes(createRun(s));
+    const p = pool(2);
+    const plain = await p.evaluate(3, s.simulation, genomes);
+    const posed = await p.evaluateWithPoses(3, s.simulation, genomes, 4);
+    expect(posed.evaluations).toEqual(plain);
+    expect(posed.poses).toHaveLength(genomes.length);
+    const frame = POSE_BODIES * POSE_STRIDE;
+    const fullFrames = Math.floor(Math.round(1 / s.simulation.dt) / 4) + 1;
+    for (const [i, poses] of posed.poses.entries()) {
+      const survived = posed.evaluations[i]!.diagnostics.fallTime === null;
+      expect(poses.length % frame).toBe(0);
+      if (survived) expect(poses.length).toBe(fullFrames * frame);
+      else expect(poses.length).toBeLessThanOrEqual(fullFrames * frame);
+      expect(poses.every(Number.isFinite)).toBe(true);
+    }
   });
 
   it('evolution works: on type 3 the best F of generation 30 is well above that of generation 0', async () => {
