@@ -24,7 +24,10 @@ export function handleRequest(ammo: AmmoModule, request: WorkerRequest): { respo
       }
     });
     if (!posesEvery) return { response: { op: 'evaluated', id: request.id, evaluations }, transfer: [] };
-    return { response: { op: 'evaluated', id: request.id, evaluations, poses }, transfer: poses.map((p) => p.buffer as ArrayBuffer) };
+    return {
+      response: { op: 'evaluated', id: request.id, evaluations, poses },
+      transfer: poses.map((p) => p.buffer as ArrayBuffer),
+    };
   }
   const options: { trace?: boolean; posesEvery?: number } = {};
   if (request.trace) options.trace = true;

@@ -98,7 +98,10 @@ export class EvaluatorPool {
     genomes: readonly number[][],
     posesEvery: number,
   ): Promise<{ evaluations: Evaluation[]; poses: Float32Array[] }> {
-    return this.evaluateBatch(type, settings, genomes, posesEvery) as Promise<{ evaluations: Evaluation[]; poses: Float32Array[] }>;
+    return this.evaluateBatch(type, settings, genomes, posesEvery) as Promise<{
+      evaluations: Evaluation[];
+      poses: Float32Array[];
+    }>;
   }
 
   private async evaluateBatch(

@@ -1,5 +1,11 @@
 import { afterEach, describe, expect, it } from 'vitest';
-import { createRun, evolveGeneration, pendingGenomes, type EvolutionRun, type EvolutionSettings } from '../../src/core/evolution.ts';
+import {
+  createRun,
+  evolveGeneration,
+  pendingGenomes,
+  type EvolutionRun,
+  type EvolutionSettings,
+} from '../../src/core/evolution.ts';
 import { resolveSettings } from '../../src/core/settings.ts';
 import { POSE_BODIES, POSE_STRIDE } from '../../src/physics/body-layout.ts';
 import { EvaluatorPool, type WorkerHandle } from '../../workers/pool.ts';
