@@ -1,7 +1,7 @@
 // The evolution panel: one run per individual type (kept in the page's storage), the form that sets
 // a run up, Start/Pause, Reset, the history charts and the CSV. The loop drives the active run.
 import { createRun, type EvolutionRun } from '../core/evolution.ts';
-import type { IndividualType } from '../core/types.ts';
+import type { Evaluation, IndividualType } from '../core/types.ts';
 import type { EvaluatorPool } from '../../workers/pool.ts';
 import type { PageCharts } from './charts.ts';
 import { byId, EvolutionForm } from './controls.ts';
@@ -12,6 +12,7 @@ import type { Walk } from './share.ts';
 import type { StatusLine } from './status-line.ts';
 import type { RunLocks } from './run-locks.ts';
 import type { PageStorage } from './storage.ts';
+import type { PopulationSink } from './population-view.ts';
 
 /** Least time between two saves of a running evolution, ms. */
 const SAVE_INTERVAL_MS = 1500;
@@ -24,6 +25,8 @@ export interface EvolutionPanelParts {
   status: StatusLine;
   locks: RunLocks;
   download(name: string, type: string, text: string): void;
+  /** The population view: while it is on, each generation is evaluated with its poses, for it. */
+  population?: PopulationSink;
 }
 
 export interface EvolutionPanelEvents {
@@ -49,7 +52,7 @@ export class EvolutionPanel {
     private readonly events: EvolutionPanelEvents,
   ) {
     this.storedRuns = parts.storage.loadAllRuns();
-    this.loop = new EvolutionLoop((run, genomes) => parts.pool.evaluate(run.settings.type, run.settings.simulation, genomes), {
+    this.loop = new EvolutionLoop((run, genomes) => this.evaluate(run, genomes), {
       generation: (run, seconds) => this.onGeneration(run, seconds),
       state: (state) => this.onLoopState(state),
       trouble: (message) => parts.notices.show(`Evolution: ${message}.`, 'warning', 'evolution'),
@@ -60,6 +63,17 @@ export class EvolutionPanel {
     });
     byId('reset').addEventListener('click', () => void this.resetRun());
     byId('download-csv').addEventListener('click', () => this.downloadCsv());
+  }
+
+  /** A generation's evaluations; with the poses too while the population view wants them. */
+  private async evaluate(run: EvolutionRun, genomes: number[][]): Promise<Evaluation[]> {
+    const { type, simulation } = run.settings;
+    const population = this.parts.population;
+    const posesEvery = population?.posesEvery(simulation) ?? null;
+    if (!population || posesEvery === null) return this.parts.pool.evaluate(type, simulation, genomes);
+    const { evaluations, poses } = await this.parts.pool.evaluateWithPoses(type, simulation, genomes, posesEvery);
+    population.show(run, genomes, evaluations, poses);
+    return evaluations;
   }
 
   get activeType(): IndividualType {

@@ -8,6 +8,9 @@ import { PageCharts } from './charts.ts';
 import { byId, element } from './controls.ts';
 import { EvolutionPanel } from './evolution-panel.ts';
 import { Notices } from './notices.ts';
+import { PopulationView } from './population-view.ts';
+import { RaceView } from './race-view.ts';
+import { VideoRecorder } from './recorder.ts';
 import { ReplayControls } from './replay-controls.ts';
 import { StatusLine } from './status-line.ts';
 import { RunLocks } from './run-locks.ts';
@@ -36,6 +39,9 @@ const charts = new PageCharts({
 });
 // ?full-resolution: no dynamic resolution (for screenshots on machines without a GPU).
 const view = new WalkerView(byId('view'), { adaptiveResolution: !new URLSearchParams(location.search).has('full-resolution') });
+// The population's walkers, drawn instead of the replay while the toggle is on (and a generation is in).
+const population = new PopulationView(byId<HTMLInputElement>('population-toggle'), byId('population-status'), byId('view'));
+view.addLayer(population);
 
 const status = new StatusLine(byId('status'), {
   activeType: () => evolution.activeType,
@@ -66,7 +72,7 @@ const locks = new RunLocks({
   remoteChanged: (type) => evolution.remoteChanged(type),
 });
 const evolution: EvolutionPanel = new EvolutionPanel(
-  { pool, storage, charts, notices, status, locks, download },
+  { pool, storage, charts, notices, status, locks, download, population },
   {
     bestChanged: () => {
       if (walker.screen.source === 'best') chooser.showBest();
@@ -91,6 +97,18 @@ const walker: WalkerPanel = new WalkerPanel({
     storage.savePage({ activeType: evolution.activeType, onScreen: screen.source !== 'best' ? screen.walk : null }),
 });
 const chooser = new WalkChooser({ walker, evolution, notices, download });
+// The race (several walkers in one world) and the video recorder; a race and the population take turns.
+const race = new RaceView({
+  notices,
+  host: byId('view'),
+  onScreen: () => (walker.hasWalker ? walker.screen.walk : null),
+  starting: () => population.setOn(false),
+});
+view.addLayer(race);
+byId('population-toggle').addEventListener('change', () => {
+  if (population.enabled) race.stop();
+});
+new VideoRecorder(view, notices);
 
 evolution.form.type.addEventListener('change', () => {
   const type = evolution.form.selectedType;

@@ -25,6 +25,7 @@ import {
   WebGLRenderer,
   type BufferGeometry as Geometry,
   type Material,
+  type Object3D,
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { median } from '../core/statistics.ts';
@@ -73,6 +74,16 @@ export interface ViewOptions {
   adaptiveResolution: boolean;
 }
 
+/** Something else the view draws (the population's walkers, a race: src/app/crowd-figures.ts). While
+ *  one is active, the view's own walker is hidden and the camera follows what the layer says. */
+export interface ViewLayer {
+  readonly object: Object3D;
+  readonly active: boolean;
+  /** Called on every frame while active, with the real time since the last frame, s; returns the
+   *  point the camera follows. */
+  update(elapsedSeconds: number): Vector3;
+}
+
 export interface ReplayClock {
   /** Replay time, s. */
   time: number;
@@ -98,6 +109,7 @@ export class WalkerView {
   private frameRequest = 0;
   private readonly focus = new Vector3(0, 0.9, 0);
   private disposed = false;
+  private readonly layers: ViewLayer[] = [];
   private readonly resizeObserver: ResizeObserver;
   /** Called on every animation frame with the replay clock (main.ts throttles what it does with it). */
   onFrame: ((clock: Readonly<ReplayClock>) => void) | null = null;
@@ -166,6 +178,18 @@ export class WalkerView {
     this.clock.duration = Math.max(0, (poseFrameCount(poses) - 1) * frameDt);
     if (!options.keepTime) this.clock.time = 0;
     this.clock.time = Math.min(this.clock.time, this.clock.duration);
+  }
+
+  /** Adds a layer to the scene (shown only while active). */
+  addLayer(layer: ViewLayer): void {
+    this.layers.push(layer);
+    layer.object.visible = false;
+    this.scene.add(layer.object);
+  }
+
+  /** Whether a layer is shown instead of the replayed walker. */
+  get layerActive(): boolean {
+    return this.layers.some((layer) => layer.active);
   }
 
   get replay(): Readonly<ReplayClock> {
@@ -237,7 +261,11 @@ export class WalkerView {
       // Hold the last frame a moment, then start over.
       if (clock.time > clock.duration + 1) clock.time = 0;
     }
-    this.pose(Math.min(clock.time, clock.duration));
+    const layer = this.layers.find((l) => l.active);
+    for (const l of this.layers) l.object.visible = l === layer;
+    for (const body of this.bodies) body.visible = !layer;
+    if (layer) this.follow(layer.update(elapsed));
+    else this.pose(Math.min(clock.time, clock.duration));
     this.controls.update();
     this.renderer.render(this.scene, this.camera);
     this.onFrame?.(clock);
@@ -267,7 +295,11 @@ export class WalkerView {
       this.qb.set(poses[c + 3]!, poses[c + 4]!, poses[c + 5]!, poses[c + 6]!);
       body.quaternion.slerpQuaternions(this.qa, this.qb, w);
     }
-    const pelvis = this.bodies[0]!.position;
+    this.follow(this.bodies[0]!.position);
+  }
+
+  /** Lays marks ahead of `pelvis` and moves the camera (when following) and the sun with it. */
+  private follow(pelvis: Vector3): void {
     this.extendMarks(pelvis.z);
     if (this.followCamera) {
       // Move camera and target together: the user's orbit around the walker is kept.

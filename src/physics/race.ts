@@ -140,6 +140,11 @@ export class RaceWorld {
     return this.touchingNow;
   }
 
+  /** Walker i's name, as entered. */
+  entrantName(i: number): string {
+    return this.runners[i]!.entrant.name;
+  }
+
   /** Walker i's state at the end of the last step (the sample its controller reads). */
   sampleOf(i: number): Readonly<TraceSample> {
     return this.runners[i]!.sample;

@@ -1,0 +1,125 @@
+// Many walkers drawn at once (the population's ghosts, a race's runners): one instanced mesh per
+// shape of the body (BODY_SHAPES), an instance per walker, so a crowd of 50 costs a handful of draw
+// calls. Rendering only; poses come as the physics' frames (POSE_BODIES × POSE_STRIDE floats).
+import {
+  CapsuleGeometry,
+  Color,
+  DynamicDrawUsage,
+  Group,
+  InstancedMesh,
+  Matrix4,
+  MeshStandardMaterial,
+  Quaternion,
+  SphereGeometry,
+  Vector3,
+  type BufferGeometry,
+} from 'three';
+import { BODY_SHAPES, POSE_BODIES, POSE_BODY_ORDER, POSE_STRIDE, type ShapePlacement } from './body-geometry.ts';
+import { disposeSceneResources } from './scene-resources.ts';
+
+export interface FigureStyle {
+  /** 1: opaque; below: translucent (drawn without writing depth, so ghosts show through each other). */
+  opacity: number;
+  shadows: boolean;
+}
+
+/** The walker's colours (as the view's own walker): left side blue, right orange. */
+export const SIDE_COLOURS = { left: 0x2f6db5, right: 0xd0722a } as const;
+
+interface ShapeSlot {
+  body: number;
+  mesh: InstancedMesh;
+  /** The shape's placement in its body's frame. */
+  local: Matrix4;
+  side: 'left' | 'right' | 'pelvis';
+}
+
+export class WalkerFigures {
+  readonly object = new Group();
+  private readonly slots: ShapeSlot[] = [];
+  private readonly bodyMatrix = new Matrix4();
+  private readonly matrix = new Matrix4();
+  private readonly position = new Vector3();
+  private readonly rotation = new Quaternion();
+  private readonly unit = new Vector3(1, 1, 1);
+  private readonly colour = new Color();
+  private shown = 0;
+
+  constructor(
+    readonly capacity: number,
+    style: FigureStyle,
+  ) {
+    const material = new MeshStandardMaterial({
+      color: 0xffffff,
+      roughness: 0.55,
+      transparent: style.opacity < 1,
+      opacity: style.opacity,
+      depthWrite: style.opacity >= 1,
+    });
+    POSE_BODY_ORDER.forEach((name, body) => {
+      for (const shape of BODY_SHAPES[name]) {
+        const mesh = new InstancedMesh(shapeGeometry(shape), material, capacity);
+        mesh.instanceMatrix.setUsage(DynamicDrawUsage);
+        mesh.castShadow = style.shadows;
+        mesh.receiveShadow = style.shadows;
+        mesh.frustumCulled = false; // instances move far from the geometry's own bounds
+        mesh.count = 0;
+        const rotation = new Quaternion(...shape.rotation);
+        if (shape.kind === 'capsuleZ') rotation.multiply(new Quaternion().setFromAxisAngle(new Vector3(1, 0, 0), Math.PI / 2));
+        const local = new Matrix4().compose(new Vector3(...shape.offset), rotation, this.unit);
+        const side = name === 'pelvis' ? 'pelvis' : name.startsWith('left') ? 'left' : 'right';
+        this.slots.push({ body, mesh, local, side });
+        this.object.add(mesh);
+      }
+    });
+  }
+
+  /** Walkers drawn (the first `n` instances). */
+  get count(): number {
+    return this.shown;
+  }
+
+  set count(n: number) {
+    this.shown = Math.max(0, Math.min(this.capacity, n));
+    for (const slot of this.slots) slot.mesh.count = this.shown;
+  }
+
+  /** Walker i's colours: its pelvis (telling walkers apart), its legs as the view's walker's. */
+  setColours(i: number, pelvis: number): void {
+    for (const slot of this.slots) {
+      this.colour.setHex(slot.side === 'pelvis' ? pelvis : SIDE_COLOURS[slot.side]);
+      slot.mesh.setColorAt(i, this.colour);
+      if (slot.mesh.instanceColor) slot.mesh.instanceColor.needsUpdate = true;
+    }
+  }
+
+  /** Places walker i from a pose frame starting at `at` in `poses`, moved by `shiftX` m (a lane). */
+  place(i: number, poses: ArrayLike<number>, at: number, shiftX = 0): void {
+    for (const slot of this.slots) {
+      const b = at + slot.body * POSE_STRIDE;
+      this.position.set(poses[b]! + shiftX, poses[b + 1]!, poses[b + 2]!);
+      this.rotation.set(poses[b + 3]!, poses[b + 4]!, poses[b + 5]!, poses[b + 6]!);
+      this.bodyMatrix.compose(this.position, this.rotation, this.unit);
+      slot.mesh.setMatrixAt(i, this.matrix.multiplyMatrices(this.bodyMatrix, slot.local));
+    }
+  }
+
+  /** Hands the placed instances to the GPU (once per frame, after place()). */
+  commit(): void {
+    for (const slot of this.slots) slot.mesh.instanceMatrix.needsUpdate = true;
+  }
+
+  dispose(): void {
+    disposeSceneResources(this.object);
+    this.object.removeFromParent();
+  }
+}
+
+/** Floats in one walker's pose frame. */
+export const FRAME_FLOATS = POSE_BODIES * POSE_STRIDE;
+
+function shapeGeometry(shape: ShapePlacement): BufferGeometry {
+  return shape.kind === 'sphere'
+    ? new SphereGeometry(shape.radius, 16, 12)
+    : new CapsuleGeometry(shape.radius, shape.segment, 6, 14);
+}

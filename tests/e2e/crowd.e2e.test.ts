@@ -1,0 +1,140 @@
+// The population view, the race and the video recorder on the built page in headless Chromium.
+// Read back from the page: the walkers drawn, the contacts between raced humanoids, the video's bytes
+// and duration. Nothing here asserts a timing (shared, slow machine).
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { BrowserContext, Page } from 'playwright-core';
+import { canvasColourCount, recordErrors, useThesisGa } from './browser.ts';
+import { useBuiltPage } from './built-page.ts';
+
+const WAIT = { timeout: 150_000 };
+
+const built = useBuiltPage();
+
+async function openPage(context: BrowserContext): Promise<{ page: Page; errors: string[] }> {
+  const page = await context.newPage();
+  const errors = recordErrors(page);
+  await page.goto(built.server.url);
+  await page.waitForFunction(`document.querySelector('#walker-fitness')?.dataset.current === 'true'`, null, WAIT);
+  return { page, errors };
+}
+
+/** Ticks exactly the race's walkers named (their labels' text), after opening the race panel. */
+async function chooseRacers(page: Page, names: string[]): Promise<void> {
+  await page.click('#race-panel summary');
+  await page.waitForFunction(`document.querySelectorAll('#race-walkers input').length > 1`, null, WAIT);
+  const labels = page.locator('#race-walkers label');
+  for (let i = 0; i < (await labels.count()); i++) {
+    const label = labels.nth(i);
+    const name = (await label.textContent())!.trim();
+    await label.locator('input').setChecked(names.includes(name));
+  }
+}
+
+describe('the crowd: population, race, video', () => {
+  let context: BrowserContext;
+  beforeAll(async () => {
+    context = await built.browser.newContext({ viewport: { width: 1366, height: 768 } });
+  });
+  afterAll(() => context?.close());
+
+  it('draws one walker per individual of the generation, the best among them', async () => {
+    const { page, errors } = await openPage(context);
+    await page.selectOption('#type', '3');
+    await useThesisGa(page);
+    await page.fill('#population', '7');
+    await page.fill('#seconds', '1');
+    await page.setChecked('#population-toggle', true);
+    await page.click('#start');
+    await page.waitForFunction(`Number(document.querySelector('#view')?.dataset.populationGeneration) >= 2`, null, WAIT);
+    expect(await page.getAttribute('#view', 'data-ghosts')).toBe('7');
+    expect(await page.textContent('#population-status')).toMatch(/^Generation \d+: 7 walkers, the best opaque \(F \d\.\d{3}\)\.$/);
+    await page.click('#start'); // pause
+    expect(await canvasColourCount(page)).toBeGreaterThan(20);
+    // Off: the view's own walker again, and no ghosts.
+    await page.setChecked('#population-toggle', false);
+    expect(await page.getAttribute('#view', 'data-ghosts')).toBeNull();
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
+  it('races two walkers in one lane with collisions: contacts between them, none with collisions off', async () => {
+    const { page, errors } = await openPage(context);
+    // The gallery's best walker starts behind the thesis's type 3, which stumbles and falls in its way.
+    await chooseRacers(page, ["Walker, thesis's knee (type 6)", 'Thesis type 3']);
+    await page.selectOption('#race-lanes', 'one-lane');
+    await page.click('#race-start');
+    await page.waitForFunction(`document.querySelector('#view')?.dataset.raceWalkers === '2'`, null, WAIT);
+    await page.waitForFunction(
+      `(() => { const d = document.querySelector('#view').dataset; return Number(d.raceContacts) > 0 && Number(d.raceTime) > 1; })()`,
+      null,
+      WAIT,
+    );
+    expect(await page.textContent('#race-status')).toMatch(/^2 walkers in one world at 1\/120 s, in one lane, collisions between them on\./);
+    expect(await page.locator('#race-standings li').count()).toBe(2);
+    expect(await canvasColourCount(page)).toBeGreaterThan(20);
+    await page.click('#race-start'); // stop
+    expect(await page.getAttribute('#view', 'data-race-walkers')).toBeNull();
+
+    await page.setChecked('#race-collide', false);
+    await page.click('#race-start');
+    await page.waitForFunction(`Number(document.querySelector('#view')?.dataset.raceTime) >= 6`, null, WAIT);
+    expect(await page.getAttribute('#view', 'data-race-contacts')).toBe('0');
+    await page.click('#race-start');
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
+  it('records the replay as a WebM file that is not empty and plays', async () => {
+    const { page, errors } = await openPage(context);
+    await page.fill('#replay-seconds', '2');
+    await page.dispatchEvent('#replay-seconds', 'change');
+    await page.waitForFunction(`document.querySelector('#walker-fitness')?.dataset.current === 'true'`, null, WAIT);
+    await page.waitForFunction(`Number(document.querySelector('#scrub')?.max) <= 2.01`, null, WAIT);
+    const download = page.waitForEvent('download', WAIT);
+    await page.click('#record');
+    await page.waitForFunction(`/^Recording the replay: /.test(document.querySelector('#record-status').textContent)`, null, WAIT);
+    await page.waitForSelector('#record-link:not([hidden])', WAIT);
+    expect((await download).suggestedFilename()).toBe('walker.webm');
+    const video = await page.evaluate(`(async () => {
+      const href = document.querySelector('#record-link').href;
+      const blob = await (await fetch(href)).blob();
+      const video = document.createElement('video');
+      video.muted = true;
+      video.src = href;
+      document.body.append(video);
+      await new Promise((resolve, reject) => { video.onloadedmetadata = resolve; video.onerror = () => reject(new Error('the video did not load')); });
+      // Chrome's MediaRecorder writes no duration into the WebM: it reads Infinity until a seek past the end.
+      if (!Number.isFinite(video.duration)) {
+        video.currentTime = 1e9;
+        await new Promise((resolve) => { video.ondurationchange = () => Number.isFinite(video.duration) && resolve(); });
+        video.currentTime = 0;
+      }
+      await video.play();
+      await new Promise((resolve) => { video.ontimeupdate = () => video.currentTime > 0.1 && resolve(); });
+      video.pause();
+      return { bytes: blob.size, type: blob.type, duration: video.duration, width: video.videoWidth, played: video.currentTime };
+    })()`);
+    const { bytes, type, duration, width, played } = video as Record<string, number | string>;
+    expect(type).toBe('video/webm');
+    expect(bytes).toBeGreaterThan(1000);
+    expect(duration).toBeGreaterThan(0.5);
+    expect(width).toBeGreaterThan(0);
+    expect(played).toBeGreaterThan(0.1);
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
+  it('says clearly why it cannot record where MediaRecorder is missing', async () => {
+    const page = await context.newPage();
+    const errors = recordErrors(page);
+    await page.addInitScript('delete window.MediaRecorder');
+    await page.goto(built.server.url);
+    await page.waitForFunction(`document.querySelector('#walker-fitness')?.dataset.current === 'true'`, null, WAIT);
+    await page.click('#record');
+    expect(await page.textContent('#record-status')).toBe('Cannot record: this browser has no MediaRecorder, so it cannot record video.');
+    expect(await page.textContent('#notices')).toContain('Cannot record a video');
+    expect(await page.textContent('#record')).toBe('Record video');
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+});
