@@ -3,6 +3,7 @@
 // calls. Rendering only; poses come as the physics' frames (POSE_BODIES × POSE_STRIDE floats).
 import {
   CapsuleGeometry,
+  MeshLambertMaterial,
   Color,
   DynamicDrawUsage,
   Group,
@@ -21,6 +22,9 @@ export interface FigureStyle {
   /** 1: opaque; below: translucent (drawn without writing depth, so ghosts show through each other). */
   opacity: number;
   shadows: boolean;
+  /** Fewer triangles and a simpler shading model (Lambert): for crowds of ghosts, which a CPU
+   *  rasteriser (no GPU) draws dearly. */
+  light?: boolean;
 }
 
 /** The walker's colours (as the view's own walker): left side blue, right orange. */
@@ -49,16 +53,12 @@ export class WalkerFigures {
     readonly capacity: number,
     style: FigureStyle,
   ) {
-    const material = new MeshStandardMaterial({
-      color: 0xffffff,
-      roughness: 0.55,
-      transparent: style.opacity < 1,
-      opacity: style.opacity,
-      depthWrite: style.opacity >= 1,
-    });
+    const look = { color: 0xffffff, transparent: style.opacity < 1, opacity: style.opacity, depthWrite: style.opacity >= 1 };
+    const material = style.light ? new MeshLambertMaterial(look) : new MeshStandardMaterial({ ...look, roughness: 0.55 });
+    const detail = style.light ? 0.5 : 1;
     POSE_BODY_ORDER.forEach((name, body) => {
       for (const shape of BODY_SHAPES[name]) {
-        const mesh = new InstancedMesh(shapeGeometry(shape), material, capacity);
+        const mesh = new InstancedMesh(shapeGeometry(shape, detail), material, capacity);
         mesh.instanceMatrix.setUsage(DynamicDrawUsage);
         mesh.castShadow = style.shadows;
         mesh.receiveShadow = style.shadows;
@@ -118,8 +118,10 @@ export class WalkerFigures {
 /** Floats in one walker's pose frame. */
 export const FRAME_FLOATS = POSE_BODIES * POSE_STRIDE;
 
-function shapeGeometry(shape: ShapePlacement): BufferGeometry {
+/** A shape's mesh; `detail` scales its segments (1: as the view's own walker's, a little coarser). */
+function shapeGeometry(shape: ShapePlacement, detail: number): BufferGeometry {
+  const n = (segments: number) => Math.max(3, Math.round(segments * detail));
   return shape.kind === 'sphere'
-    ? new SphereGeometry(shape.radius, 16, 12)
-    : new CapsuleGeometry(shape.radius, shape.segment, 6, 14);
+    ? new SphereGeometry(shape.radius, n(16), n(12))
+    : new CapsuleGeometry(shape.radius, shape.segment, n(6), n(14));
 }

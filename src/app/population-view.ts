@@ -38,7 +38,7 @@ export interface PopulationSink {
 
 export class PopulationView implements ViewLayer, PopulationSink {
   readonly object = new Group();
-  private ghosts = new WalkerFigures(0, { opacity: GHOST_OPACITY, shadows: false });
+  private ghosts = new WalkerFigures(0, { opacity: GHOST_OPACITY, shadows: false, light: true });
   private readonly best = new WalkerFigures(1, { opacity: 1, shadows: true });
   private shown: Shown | null = null;
   private time = 0;
@@ -112,6 +112,7 @@ export class PopulationView implements ViewLayer, PopulationSink {
       this.ghosts = new WalkerFigures(Math.min(MAX_GHOSTS, Math.max(ghosts.length, 2 * this.ghosts.capacity)), {
         opacity: GHOST_OPACITY,
         shadows: false,
+        light: true,
       });
       this.object.add(this.ghosts.object);
     }

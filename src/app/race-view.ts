@@ -138,6 +138,7 @@ export class RaceView implements ViewLayer {
   }
 
   stop(): void {
+    if (this.race) byId('race-clock').textContent += ` Stopped at ${this.race.time.toFixed(1)} s.`;
     this.race?.destroy();
     this.race = null;
     this.figures.count = 0;
@@ -196,6 +197,6 @@ export class RaceView implements ViewLayer {
     );
     const finished = race.time >= RACE_SECONDS ? ` Finished (${RACE_SECONDS} s).` : '';
     byId('race-clock').textContent =
-      `${race.time.toFixed(1)} s · contacts between walkers: ${race.contactsBetweenHumanoids}.${finished}`;
+      `${race.time.toFixed(1)} s · contact points between walkers: ${race.touching} now, ${race.contactsBetweenHumanoids} summed over the steps.${finished}`;
   }
 }

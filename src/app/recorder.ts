@@ -33,6 +33,7 @@ export class VideoRecorder {
   private readonly button = byId<HTMLButtonElement>('record');
   private readonly status = byId('record-status');
   private readonly link = byId<HTMLAnchorElement>('record-link');
+  private readonly progress = byId<HTMLProgressElement>('record-progress');
 
   constructor(
     private readonly view: WalkerView,
@@ -76,17 +77,21 @@ export class VideoRecorder {
       if (live) {
         const seconds = (performance.now() - started) / 1000;
         this.status.textContent = `Recording ${seconds.toFixed(1)} s (at most ${MAX_LIVE_SECONDS} s)…`;
+        this.progress.value = Math.min(1, seconds / MAX_LIVE_SECONDS);
         if (seconds >= MAX_LIVE_SECONDS) this.stop();
         return;
       }
       const { time, duration } = this.view.replay;
       this.status.textContent = `Recording the replay: ${Math.min(time, duration).toFixed(1)} of ${duration.toFixed(1)} s (${Math.round((100 * Math.min(time, duration)) / Math.max(duration, 1e-9))} %)…`;
       this.status.dataset.progress = String(Math.min(1, time / Math.max(duration, 1e-9)));
+      this.progress.value = Math.min(1, time / Math.max(duration, 1e-9));
       // The end, or the replay started over (a seek, another walker).
       if (time >= duration || time < last) this.stop();
       last = time;
     }, PROGRESS_MS);
     recorder.start(1000);
+    this.progress.value = 0;
+    this.progress.hidden = false;
     this.button.textContent = 'Stop recording';
     this.status.textContent = 'Recording…';
     this.notices.clear('record');
@@ -98,6 +103,7 @@ export class VideoRecorder {
     if (this.recorder?.state === 'recording') this.recorder.stop();
     this.recorder = null;
     this.button.textContent = 'Record video';
+    this.progress.hidden = true;
   }
 
   private finish(chunks: Blob[], mimeType: string): void {

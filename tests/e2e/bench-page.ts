@@ -1,7 +1,7 @@
 // npm run bench:page — the built page in headless Chromium: frame times while every worker evolves
 // (requestAnimationFrame deltas) and the latency from a slider move to the new walk on screen,
 // with the evolution running and paused. Prints the figures; asserts nothing (shared machine).
-//   tsx tests/e2e/bench-page.ts [--seconds 15] [--moves 12]
+//   tsx tests/e2e/bench-page.ts [--seconds 15] [--moves 12] [--crowd-only]
 import { fileURLToPath } from 'node:url';
 import { parseArgs } from 'node:util';
 import type { Page } from 'playwright-core';
@@ -9,7 +9,11 @@ import { launchChromium } from './browser.ts';
 import { serveStatic } from './static-server.ts';
 
 const { values } = parseArgs({
-  options: { seconds: { type: 'string', default: '15' }, moves: { type: 'string', default: '12' } },
+  options: {
+    seconds: { type: 'string', default: '15' },
+    moves: { type: 'string', default: '12' },
+    'crowd-only': { type: 'boolean', default: false },
+  },
 });
 const FRAME_SECONDS = Number(values.seconds);
 const MOVES = Number(values.moves);
@@ -84,6 +88,79 @@ async function sliderLatencies(page: Page, moves: number): Promise<{ fitness: nu
   return { fitness, walk };
 }
 
+// --- The population view and the race (src/app/population-view.ts, race-view.ts). ---
+
+function generationOf(page: Page): Promise<number> {
+  return page.getAttribute('#status', 'data-generation').then(Number);
+}
+
+/** Frame times over `seconds` and the generations evaluated meanwhile, with the wall time. */
+async function evolvingWindow(
+  page: Page,
+  seconds: number,
+): Promise<{ deltas: number[]; longTasks: number[]; generations: number; minutes: number }> {
+  const before = await generationOf(page);
+  const started = performance.now();
+  const frames = await frameDeltas(page, seconds);
+  return { ...frames, generations: (await generationOf(page)) - before, minutes: (performance.now() - started) / 60_000 };
+}
+
+/** Windows per condition, alternated (off, on, off, on, …) so that the machine's changing load
+ *  falls on both alike. */
+const CROWD_WINDOWS = 3;
+
+/** Frame times while evolving with the population view off and on, alternated (with the evolution's
+ *  rate in each: what recording and drawing the population costs it), then while three gallery
+ *  walkers race. */
+async function crowdFigures(page: Page): Promise<void> {
+  await page.click('#start');
+  await page.waitForFunction(`document.querySelector('#status')?.dataset.state === 'running'`, null, WAIT);
+  await page.waitForTimeout(2000);
+  const seconds = FRAME_SECONDS / CROWD_WINDOWS;
+  const joined = {
+    off: { deltas: [] as number[], longTasks: [] as number[], generations: 0, minutes: 0 },
+    on: { deltas: [] as number[], longTasks: [] as number[], generations: 0, minutes: 0 },
+  };
+  let ghosts: string | null = null;
+  for (let w = 0; w < 2 * CROWD_WINDOWS; w++) {
+    const on = w % 2 === 1;
+    await page.setChecked('#population-toggle', on);
+    if (on) await page.waitForFunction(`document.querySelector('#view')?.dataset.ghosts !== undefined`, null, WAIT);
+    const window = await evolvingWindow(page, seconds);
+    if (on) ghosts = await page.getAttribute('#view', 'data-ghosts');
+    const into = joined[on ? 'on' : 'off'];
+    into.deltas.push(...window.deltas);
+    into.longTasks.push(...window.longTasks);
+    into.generations += window.generations;
+    into.minutes += window.minutes;
+  }
+  await page.setChecked('#population-toggle', false);
+  const total = seconds * CROWD_WINDOWS;
+  console.log(`frame time, evolving, population off: ${frameSummary(joined.off, total)}`);
+  console.log(`frame time, evolving, population on:  ${frameSummary(joined.on, total)} (${ghosts} walkers drawn)`);
+  const rate = (x: { generations: number; minutes: number }) => (x.generations / x.minutes).toFixed(1);
+  console.log(
+    `generations/min while evolving, population off · on: ${rate(joined.off)} · ${rate(joined.on)} (${CROWD_WINDOWS} alternated windows of ${seconds.toFixed(0)} s each)`,
+  );
+  await page.click('#start');
+  await page.waitForFunction(`document.querySelector('#status')?.dataset.state === 'paused'`, null, WAIT);
+
+  // The race's default: the gallery's first three walkers in one lane, collisions on.
+  await page.click('#race-panel summary');
+  await page.waitForFunction(`document.querySelectorAll('#race-walkers input').length > 1`, null, WAIT);
+  await page.click('#race-start');
+  await page.waitForFunction(`document.querySelector('#view')?.dataset.raceWalkers !== undefined`, null, WAIT);
+  await page.waitForTimeout(1000);
+  const raceBefore = Number(await page.getAttribute('#view', 'data-race-time'));
+  const raceFrames = await frameDeltas(page, FRAME_SECONDS);
+  const raced = Number(await page.getAttribute('#view', 'data-race-time')) - raceBefore;
+  console.log(
+    `frame time, racing (${await page.getAttribute('#view', 'data-race-walkers')} walkers, evolution paused): ${frameSummary(raceFrames, FRAME_SECONDS)}`,
+  );
+  console.log(`  race: ${raced.toFixed(1)} simulated s in ${FRAME_SECONDS} s (about; the standings update every 0.25 s)`);
+  await page.click('#race-start');
+}
+
 const server = await serveStatic(fileURLToPath(new URL('../../dist/', import.meta.url)), '/walker/');
 const browser = await launchChromium();
 try {
@@ -92,6 +169,14 @@ try {
   await page.waitForFunction(`document.querySelector('#walker-fitness')?.dataset.current === 'true'`, null, WAIT);
   const workers = await page.evaluate('navigator.hardwareConcurrency');
   console.log(`Chromium headless (SwiftShader WebGL), ${workers} logical cores, viewport 1366×768`);
+
+  if (values['crowd-only']) {
+    await page.selectOption('#type', '3');
+    await crowdFigures(page);
+    await browser.close();
+    await server.close();
+    process.exit(0);
+  }
 
   const idleSeconds = Math.min(5, FRAME_SECONDS);
   const idleFrames = await frameDeltas(page, idleSeconds);
@@ -118,6 +203,7 @@ try {
   console.log(`slider → new F,    evolution paused:  ${summary(paused.fitness)}`);
   console.log(`slider → new walk, evolution paused:  ${summary(paused.walk)}`);
   console.log(`3D view resolution scale at the end: ${(await page.getAttribute('#view', 'data-resolution-scale')) ?? '1'}`);
+  await crowdFigures(page);
 } finally {
   await browser.close();
   await server.close();

@@ -47,7 +47,9 @@ describe('the crowd: population, race, video', () => {
     await page.click('#start');
     await page.waitForFunction(`Number(document.querySelector('#view')?.dataset.populationGeneration) >= 2`, null, WAIT);
     expect(await page.getAttribute('#view', 'data-ghosts')).toBe('7');
-    expect(await page.textContent('#population-status')).toMatch(/^Generation \d+: 7 walkers, the best opaque \(F \d\.\d{3}\)\.$/);
+    expect(await page.textContent('#population-status')).toMatch(
+      /^Generation \d+: 7 walkers, the best opaque \(F \d\.\d{3}\)\.$/,
+    );
     await page.click('#start'); // pause
     expect(await canvasColourCount(page)).toBeGreaterThan(20);
     // Off: the view's own walker again, and no ghosts.
@@ -69,7 +71,9 @@ describe('the crowd: population, race, video', () => {
       null,
       WAIT,
     );
-    expect(await page.textContent('#race-status')).toMatch(/^2 walkers in one world at 1\/120 s, in one lane, collisions between them on\./);
+    expect(await page.textContent('#race-status')).toMatch(
+      /^2 walkers in one world at 1\/120 s, in one lane, collisions between them on\./,
+    );
     expect(await page.locator('#race-standings li').count()).toBe(2);
     expect(await canvasColourCount(page)).toBeGreaterThan(20);
     await page.click('#race-start'); // stop
@@ -92,7 +96,11 @@ describe('the crowd: population, race, video', () => {
     await page.waitForFunction(`Number(document.querySelector('#scrub')?.max) <= 2.01`, null, WAIT);
     const download = page.waitForEvent('download', WAIT);
     await page.click('#record');
-    await page.waitForFunction(`/^Recording the replay: /.test(document.querySelector('#record-status').textContent)`, null, WAIT);
+    await page.waitForFunction(
+      `/^Recording the replay: /.test(document.querySelector('#record-status').textContent)`,
+      null,
+      WAIT,
+    );
     await page.waitForSelector('#record-link:not([hidden])', WAIT);
     expect((await download).suggestedFilename()).toBe('walker.webm');
     const video = await page.evaluate(`(async () => {
@@ -131,7 +139,9 @@ describe('the crowd: population, race, video', () => {
     await page.goto(built.server.url);
     await page.waitForFunction(`document.querySelector('#walker-fitness')?.dataset.current === 'true'`, null, WAIT);
     await page.click('#record');
-    expect(await page.textContent('#record-status')).toBe('Cannot record: this browser has no MediaRecorder, so it cannot record video.');
+    expect(await page.textContent('#record-status')).toBe(
+      'Cannot record: this browser has no MediaRecorder, so it cannot record video.',
+    );
     expect(await page.textContent('#notices')).toContain('Cannot record a video');
     expect(await page.textContent('#record')).toBe('Record video');
     expect(errors).toEqual([]);
