@@ -3,7 +3,7 @@
 // calls. Rendering only; poses come as the physics' frames (POSE_BODIES × POSE_STRIDE floats).
 import {
   CapsuleGeometry,
-  MeshLambertMaterial,
+  MeshBasicMaterial,
   Color,
   DynamicDrawUsage,
   Group,
@@ -22,8 +22,8 @@ export interface FigureStyle {
   /** 1: opaque; below: translucent (drawn without writing depth, so ghosts show through each other). */
   opacity: number;
   shadows: boolean;
-  /** Fewer triangles and a simpler shading model (Lambert): for crowds of ghosts, which a CPU
-   *  rasteriser (no GPU) draws dearly. */
+  /** Fewer triangles and no lighting (flat colours): for crowds of ghosts, which a CPU rasteriser
+   *  (no GPU) draws dearly. */
   light?: boolean;
 }
 
@@ -54,7 +54,7 @@ export class WalkerFigures {
     style: FigureStyle,
   ) {
     const look = { color: 0xffffff, transparent: style.opacity < 1, opacity: style.opacity, depthWrite: style.opacity >= 1 };
-    const material = style.light ? new MeshLambertMaterial(look) : new MeshStandardMaterial({ ...look, roughness: 0.55 });
+    const material = style.light ? new MeshBasicMaterial(look) : new MeshStandardMaterial({ ...look, roughness: 0.55 });
     const detail = style.light ? 0.5 : 1;
     POSE_BODY_ORDER.forEach((name, body) => {
       for (const shape of BODY_SHAPES[name]) {

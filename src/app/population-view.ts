@@ -38,6 +38,7 @@ export interface PopulationSink {
 
 export class PopulationView implements ViewLayer, PopulationSink {
   readonly object = new Group();
+  readonly sparing = true;
   private ghosts = new WalkerFigures(0, { opacity: GHOST_OPACITY, shadows: false, light: true });
   private readonly best = new WalkerFigures(1, { opacity: 1, shadows: true });
   private shown: Shown | null = null;

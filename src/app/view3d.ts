@@ -68,6 +68,9 @@ const RESOLUTION_SCALES = [1, 0.75, 0.5] as const;
 /** Frames slower than this (median over a window), ms, lower the resolution one step. */
 const SLOW_FRAME_MS = 30;
 const FRAME_WINDOW = 45;
+/** Frames per second of a sparing layer on a CPU rasteriser (chosen: the population's ghosts stay
+ *  readable; measured in README "The population, the race and the video"). */
+const SPARING_FPS = 10;
 
 export interface ViewOptions {
   /** Lower the resolution while frames are slow (a CPU rasteriser); off for full-quality captures. */
@@ -79,6 +82,9 @@ export interface ViewOptions {
 export interface ViewLayer {
   readonly object: Object3D;
   readonly active: boolean;
+  /** Drawn at most SPARING_FPS on a CPU rasteriser, where each frame of it takes main-thread time
+   *  that the evolution's workers wait on (their answers are handled between frames). */
+  readonly sparing?: boolean;
   /** Called on every frame while active, with the real time since the last frame, s; returns the
    *  point the camera follows. */
   update(elapsedSeconds: number): Vector3;
@@ -252,6 +258,8 @@ export class WalkerView {
   private readonly animate = (now: number): void => {
     if (this.disposed) return;
     this.frameRequest = requestAnimationFrame(this.animate);
+    const layer = this.layers.find((l) => l.active);
+    if (layer?.sparing && this.software && this.lastFrame !== null && now - this.lastFrame < 1000 / SPARING_FPS - 1) return;
     if (this.lastFrame !== null) this.adaptResolution(now - this.lastFrame);
     const elapsed = this.lastFrame === null ? 0 : Math.min(0.1, (now - this.lastFrame) / 1000);
     this.lastFrame = now;
@@ -261,7 +269,6 @@ export class WalkerView {
       // Hold the last frame a moment, then start over.
       if (clock.time > clock.duration + 1) clock.time = 0;
     }
-    const layer = this.layers.find((l) => l.active);
     for (const l of this.layers) l.object.visible = l === layer;
     for (const body of this.bodies) body.visible = !layer;
     if (layer) this.follow(layer.update(elapsed));
