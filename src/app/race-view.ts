@@ -155,14 +155,16 @@ export class RaceView implements ViewLayer {
     }
     if (race.time >= RACE_SECONDS) this.accumulator = 0;
     race.bodyPoses(this.poses);
-    this.focus.set(0, 0, 0);
+    // The camera follows the leader, level with the middle of the field (as a race is filmed).
+    let leader = 0;
+    let middleX = 0;
     for (let i = 0; i < race.size; i++) {
-      this.figures.place(i, this.poses, i * FRAME_FLOATS);
       const at = i * FRAME_FLOATS;
-      this.focus.x += this.poses[at]! / race.size;
-      this.focus.y += this.poses[at + 1]! / race.size;
-      this.focus.z += this.poses[at + 2]! / race.size;
+      this.figures.place(i, this.poses, at);
+      middleX += this.poses[at]! / race.size;
+      if (this.poses[at + 2]! > this.poses[leader * FRAME_FLOATS + 2]!) leader = i;
     }
+    this.focus.set(middleX, this.poses[leader * FRAME_FLOATS + 1]!, this.poses[leader * FRAME_FLOATS + 2]!);
     this.figures.commit();
     const now = performance.now();
     if (now - this.lastStandings > STANDINGS_MS) {
