@@ -3,14 +3,14 @@
 // type, checking genes against it, drawing and clamping them, and turning them into a controller.
 
 import { GENE_RANGE_TOLERANCE } from './constants.ts';
-import type { WalkerController } from './controllers/controller.ts';
+import type { RetunableController } from './controllers/controller.ts';
 import { decodePeriodic, type DecodedGenome } from './controllers/periodic.ts';
 import { INDIVIDUAL_TYPE_TABLE, type IndividualTypeSpec } from './individual-types.ts';
 import type { Random } from './random.ts';
 import { INDIVIDUAL_TYPES } from './types.ts';
 import type { IndividualType, PhaseMode } from './types.ts';
 
-export type { GeneSpec, Segment, SegmentName, WalkerController } from './controllers/controller.ts';
+export type { GeneSpec, RetunableController, Segment, SegmentName, WalkerController } from './controllers/controller.ts';
 export type { DecodedGenome } from './controllers/periodic.ts';
 
 /** A genome, an individual type or a gene is not what the model accepts; the message says why, in one line. */
@@ -122,9 +122,10 @@ export function decodeGenome(type: IndividualType, genes: readonly unknown[]): D
 
 /**
  * The controller of any type, from its entry in src/core/individual-types.ts: the thesis's periodic
- * actuators (1–5) or a state machine (6, 7).
+ * actuators (1–5) or a state machine (6, 7). It takes new genes mid-walk with `retune` (checked by
+ * the caller with validateGenes).
  * @throws GenomeError if the genes are invalid.
  */
-export function createWalkerController(type: IndividualType, genes: readonly unknown[], phaseMode: PhaseMode): WalkerController {
+export function createWalkerController(type: IndividualType, genes: readonly unknown[], phaseMode: PhaseMode): RetunableController {
   return typeInfo(type).createController(validateGenes(type, genes), phaseMode);
 }

@@ -4,7 +4,7 @@
 // compiler and tests/core/genome.test.ts check that they agree): the genome, the page, the CLI and
 // the optimisers read everything else from this table.
 import { BALANCE_GENES, createBalanceController, decodeBalance } from './controllers/balance.ts';
-import type { GeneSpec, WalkerController } from './controllers/controller.ts';
+import type { GeneSpec, RetunableController } from './controllers/controller.ts';
 import { createPeriodicController, decodePeriodic, periodicGenes } from './controllers/periodic.ts';
 import { STATE_MACHINE_GENES, createStateMachineController, decodeStateMachine } from './controllers/state-machine.ts';
 import type { OptimizerKind } from './optimizers/optimizer.ts';
@@ -31,8 +31,9 @@ export interface IndividualTypeSpec {
    *  README "Joint limits": worst 0.034 rad at 1/100 s, 0.058 at 1/80 s); 1/120 s for the PD
    *  controllers, tuned there. */
   readonly simulation: Readonly<Partial<SimulationSettings>>;
-  /** The controller for genes already checked against `genes` (see validateGenes). */
-  createController(genes: readonly number[], phaseMode: PhaseMode): WalkerController;
+  /** The controller for genes already checked against `genes` (see validateGenes); it takes new
+   *  genes of the type mid-walk (`retune`) without restarting. */
+  createController(genes: readonly number[], phaseMode: PhaseMode): RetunableController;
 }
 
 const ACTUATOR_LABELS: Record<ActuatorKind, string> = {
@@ -57,8 +58,12 @@ function periodicType(type: IndividualType, actuator: ActuatorKind, hasStartFunc
     genes: periodicGenes(actuator, hasStartFunction),
     optimizer: 'ga',
     simulation: { dt: 1 / 100 },
-    createController: (genes, phaseMode) =>
-      createPeriodicController(decodePeriodic(type, actuator, hasStartFunction, genes), phaseMode),
+    createController: (genes, phaseMode) => {
+      const controller = createPeriodicController(decodePeriodic(type, actuator, hasStartFunction, genes), phaseMode);
+      return Object.assign(controller, {
+        retune: (next: readonly number[]) => controller.setGenome(decodePeriodic(type, actuator, hasStartFunction, next)),
+      });
+    },
   });
 }
 
@@ -77,7 +82,10 @@ export const INDIVIDUAL_TYPE_TABLE: Readonly<Record<IndividualType, IndividualTy
     optimizer: 'cmaes',
     simulation: { dt: 1 / 120 },
     // The phase offset is the thesis's periodic notion: the state machine switches legs at touch-down.
-    createController: (genes) => createStateMachineController(decodeStateMachine(genes)),
+    createController: (genes) => {
+      const controller = createStateMachineController(decodeStateMachine(genes));
+      return Object.assign(controller, { retune: (next: readonly number[]) => controller.setParams(decodeStateMachine(next)) });
+    },
   }),
   7: frozen({
     type: 7,
@@ -88,6 +96,9 @@ export const INDIVIDUAL_TYPE_TABLE: Readonly<Record<IndividualType, IndividualTy
     optimizer: 'cmaes',
     // Made for a pelvis that turns, internal torques and knees that bend one way.
     simulation: { dt: 1 / 120, pelvis: 'free', torqueMode: 'joint', knee: 'anatomical' },
-    createController: (genes) => createBalanceController(decodeBalance(genes)),
+    createController: (genes) => {
+      const controller = createBalanceController(decodeBalance(genes));
+      return Object.assign(controller, { retune: (next: readonly number[]) => controller.setParams(decodeBalance(next)) });
+    },
   }),
 });

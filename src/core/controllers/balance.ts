@@ -76,8 +76,12 @@ const clamp = (torque: number) => Math.max(-BALANCE_TORQUE_LIMIT, Math.min(BALAN
 /**
  * The controller: call torquesAt once per physics step, in order, with the state at the step's
  * start. Its torques are meant for joint mode (each acts on the child, its opposite on the parent).
+ * `setParams` swaps the parameters and keeps the stance leg, the time into the half-cycle, the
+ * feet's contact and the previous angles (for the rates).
  */
-export function createBalanceController(params: BalanceParams): WalkerController & { readonly phase: StancePhase } {
+export function createBalanceController(
+  params: BalanceParams,
+): WalkerController & { readonly phase: StancePhase; setParams(next: BalanceParams): void } {
   const torques: SegmentTorques = { leftThigh: 0, rightThigh: 0, leftShin: 0, rightShin: 0 };
   const stanceSwitch = createStanceSwitch(params.earlyDuration);
   const phase = stanceSwitch.phase;
@@ -86,6 +90,10 @@ export function createBalanceController(params: BalanceParams): WalkerController
 
   return {
     phase,
+    setParams(next: BalanceParams): void {
+      params = next;
+      stanceSwitch.setEarlyDuration(next.earlyDuration);
+    },
     torquesAt(t: number, state?: TraceSample): SegmentTorques {
       if (!state) return torques;
       const dt = lastT === null ? 0 : t - lastT;

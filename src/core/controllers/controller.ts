@@ -25,3 +25,10 @@ export interface WalkerController {
   /** Called once per physics step, in order. Returns a reused object: copy it before the next call. */
   torquesAt(t: number, state?: TraceSample): SegmentTorques;
 }
+
+/** A controller that takes new genes in the middle of a walk (the page's live mode). */
+export interface RetunableController extends WalkerController {
+  /** From the next torquesAt call on, torques come from `genes` (already checked, see validateGenes).
+   *  The controller's state carries on: nothing restarts (each controller says what it keeps). */
+  retune(genes: readonly number[]): void;
+}

@@ -164,6 +164,10 @@ export interface PeriodicController extends WalkerController {
    * call (no allocation on the physics step): read or copy it before the next call.
    */
   torquesAt(t: number): SegmentTorques;
+  /** Drives from the next call on with another genome of the same type. A periodic controller has
+   *  no state: its torques are a function of t since the start, so the new actuators act at the
+   *  same t (a new frequency jumps the phase ω·t with it). */
+  setGenome(genome: DecodedGenome): void;
 }
 
 /** The cyclic actuator as a function of time, its parameters bound once. */
@@ -196,19 +200,34 @@ function phaseOffsetOf(actuator: Actuator, phaseMode: PhaseMode): number {
  * actuator the shins likewise (t from the simulation start, not from 0.7 s; docs/MODEL.md §4).
  */
 export function createPeriodicController(genome: DecodedGenome, phaseMode: PhaseMode): PeriodicController {
-  const start = genome.startFunction;
-  const startFunctionEnd = start === null ? -Infinity : START_FUNCTION_DURATION;
-  const thighTorque = cyclicTorque(genome.thigh);
-  const shinTorque = cyclicTorque(genome.shin);
-  const phaseOffset = Object.freeze({
-    thigh: phaseOffsetOf(genome.thigh, phaseMode),
-    shin: phaseOffsetOf(genome.shin, phaseMode),
-  });
+  let decoded = genome;
+  let start = genome.startFunction;
+  let startFunctionEnd = 0;
+  let thighTorque = cyclicTorque(genome.thigh);
+  let shinTorque = cyclicTorque(genome.shin);
+  let phaseOffset = { thigh: 0, shin: 0 };
+  const bind = (next: DecodedGenome): void => {
+    decoded = next;
+    start = next.startFunction;
+    startFunctionEnd = start === null ? -Infinity : START_FUNCTION_DURATION;
+    thighTorque = cyclicTorque(next.thigh);
+    shinTorque = cyclicTorque(next.shin);
+    phaseOffset = Object.freeze({
+      thigh: phaseOffsetOf(next.thigh, phaseMode),
+      shin: phaseOffsetOf(next.shin, phaseMode),
+    });
+  };
+  bind(genome);
   const torques: SegmentTorques = { leftThigh: 0, rightThigh: 0, leftShin: 0, rightShin: 0 };
   return {
-    genome,
+    get genome() {
+      return decoded;
+    },
     phaseMode,
-    phaseOffset,
+    get phaseOffset() {
+      return phaseOffset;
+    },
+    setGenome: bind,
     torquesAt(t: number): SegmentTorques {
       if (t < startFunctionEnd) {
         const s = start!;

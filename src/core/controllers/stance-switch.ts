@@ -18,6 +18,7 @@ export interface StancePhase {
 
 /** Tracks the stance across steps; `update` returns 0 in the early part of the half-cycle, 1 after. */
 export function createStanceSwitch(earlyDuration: number) {
+  let early = earlyDuration;
   const phase: StancePhase = { stance: 'left', elapsed: 0, switches: 0 };
   // Contact with hysteresis, as the gait diagnostics read it; both feet start on the ground.
   const contact = { left: true, right: true };
@@ -36,12 +37,17 @@ export function createStanceSwitch(earlyDuration: number) {
       }
       phase.elapsed += dt;
       const swing = phase.stance === 'left' ? 'right' : 'left';
-      if ((phase.elapsed >= earlyDuration && touched[swing]) || phase.elapsed >= MAX_HALF_CYCLE) {
+      if ((phase.elapsed >= early && touched[swing]) || phase.elapsed >= MAX_HALF_CYCLE) {
         phase.stance = swing;
         phase.elapsed = 0;
         phase.switches++;
       }
-      return phase.elapsed >= earlyDuration ? 1 : 0;
+      return phase.elapsed >= early ? 1 : 0;
+    },
+    /** A new length of the half-cycle's early part, s, from the next update on (the current
+     *  half-cycle keeps its elapsed time, so it may pass into its late part at once). */
+    setEarlyDuration(seconds: number): void {
+      early = seconds;
     },
   };
 }

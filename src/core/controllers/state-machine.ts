@@ -76,11 +76,13 @@ function pd(kp: number, kd: number, target: number, angle: number, rate: number)
 
 /**
  * The controller: call torquesAt once per physics step, in order, with the state at the step's
- * start. It keeps its phase and the previous joint angles (for the PD rates) between calls.
+ * start. It keeps its phase and the previous joint angles (for the PD rates) between calls;
+ * `setParams` swaps the parameters and keeps both (the stance leg, the time into the half-cycle,
+ * the feet's contact and the rates carry on).
  */
 export function createStateMachineController(
   params: StateMachineParams,
-): WalkerController & { readonly phase: StateMachinePhase } {
+): WalkerController & { readonly phase: StateMachinePhase; setParams(next: StateMachineParams): void } {
   const torques: SegmentTorques = { leftThigh: 0, rightThigh: 0, leftShin: 0, rightShin: 0 };
   const stanceSwitch = createStanceSwitch(params.earlyDuration);
   const phase = stanceSwitch.phase;
@@ -89,6 +91,10 @@ export function createStateMachineController(
 
   return {
     phase,
+    setParams(next: StateMachineParams): void {
+      params = next;
+      stanceSwitch.setEarlyDuration(next.earlyDuration);
+    },
     torquesAt(t: number, state?: TraceSample): SegmentTorques {
       if (!state) return torques;
       const dt = lastT === null ? 0 : t - lastT;
