@@ -126,6 +126,10 @@ export function decodeGenome(type: IndividualType, genes: readonly unknown[]): D
  * the caller with validateGenes).
  * @throws GenomeError if the genes are invalid.
  */
-export function createWalkerController(type: IndividualType, genes: readonly unknown[], phaseMode: PhaseMode): RetunableController {
+export function createWalkerController(
+  type: IndividualType,
+  genes: readonly unknown[],
+  phaseMode: PhaseMode,
+): RetunableController {
   return typeInfo(type).createController(validateGenes(type, genes), phaseMode);
 }
