@@ -120,7 +120,9 @@ export class HumanoidWorld {
   private readonly torques: SegmentTorques = { leftThigh: 0, rightThigh: 0, leftShin: 0, rightShin: 0 };
   private readonly limited: LimitedJoint[] = [];
   /** The tilted ground's unit normal; null on level ground (y = 0). */
-  private readonly groundNormal: Point | null;
+  private groundNormal: Point | null;
+  /** The ground body (null without ground): setSlope replaces it. */
+  private groundBody: RigidBody | null = null;
   private readonly pushList: Push[];
   /** The five bodies in pose order (POSE_BODY_ORDER). */
   private readonly segments: Segment[];
@@ -152,7 +154,8 @@ export class HumanoidWorld {
     if (this.groundNormal) this.scratch.setValue(...this.groundNormal);
     else this.scratch.setValue(0, 1, 0);
     const groundShape = owner.own(new A.btStaticPlaneShape(this.scratch, 0));
-    if (options.ground ?? true) this.addBody(groundShape, 0, [0, 0, 0], [0, 0, 0], IDENTITY, CONTACT.groundFriction);
+    if (options.ground ?? true)
+      this.groundBody = this.addBody(groundShape, 0, [0, 0, 0], [0, 0, 0], IDENTITY, CONTACT.groundFriction);
 
     const { pelvis, thigh, shin, foot } = BODY;
     const pelvisShape = owner.own(new A.btSphereShape(pelvis.radius));
@@ -298,6 +301,31 @@ export class HumanoidWorld {
     }
   }
 
+  /** Simulated time, s (the substeps' sum). */
+  get time(): number {
+    return this.elapsed;
+  }
+
+  /** A push starting now (the coming step): `force` N along +Z (− backward) on the pelvis centre for
+   *  `duration` s, as a settings push at this time would be (the page's push buttons). */
+  pushNow(force: number, duration: number): void {
+    this.pushList.push({ time: this.elapsed, force, duration });
+  }
+
+  /** Tilts the ground now, degrees about X (+ rises along +Z, as the slope setting): the ground
+   *  plane is rebuilt through the origin; the humanoid stays where it is (the page's live tilt).
+   *  Each call keeps the old plane's ammo objects until destroy (a few per call). */
+  setSlope(degrees: number): void {
+    if (!this.groundBody) return;
+    this.world.removeRigidBody(this.groundBody);
+    this.bodies.splice(this.bodies.indexOf(this.groundBody), 1);
+    const slope = (degrees * Math.PI) / 180;
+    this.groundNormal = degrees === 0 ? null : [0, Math.cos(slope), -Math.sin(slope)];
+    this.scratch.setValue(...(this.groundNormal ?? [0, 1, 0]));
+    const shape = this.owner.own(new this.ammo.btStaticPlaneShape(this.scratch, 0));
+    this.groundBody = this.addBody(shape, 0, [0, 0, 0], [0, 0, 0], IDENTITY, CONTACT.groundFriction);
+  }
+
   /** One step of dt with the torques set and nothing else: no limit guard, no substeps, no reads.
    *  The floor the evaluator is measured against (npm run bench); the hips may overrun their limits. */
   stepUnguarded(): void {
@@ -379,6 +407,11 @@ export class HumanoidWorld {
     }
     // The pitch axis is −X.
     return PITCH_AXIS[0] * momentum;
+  }
+
+  /** The humanoid's mass, kg. */
+  get totalMass(): number {
+    return this.segments.reduce((total, s) => total + s.mass, 0);
   }
 
   /** Total linear momentum along Z (forward), kg·m/s. */
