@@ -59,7 +59,7 @@ export function bodyPose(poses: Float32Array, frame: number, body: number): { po
 }
 
 /** Number of frames in a poses array. */
-export function poseFrameCount(poses: Float32Array): number {
+export function poseFrameCount(poses: Float32Array | Float64Array): number {
   return Math.floor(poses.length / (POSE_BODIES * POSE_STRIDE));
 }
 

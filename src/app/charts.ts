@@ -22,6 +22,9 @@ Chart.defaults.font.size = 11;
 Chart.defaults.animation = false;
 
 type Point = { x: number; y: number };
+
+/** What the walker charts read of a trace sample (the live walker keeps only this). */
+export type ChartSample = Pick<TraceSample, 't' | 'pelvis' | 'pelvisVelocity' | 'torques'>;
 type LineChart = Chart<'line', Point[]>;
 
 const MODULE_COLOURS = { H: '#1f6fb2', V: '#d9730d', D: '#2e8540', S: '#8e44ad', PA: '#b3261e' } as const;
@@ -84,7 +87,7 @@ function markPoints(chart: LineChart): void {
   chart.canvas.dataset.points = String(count);
 }
 
-function thin(trace: readonly TraceSample[], value: (s: TraceSample) => number): Point[] {
+function thin(trace: readonly ChartSample[], value: (s: ChartSample) => number): Point[] {
   const every = Math.max(1, Math.ceil(trace.length / MAX_TRACE_POINTS));
   const points: Point[] = [];
   for (let i = 0; i < trace.length; i += every) points.push({ x: trace[i]!.t, y: value(trace[i]!) });
@@ -169,7 +172,7 @@ export class PageCharts {
   }
 
   /** Pelvis speed and height, and the four torques, of the walker on screen over its replay. */
-  showWalker(trace: readonly TraceSample[]): void {
+  showWalker(trace: readonly ChartSample[]): void {
     const [speed, height] = this.motion.data.datasets as ChartDataset<'line', Point[]>[];
     speed!.data = thin(trace, (s) => s.pelvisVelocity[2]);
     height!.data = thin(trace, (s) => s.pelvis[1]);

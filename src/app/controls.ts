@@ -47,12 +47,13 @@ export class EvolutionForm {
   private readonly torqueMode = byId<HTMLSelectElement>('torque-mode');
   private readonly phaseMode = byId<HTMLSelectElement>('phase-mode');
   private readonly knee = byId<HTMLSelectElement>('knee');
+  private readonly pelvis = byId<HTMLSelectElement>('pelvis');
   private readonly stopAtFall = byId<HTMLInputElement>('stop-at-fall');
   private readonly gaitReward = byId<HTMLInputElement>('gait-reward');
   private readonly gaFields = byId<HTMLFieldSetElement>('ga-settings');
   private readonly cmaFields = byId<HTMLFieldSetElement>('cmaes-settings');
   /** The simulation settings last written: those not on the form (solver iterations, limits,
-   *  pelvis, pushes, slope, and any added later) are read back from here. */
+   *  pushes, slope, and any added later) are read back from here. */
   private written: SimulationSettings = DEFAULT_SETTINGS;
   /** Fields that define a run: locked once it has generations. */
   private readonly runFields: (HTMLInputElement | HTMLSelectElement)[];
@@ -74,6 +75,7 @@ export class EvolutionForm {
       this.torqueMode,
       this.phaseMode,
       this.knee,
+      this.pelvis,
       this.stopAtFall,
       this.gaitReward,
     ];
@@ -116,6 +118,7 @@ export class EvolutionForm {
           torqueMode: this.torqueMode.value,
           phaseMode: this.phaseMode.value,
           knee: this.knee.value,
+          pelvis: this.pelvis.value,
           stopAtFall: this.stopAtFall.checked,
           gaitReward: this.gaitReward.checked,
         });
@@ -176,6 +179,7 @@ export class EvolutionForm {
     this.torqueMode.value = s.torqueMode;
     this.phaseMode.value = s.phaseMode;
     this.knee.value = s.knee;
+    this.pelvis.value = s.pelvis;
     this.stopAtFall.checked = s.stopAtFall;
     this.gaitReward.checked = s.gaitReward;
   }

@@ -1,12 +1,14 @@
 // The page's wiring: the parts (each in its own module, owning its state) and how they talk.
 // Evolution runs in workers, one run per type, saved; the walker on screen has its own genome,
-// simulated again on every edit; the walk chooser decides what is on screen.
+// evaluated again on every edit and simulated live on this thread; the walk chooser decides what is
+// on screen.
 import './page.css';
 import { INDIVIDUAL_TYPES } from '../core/types.ts';
 import { createBrowserPool, poolSizeFrom } from './browser-pool.ts';
 import { PageCharts } from './charts.ts';
 import { byId, element } from './controls.ts';
 import { EvolutionPanel } from './evolution-panel.ts';
+import { LivePanel } from './live-panel.ts';
 import { Notices } from './notices.ts';
 import { ReplayControls } from './replay-controls.ts';
 import { StatusLine } from './status-line.ts';
@@ -80,11 +82,19 @@ const evolution: EvolutionPanel = new EvolutionPanel(
   },
 );
 const replay = new ReplayControls(view, () => walker.refresh());
+const live = new LivePanel({
+  view,
+  charts,
+  notices,
+  seconds: () => replay.seconds,
+  slopeEdited: (degrees) => walker.editSlope(degrees),
+});
 const walker: WalkerPanel = new WalkerPanel({
   pool,
   view,
   charts,
   notices,
+  live,
   replaySeconds: () => replay.seconds,
   bestAvailable: (walk) => evolution.bestWalk() !== null && walk.type === evolution.activeType,
   shown: (screen) =>

@@ -1,5 +1,6 @@
 // The replay bar under the 3D view: play/pause (and Space on the view), the time scrubber, speed,
 // follow camera and the replay's length. Owns no walk: a new replay length asks for one.
+import { REPLAY_SECONDS } from '../physics/replay.ts';
 import { byId } from './controls.ts';
 import type { WalkerView } from './view3d.ts';
 
@@ -9,8 +10,9 @@ const REPLAY_SECONDS_RANGE = { min: 1, max: 120 } as const;
 const CLOCK_UPDATE_MS = 100;
 
 export class ReplayControls {
-  /** Simulated time of the replay, s (at least the evaluation's). */
-  seconds = 20;
+  /** Simulated time of the replay, s (at least the evaluation's): by default the judging replay's,
+   *  so that the gait shown is the classifier's over it. */
+  seconds: number = REPLAY_SECONDS;
   private scrubbing = false;
   private lastClockShown = 0;
   private readonly playButton = byId<HTMLButtonElement>('play');

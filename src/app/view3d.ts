@@ -73,6 +73,20 @@ export interface ViewOptions {
   adaptiveResolution: boolean;
 }
 
+/** A walker simulated as it is drawn (the page's live mode): the view advances it by each frame's
+ *  time × speed while playing and draws its pose; seeking is its business. */
+export interface LiveSource {
+  /** Simulates on by `seconds` of walk time (whole physics steps; the remainder carries over). */
+  advance(seconds: number): void;
+  /** Goes to walk time `seconds` (the live source decides how: e.g. from the start again). */
+  seek(seconds: number): void;
+  /** One frame of POSE_BODIES × POSE_STRIDE floats: the bodies now. */
+  readonly pose: Float32Array | Float64Array;
+  /** Walk time now and the walk's length, s. */
+  readonly time: number;
+  readonly duration: number;
+}
+
 export interface ReplayClock {
   /** Replay time, s. */
   time: number;
@@ -92,6 +106,10 @@ export class WalkerView {
   private readonly marks = new Group();
   private marksUpTo = -3;
   private poses: Float32Array | null = null;
+  /** The live walker, when the view draws one instead of recorded poses. */
+  private live: LiveSource | null = null;
+  /** Ground and metre marks: tilted with the slope. */
+  private readonly terrain = new Group();
   private frameDt = 1 / 60;
   private readonly clock: ReplayClock = { time: 0, duration: 0, playing: true, speed: 1 };
   private lastFrame: number | null = null;
@@ -138,7 +156,8 @@ export class WalkerView {
     this.scene.add(this.sun, this.sun.target);
 
     this.addGround();
-    this.scene.add(this.marks);
+    this.terrain.add(this.marks);
+    this.scene.add(this.terrain);
     this.extendMarks(0);
     this.addWalker();
 
@@ -168,12 +187,30 @@ export class WalkerView {
     this.clock.time = Math.min(this.clock.time, this.clock.duration);
   }
 
+  /** Draws `source` from now on (null: back to the recorded replay). */
+  setLive(source: LiveSource | null): void {
+    this.live = source;
+  }
+
+  get isLive(): boolean {
+    return this.live !== null;
+  }
+
+  /** Tilts the drawn ground to the slope, degrees about X (+ rises along +Z, as the physics' slope). */
+  setSlope(degrees: number): void {
+    // A rotation by −slope about X takes the up normal (0, 1, 0) to (0, cos, −sin), the physics' ground normal.
+    this.terrain.rotation.x = (-degrees * Math.PI) / 180;
+  }
+
   get replay(): Readonly<ReplayClock> {
     return this.clock;
   }
 
   setPlaying(playing: boolean): void {
-    if (playing && this.clock.time >= this.clock.duration) this.clock.time = 0;
+    if (playing && this.clock.time >= this.clock.duration) {
+      if (this.live) this.live.seek(0);
+      else this.clock.time = 0;
+    }
     this.clock.playing = playing;
   }
 
@@ -182,6 +219,7 @@ export class WalkerView {
   }
 
   seek(time: number): void {
+    if (this.live) return this.live.seek(time);
     this.clock.time = Math.min(Math.max(0, time), this.clock.duration);
   }
 
@@ -232,12 +270,18 @@ export class WalkerView {
     const elapsed = this.lastFrame === null ? 0 : Math.min(0.1, (now - this.lastFrame) / 1000);
     this.lastFrame = now;
     const clock = this.clock;
-    if (clock.playing && this.poses) {
+    const live = this.live;
+    if (live) {
+      if (clock.playing) live.advance(elapsed * clock.speed);
+      clock.time = live.time;
+      clock.duration = live.duration;
+      this.pose(0, live.pose);
+    } else if (clock.playing && this.poses) {
       clock.time += elapsed * clock.speed;
       // Hold the last frame a moment, then start over.
       if (clock.time > clock.duration + 1) clock.time = 0;
     }
-    this.pose(Math.min(clock.time, clock.duration));
+    if (!live) this.pose(Math.min(clock.time, clock.duration));
     this.controls.update();
     this.renderer.render(this.scene, this.camera);
     this.onFrame?.(clock);
@@ -246,8 +290,7 @@ export class WalkerView {
   /** Places the bodies at replay time t, between two recorded frames. */
   private readonly qa = new Quaternion();
   private readonly qb = new Quaternion();
-  private pose(t: number): void {
-    const poses = this.poses;
+  private pose(t: number, poses: Float32Array | Float64Array | null = this.poses): void {
     if (!poses) return;
     const frames = poseFrameCount(poses);
     const exact = t / this.frameDt;
@@ -303,7 +346,7 @@ export class WalkerView {
     ground.rotation.x = -Math.PI / 2;
     ground.position.z = 190;
     ground.receiveShadow = true;
-    this.scene.add(ground);
+    this.terrain.add(ground);
   }
 
   /** Lays a line across the walk every metre and a label every metre, up to `z` + MARKS_AHEAD. */

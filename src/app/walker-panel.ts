@@ -1,11 +1,14 @@
 // The walker on screen: its genome (from the run's best, a preset, a link, a file or the sliders),
-// simulated again on every change, latest wish first; its F, modules and gait; the 3D replay and
-// the walker charts; the URL hash that links to it.
+// evaluated again on every change, latest wish first; its F, modules and gait over the replay; the
+// URL hash that links to it. The 3D view and the walker charts show it live (live-panel.ts); only
+// where the live walker cannot start do they show the recorded replay.
+import { classifyGait } from '../core/diagnostics.ts';
 import { typeInfo } from '../core/genome.ts';
 import type { SimulationSettings } from '../core/settings.ts';
 import type { SimulationResult } from '../physics/simulate.ts';
 import type { EvaluatorPool } from '../../workers/pool.ts';
 import type { PageCharts } from './charts.ts';
+import type { LivePanel } from './live-panel.ts';
 import { byId, element, GeneSliders } from './controls.ts';
 import type { Notices } from './notices.ts';
 import { encodeShareLink, type Walk } from './share.ts';
@@ -35,6 +38,7 @@ export interface WalkerPanelParts {
   view: WalkerView;
   charts: PageCharts;
   notices: Notices;
+  live: LivePanel;
   /** Simulated seconds of the replay (at least the evaluation's). */
   replaySeconds(): number;
   /** Whether the run's best is there to show, for the "show the best" button. */
@@ -94,6 +98,8 @@ export class WalkerPanel {
     if (!options.fromEdit) this.editedAt = null;
     this.sliders.show(walk.type, walk.genes);
     history.replaceState(null, '', `#${encodeShareLink(this.screen.walk)}`);
+    if (options.fromEdit) this.parts.live.edit(this.screen.walk);
+    else this.parts.live.show(this.screen.walk, options.keepTime ?? false);
     this.renderSource();
     this.markFitnessStale();
     this.parts.shown(this.screen);
@@ -103,6 +109,13 @@ export class WalkerPanel {
       editedAt: options.fromEdit ? this.editedAt : null,
     };
     if (!this.simulating) void this.simulateWanted();
+  }
+
+  /** The ground tilted live: the walk on screen takes the slope, degrees (its link too). */
+  editSlope(degrees: number): void {
+    const { walk } = this.screen;
+    if (degrees === walk.settings.slope) return;
+    this.show({ ...walk, settings: { ...walk.settings, slope: degrees } }, 'edited', '', { keepTime: true, fromEdit: true });
   }
 
   /** Simulates the walker on screen again (e.g. a longer replay), keeping the replay's time. */
@@ -152,7 +165,9 @@ export class WalkerPanel {
         // The F first, then the long replay. Both jump the queue, where the later submitted goes first;
         // but with a worker free, the first submitted starts at once.
         const allBusy = pool.busy === pool.size;
-        const simulateReplay = () => pool.simulate(type, genes, replaySettings, { trace: true, posesEvery });
+        // The live walker draws the walk; the replay gives its diagnostics (and, without it, the view).
+        const drawn = this.parts.live.failed;
+        const simulateReplay = () => pool.simulate(type, genes, replaySettings, drawn ? { trace: true, posesEvery } : {});
         const replayFirst = allBusy ? simulateReplay() : null;
         const evaluation = pool.simulate(type, genes, settings);
         const replay = replayFirst ?? simulateReplay();
@@ -172,6 +187,8 @@ export class WalkerPanel {
   private markFitnessStale(): void {
     const shown = byId('walker-fitness');
     shown.dataset.current = String(shown.dataset.link === encodeShareLink(this.screen.walk));
+    const gait = byId('walker-gait');
+    gait.dataset.current = String(gait.dataset.link === encodeShareLink(this.screen.walk));
   }
 
   /** Records, on the next frame (the one that shows it), how long after the edit a result appeared. */
@@ -214,12 +231,21 @@ export class WalkerPanel {
 
   /** The long replay: the 3D view, the motion and torque charts, the replay's gait. */
   private showReplay(request: WalkRequest, replay: SimulationResult, frameDt: number): void {
-    this.parts.view.setReplay(replay.poses!, frameDt, { keepTime: request.keepTime });
-    this.parts.charts.showWalker(replay.trace ?? []);
+    if (replay.poses) {
+      this.parts.view.setReplay(replay.poses, frameDt, { keepTime: request.keepTime });
+      this.parts.charts.showWalker(replay.trace ?? []);
+    }
     const d = replay.diagnostics;
+    const gait = classifyGait(d, replay.reference.pelvisHeight);
     byId('walker-diagnostics').textContent =
       `${this.evaluationSummary} In the ${replay.settings.seconds} s replay: ${d.distance.toFixed(2)} m at ${d.meanSpeed.toFixed(2)} m/s, ` +
       `${d.steps} touch-downs (${d.alternatingSteps} alternating)${d.fallTime === null ? ', no fall' : `, fell at ${d.fallTime.toFixed(2)} s`}.`;
+    const shown = byId('walker-gait');
+    shown.textContent = `${gait} (${replay.settings.seconds} s replay)`;
+    shown.dataset.gait = gait;
+    shown.dataset.seconds = String(replay.settings.seconds);
+    shown.dataset.link = encodeShareLink(request.walk);
+    shown.dataset.current = String(sameWalk(request.walk, this.screen.walk));
     this.markLatency(request, 'latencyMs');
   }
 }
