@@ -111,7 +111,10 @@ export class LivePanel implements LiveSource {
   edit(walk: Walk): void {
     const live = this.walker;
     const previous = this.walk;
-    if (!live || !previous || !sameRun(previous, walk)) return this.show(walk, true);
+    if (!live || !previous || !sameRun(previous, walk)) {
+      this.show(walk, true);
+      return;
+    }
     this.walk = walk;
     try {
       if (walk.genes.some((gene, i) => gene !== previous.genes[i])) live.retune(walk.genes);

@@ -219,7 +219,10 @@ export class WalkerView {
   }
 
   seek(time: number): void {
-    if (this.live) return this.live.seek(time);
+    if (this.live) {
+      this.live.seek(time);
+      return;
+    }
     this.clock.time = Math.min(Math.max(0, time), this.clock.duration);
   }
 
