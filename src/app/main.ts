@@ -15,7 +15,7 @@ import { StatusLine } from './status-line.ts';
 import { RunLocks } from './run-locks.ts';
 import { browserStore, PageStorage, runKey } from './storage.ts';
 import { WalkChooser } from './walk-chooser.ts';
-import { WalkerPanel } from './walker-panel.ts';
+import { sameWalk, WalkerPanel } from './walker-panel.ts';
 import { WalkerView } from './view3d.ts';
 
 function download(name: string, type: string, text: string): void {
@@ -45,6 +45,13 @@ const status = new StatusLine(byId('status'), {
   state: () => evolution.state,
   elsewhere: () => evolution.elsewhere,
   poolSize: () => pool.size,
+  // Only once the walker on screen is the run's best itself (Start marks the view as following the
+  // best before the first generation has one).
+  bestGait: () => {
+    const best = evolution.bestWalk();
+    if (!best || !walker.hasWalker || walker.screen.source !== 'best' || !sameWalk(best, walker.screen.walk)) return null;
+    return walker.shownGait();
+  },
 });
 const search = new URLSearchParams(location.search);
 // ?workers=N and ?wasm=per-worker are for measuring (npm run bench:page).
@@ -99,6 +106,7 @@ const walker: WalkerPanel = new WalkerPanel({
   bestAvailable: (walk) => evolution.bestWalk() !== null && walk.type === evolution.activeType,
   shown: (screen) =>
     storage.savePage({ activeType: evolution.activeType, onScreen: screen.source !== 'best' ? screen.walk : null }),
+  gaitShown: () => status.schedule(),
 });
 const chooser = new WalkChooser({ walker, evolution, notices, download });
 

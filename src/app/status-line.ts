@@ -11,6 +11,9 @@ export interface StatusSource {
   /** Whether another tab is evolving the active type's run (this tab shows it read-only). */
   elsewhere(): boolean;
   poolSize(): number;
+  /** The gait of the run's best over its replay, when the walker on screen is that best and its
+   *  replay has been classified (null otherwise). */
+  bestGait(): { gait: string; seconds: number } | null;
 }
 
 /** Weight of the newest generation's rate in the smoothed evaluations/s. */
@@ -69,6 +72,8 @@ export class StatusLine {
         ? 'evolving in another tab (read-only here)'
         : { idle: 'not started', running: 'running', pausing: 'pausing', paused: 'paused' }[state],
     ];
+    const gait = this.source.bestGait();
+    if (gait) parts.push(`best ${gait.gait} (${gait.seconds} s replay)`);
     if (state === 'running' && this.evaluationsPerSecond !== null)
       parts.push(`${this.evaluationsPerSecond.toFixed(0)} evaluations/s`);
     parts.push(`workers busy ${this.workersBusy}/${this.source.poolSize()}`);
@@ -77,6 +82,8 @@ export class StatusLine {
     this.node.dataset.state = state;
     this.node.dataset.elsewhere = String(this.source.elsewhere());
     this.node.dataset.best = best === undefined ? '' : String(best);
+    this.node.dataset.bestGait = gait?.gait ?? '';
+    this.node.dataset.bestGaitSeconds = gait ? String(gait.seconds) : '';
     this.node.dataset.evaluationsPerSecond = this.evaluationsPerSecond === null ? '' : String(this.evaluationsPerSecond);
   }
 }

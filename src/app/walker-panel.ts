@@ -45,6 +45,8 @@ export interface WalkerPanelParts {
   bestAvailable(walk: Walk): boolean;
   /** After every change of the walker on screen (to remember it). */
   shown(screen: OnScreen): void;
+  /** After the replay's gait is shown (the status line names the best's). */
+  gaitShown(): void;
 }
 
 export function sameWalk(a: Walk, b: Walk): boolean {
@@ -124,6 +126,12 @@ export class WalkerPanel {
     this.show(walk, source, detail, { keepTime: true });
   }
 
+  /** The gait of the walk on screen over its replay, once classified (null while it is not current). */
+  shownGait(): { gait: string; seconds: number } | null {
+    const shown = byId('walker-gait').dataset;
+    return shown.current === 'true' && shown.gait ? { gait: shown.gait, seconds: Number(shown.seconds) } : null;
+  }
+
   /** The F last shown for the walk on screen, if it is current. */
   shownFitness(): number | null {
     const f = byId('walker-fitness').dataset.fitness;
@@ -189,6 +197,7 @@ export class WalkerPanel {
     shown.dataset.current = String(shown.dataset.link === encodeShareLink(this.screen.walk));
     const gait = byId('walker-gait');
     gait.dataset.current = String(gait.dataset.link === encodeShareLink(this.screen.walk));
+    this.parts.gaitShown();
   }
 
   /** Records, on the next frame (the one that shows it), how long after the edit a result appeared. */
@@ -246,6 +255,7 @@ export class WalkerPanel {
     shown.dataset.seconds = String(replay.settings.seconds);
     shown.dataset.link = encodeShareLink(request.walk);
     shown.dataset.current = String(sameWalk(request.walk, this.screen.walk));
+    this.parts.gaitShown();
     this.markLatency(request, 'latencyMs');
   }
 }
