@@ -16,7 +16,7 @@ import type { Walk } from './share.ts';
 import type { LiveSource, WalkerView } from './view3d.ts';
 
 /** Least time between two redraws of the live charts while playing, ms (chart.js on a CPU canvas). */
-const CHART_UPDATE_MS = 250;
+const CHART_UPDATE_MS = 1000;
 /** At the walk's end the last pose is held this long, s, then the walk starts over (as the replay did). */
 const END_HOLD_SECONDS = 1;
 /** Frame costs kept for the bench (npm run bench:page), frames. */

@@ -1,10 +1,13 @@
-// npm run bench:page — the built page in headless Chromium: frame times while every worker evolves
-// (requestAnimationFrame deltas) and the latency from a slider move to the new walk on screen,
-// with the evolution running and paused. Prints the figures; asserts nothing (shared machine).
+// npm run bench:page — the built page in headless Chromium: frame times while the walker walks live
+// and while every worker evolves (requestAnimationFrame deltas), what the live walker costs the
+// main thread per frame (physics and charts, the page's own measure), where the main thread's time
+// goes (a V8 CPU profile: the page's script, ammo.js's wasm, garbage collection, the browser's own
+// work, idle), and the latency from a slider move to the new F and replay, with the evolution
+// running and paused. Prints the figures; asserts nothing (shared machine).
 //   tsx tests/e2e/bench-page.ts [--seconds 15] [--moves 12]
 import { fileURLToPath } from 'node:url';
 import { parseArgs } from 'node:util';
-import type { Page } from 'playwright-core';
+import type { CDPSession, Page } from 'playwright-core';
 import { launchChromium } from './browser.ts';
 import { serveStatic } from './static-server.ts';
 
@@ -55,6 +58,74 @@ function frameSummary({ deltas, longTasks }: { deltas: number[]; longTasks: numb
   return `${summary(deltas)}; main-thread tasks > 50 ms: ${longTasks.length} (${((100 * blocked) / (seconds * 1000)).toFixed(1)} % of the time, longest ${Math.max(0, ...longTasks).toFixed(0)} ms)`;
 }
 
+/** The live walker's own per-frame costs over the last frames (the page's test hook), ms. */
+function liveCosts(page: Page): Promise<{ physicsMs: number[]; chartMs: number[]; stepsPerFrame: number[] }> {
+  return page.evaluate(`(() => {
+    const c = window.walkerLive.costs();
+    return { physicsMs: [...c.physicsMs], chartMs: [...c.chartMs], stepsPerFrame: [...c.stepsPerFrame] };
+  })()`);
+}
+
+function costSummary(costs: { physicsMs: number[]; chartMs: number[]; stepsPerFrame: number[] }): string {
+  const physics = [...costs.physicsMs].sort((a, b) => a - b);
+  const charts = costs.chartMs.filter((ms) => ms > 0).sort((a, b) => a - b);
+  const steps = costs.stepsPerFrame.reduce((a, b) => a + b, 0) / Math.max(1, costs.stepsPerFrame.length);
+  const f = (x: number) => x.toFixed(2);
+  return (
+    `physics per frame median ${f(quantile(physics, 0.5))} ms, p95 ${f(quantile(physics, 0.95))} ms (${steps.toFixed(2)} steps a frame); ` +
+    `chart redraws (${charts.length} of ${costs.chartMs.length} frames) median ${f(quantile(charts, 0.5))} ms, p95 ${f(quantile(charts, 0.95))} ms`
+  );
+}
+
+interface ProfileNode {
+  id: number;
+  callFrame: { functionName: string; url: string };
+}
+
+/** Main-thread time by kind over `seconds`, from a V8 CPU profile (Chromium's Profiler domain). */
+async function mainThreadShares(cdp: CDPSession, seconds: number): Promise<string> {
+  await cdp.send('Profiler.enable');
+  await cdp.send('Profiler.setSamplingInterval', { interval: 1000 });
+  await cdp.send('Profiler.start');
+  await new Promise((done) => setTimeout(done, seconds * 1000));
+  const { profile } = (await cdp.send('Profiler.stop')) as unknown as {
+    profile: { nodes: ProfileNode[]; samples: number[]; timeDeltas: number[] };
+  };
+  await cdp.send('Profiler.disable');
+  const kindOf = new Map<number, string>();
+  for (const node of profile.nodes) {
+    const { functionName, url } = node.callFrame;
+    const kind =
+      functionName === '(idle)'
+        ? 'idle'
+        : functionName === '(garbage collector)'
+          ? 'garbage collection'
+          : functionName === '(program)' || functionName === '(root)'
+            ? 'browser (style, layout, paint, GL calls)'
+            : url.startsWith('wasm://') || /^\$?wasm-function|^\$/.test(functionName)
+              ? 'ammo.js wasm (physics)'
+              : url.includes('/walker/')
+                ? "page script (own code, three.js, chart.js, ammo's glue)"
+                : 'other script';
+    kindOf.set(node.id, kind);
+  }
+  const time = new Map<string, number>();
+  let total = 0;
+  profile.samples.forEach((id, i) => {
+    const dt = profile.timeDeltas[i + 1] ?? 0;
+    total += dt;
+    const kind = kindOf.get(id) ?? 'other script';
+    time.set(kind, (time.get(kind) ?? 0) + dt);
+  });
+  const busy = total - (time.get('idle') ?? 0);
+  const page =
+    (time.get("page script (own code, three.js, chart.js, ammo's glue)") ?? 0) + (time.get('ammo.js wasm (physics)') ?? 0);
+  const parts = [...time.entries()]
+    .sort((a, b) => b[1] - a[1])
+    .map(([kind, us]) => `${kind} ${((100 * us) / total).toFixed(1)} %`);
+  return `${parts.join(', ')}; the page's code (script + wasm) ${((100 * page) / Math.max(1, busy)).toFixed(1)} % of the busy time`;
+}
+
 /** Moves one gene slider one step `moves` times; the page's own measure of each, from the input
  *  event to the frame that shows the new F, and to the frame that shows the new walk, ms. */
 async function sliderLatencies(page: Page, moves: number): Promise<{ fitness: number[]; walk: number[] }> {
@@ -93,9 +164,17 @@ try {
   const workers = await page.evaluate('navigator.hardwareConcurrency');
   console.log(`Chromium headless (SwiftShader WebGL), ${workers} logical cores, viewport 1366×768`);
 
-  const idleSeconds = Math.min(5, FRAME_SECONDS);
+  const cdp = await page.context().newCDPSession(page);
+  const idleSeconds = Math.min(8, FRAME_SECONDS);
   const idleFrames = await frameDeltas(page, idleSeconds);
-  console.log(`frame time, evolution idle:          ${frameSummary(idleFrames, idleSeconds)}`);
+  console.log(`frame time, live walker, evolution idle: ${frameSummary(idleFrames, idleSeconds)}`);
+  console.log(`  live walker's own cost: ${costSummary(await liveCosts(page))}`);
+  console.log(`  main thread (CPU profile, ${idleSeconds} s): ${await mainThreadShares(cdp, idleSeconds)}`);
+  // The same view paused: no physics and no chart redraws, only drawing.
+  await page.click('#play');
+  const pausedFrames = await frameDeltas(page, Math.min(5, FRAME_SECONDS));
+  console.log(`frame time, live walker paused (drawing only): ${frameSummary(pausedFrames, Math.min(5, FRAME_SECONDS))}`);
+  await page.click('#play');
 
   // Type 3, the thesis's settings (population 50, 4 s evaluations).
   await page.selectOption('#type', '3');
@@ -104,7 +183,9 @@ try {
   await page.waitForTimeout(2000);
   const busyFrames = await frameDeltas(page, FRAME_SECONDS);
   const status = await page.textContent('#status');
-  console.log(`frame time, all workers evolving:    ${frameSummary(busyFrames, FRAME_SECONDS)}`);
+  console.log(`frame time, live walker, all workers evolving: ${frameSummary(busyFrames, FRAME_SECONDS)}`);
+  console.log(`  live walker's own cost: ${costSummary(await liveCosts(page))}`);
+  console.log(`  main thread (CPU profile, ${idleSeconds} s): ${await mainThreadShares(cdp, idleSeconds)}`);
   console.log(`  status then: ${status}`);
 
   // The on-screen walker leaves the best: edits no longer follow it.
