@@ -126,7 +126,7 @@ export class LivePanel implements LiveSource {
         'live',
       );
     }
-    this.parts.view.setSlope(live.slope);
+    this.parts.view.setSlope(live.slope, live.ground().offset);
     this.chartsDue = true;
     this.renderStatus();
   }
@@ -197,7 +197,7 @@ export class LivePanel implements LiveSource {
       const target = Math.min(at, this.duration);
       while (live.time < target - 1e-9) this.record(live.step());
       this.parts.view.setLive(this);
-      this.parts.view.setSlope(live.slope);
+      this.parts.view.setSlope(live.slope, live.ground().offset);
       this.slope.value = String(live.slope);
       this.slopeText.textContent = `${live.slope}°`;
     } catch (error) {

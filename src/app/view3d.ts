@@ -196,10 +196,14 @@ export class WalkerView {
     return this.live !== null;
   }
 
-  /** Tilts the drawn ground to the slope, degrees about X (+ rises along +Z, as the physics' slope). */
-  setSlope(degrees: number): void {
-    // A rotation by −slope about X takes the up normal (0, 1, 0) to (0, cos, −sin), the physics' ground normal.
-    this.terrain.rotation.x = (-degrees * Math.PI) / 180;
+  /** Tilts the drawn ground to the slope, degrees about X (+ rises along +Z, as the physics' slope),
+   *  and moves it to the plane n·x = `offset` m, where the physics has it. */
+  setSlope(degrees: number, offset = 0): void {
+    // A rotation by −slope about X takes the up normal (0, 1, 0) to n = (0, cos, −sin), the physics'
+    // ground normal; the plane through the origin then moves by offset·n.
+    const slope = (degrees * Math.PI) / 180;
+    this.terrain.rotation.x = -slope;
+    this.terrain.position.set(0, offset * Math.cos(slope), -offset * Math.sin(slope));
   }
 
   get replay(): Readonly<ReplayClock> {

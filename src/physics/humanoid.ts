@@ -119,8 +119,10 @@ export class HumanoidWorld {
   private readonly bodies: RigidBody[] = [];
   private readonly torques: SegmentTorques = { leftThigh: 0, rightThigh: 0, leftShin: 0, rightShin: 0 };
   private readonly limited: LimitedJoint[] = [];
-  /** The tilted ground's unit normal; null on level ground (y = 0). */
+  /** The ground plane n·x = groundOffset: its unit normal, null on level ground through the origin
+   *  (y = 0); the offset, m, is 0 but after setSlope. */
   private groundNormal: Point | null;
+  private groundOffset = 0;
   /** The ground body (null without ground): setSlope replaces it. */
   private groundBody: RigidBody | null = null;
   private readonly pushList: Push[];
@@ -312,18 +314,36 @@ export class HumanoidWorld {
     this.pushList.push({ time: this.elapsed, force, duration });
   }
 
-  /** Tilts the ground now, degrees about X (+ rises along +Z, as the slope setting): the ground
-   *  plane is rebuilt through the origin; the humanoid stays where it is (the page's live tilt).
-   *  Each call keeps the old plane's ammo objects until destroy (a few per call). */
+  /** Tilts the ground now, degrees about X (+ rises along +Z, as the slope setting; the page's live
+   *  tilt). The plane is rebuilt to touch the lowest foot, so that no body starts inside it: the
+   *  stance foot stays on the ground and the other falls to it. Each call keeps the old plane's
+   *  ammo objects until destroy (a few per call). */
   setSlope(degrees: number): void {
     if (!this.groundBody) return;
     this.world.removeRigidBody(this.groundBody);
     this.bodies.splice(this.bodies.indexOf(this.groundBody), 1);
     const slope = (degrees * Math.PI) / 180;
-    this.groundNormal = degrees === 0 ? null : [0, Math.cos(slope), -Math.sin(slope)];
-    this.scratch.setValue(...(this.groundNormal ?? [0, 1, 0]));
-    const shape = this.owner.own(new this.ammo.btStaticPlaneShape(this.scratch, 0));
+    const normal: Point = [0, Math.cos(slope), -Math.sin(slope)];
+    let offset = Infinity;
+    for (const shin of [this.leftShin.body, this.rightShin.body]) {
+      const t = shin.getWorldTransform();
+      const o = t.getOrigin();
+      const r = t.getRotation();
+      for (const end of this.footEnds) {
+        const p = rotate([r.x(), r.y(), r.z(), r.w()], end);
+        offset = Math.min(offset, (o.y() + p[1]) * normal[1] + (o.z() + p[2]) * normal[2] - BODY.foot.radius);
+      }
+    }
+    this.groundNormal = normal;
+    this.groundOffset = offset;
+    this.scratch.setValue(...normal);
+    const shape = this.owner.own(new this.ammo.btStaticPlaneShape(this.scratch, offset));
     this.groundBody = this.addBody(shape, 0, [0, 0, 0], [0, 0, 0], IDENTITY, CONTACT.groundFriction);
+  }
+
+  /** The ground plane n·x = offset (n unit, offset m): for drawing it where the physics has it. */
+  ground(): { normal: Point; offset: number } {
+    return { normal: this.groundNormal ?? [0, 1, 0], offset: this.groundOffset };
   }
 
   /** One step of dt with the torques set and nothing else: no limit guard, no substeps, no reads.
@@ -594,12 +614,14 @@ export class HumanoidWorld {
   /** Distance of a point from the tilted ground plane, m (+ above it). */
   private distanceToGround(p: Point | Vec3): number {
     const n = this.groundNormal!;
+    if (this.groundOffset !== 0) return p[1] * n[1] + p[2] * n[2] - this.groundOffset;
     return p[1] * n[1] + p[2] * n[2];
   }
 
   /** Height of a point above the tilted ground directly under it (along Y), m. */
   private heightAboveGround(p: Vec3): number {
     const n = this.groundNormal!;
+    if (this.groundOffset !== 0) return p[1] + (p[2] * n[2] - this.groundOffset) / n[1];
     return p[1] + (p[2] * n[2]) / n[1];
   }
 }

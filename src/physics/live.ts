@@ -61,6 +61,11 @@ export class LiveWalker {
     return this.slopeDegrees;
   }
 
+  /** The ground plane now, n·x = offset (see HumanoidWorld.ground). */
+  ground(): { normal: readonly [number, number, number]; offset: number } {
+    return this.world.ground();
+  }
+
   get reference() {
     return this.world.reference;
   }

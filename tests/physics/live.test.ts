@@ -90,22 +90,27 @@ describe('the live walker', () => {
     }
   });
 
-  it('tilts the ground between two steps: heights are then read from the tilted plane', () => {
+  it('tilts the ground between two steps: the plane touches the lowest foot, heights are read from it', () => {
     const preset = PRESETS.find((p) => p.type === 6)!;
-    const settings = resolveSettings({ ...preset.settings, seconds: 2 });
+    const settings = resolveSettings({ ...preset.settings, seconds: 3 });
     const live = new LiveWalker(ammo, 6, preset.genes, settings);
     try {
       walk(live, 120);
-      const z = live.state.pelvis[2];
-      expect(Math.abs(z)).toBeGreaterThan(0.05);
+      expect(live.state.pelvis[2]).toBeGreaterThan(0.3); // well away from the origin, where the slope pivots
       live.setSlope(20);
       expect(live.departure).toEqual({ time: 1, what: 'slope' });
       expect(live.slope).toBe(20);
+      const { normal, offset } = live.ground();
+      expect(normal[1]).toBeCloseTo(Math.cos((20 * Math.PI) / 180), 12);
       const s = live.step();
-      // Height above the plane under the pelvis: y − z·tan 20° (the plane rises along +Z).
-      expect(s.pelvisHeight).toBeCloseTo(s.pelvis[1] - s.pelvis[2] * Math.tan((20 * Math.PI) / 180), 9);
-      walk(live, 60);
-      expect(Number.isFinite(live.state.pelvis[1])).toBe(true);
+      // No foot starts inside the new ground; the lowest one is on it (within a step's motion).
+      expect(Math.min(s.leftFootClearance, s.rightFootClearance)).toBeGreaterThan(-0.01);
+      expect(Math.min(s.leftFootClearance, s.rightFootClearance)).toBeLessThan(0.01);
+      // Height above the plane under the pelvis, along Y: y − (offset − z·n_z)/n_y.
+      expect(s.pelvisHeight).toBeCloseTo(s.pelvis[1] - (offset - s.pelvis[2] * normal[2]) / normal[1], 9);
+      // Not thrown: the pelvis is still about as high above the ground a moment later.
+      walk(live, 30);
+      expect(live.state.pelvisHeight).toBeGreaterThan(0.8 * live.reference.pelvisHeight);
     } finally {
       live.destroy();
     }
