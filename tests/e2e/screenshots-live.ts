@@ -19,7 +19,7 @@ async function tune(page: Page): Promise<void> {
   const top = await page.evaluate(() => document.querySelector('#genes-title')!.getBoundingClientRect().top + scrollY);
   const viewHeight = await page.evaluate(() => document.querySelector('#view')!.getBoundingClientRect().height);
   const besideView = (await page.viewportSize())!.width > 1100;
-  await page.evaluate((y) => window.scrollTo(0, y), besideView ? top - 320 : top - viewHeight - 10);
+  await page.evaluate((y) => window.scrollTo(0, y), besideView ? top - 320 : top - viewHeight - 40);
   const slider = page.locator('#gene-sliders input[type=range]').nth(2);
   await slider.focus();
   for (let i = 0; i < 30; i++) await page.keyboard.press('ArrowRight');
