@@ -7,6 +7,16 @@ import type { Walk } from './share.ts';
 /** The push buttons' push: along ±Z on the pelvis centre (thesis axes: +Z is forward). */
 export const PUSH = { force: 150, seconds: 0.2 } as const;
 
+/** A drag on the walker pushes it: N per metre dragged along the walk, up to a largest force, N, and
+ *  drags shorter than the least, m, are clicks (chosen: a half-metre drag is the buttons' 150 N). */
+export const DRAG_PUSH = { newtonsPerMetre: 300, maxForce: 450, leastMetres: 0.03 } as const;
+
+/** The push force, N (+ forward), for a drag of `metres` along the walk; null for a click. */
+export function dragPushForce(metres: number): number | null {
+  if (!Number.isFinite(metres) || Math.abs(metres) < DRAG_PUSH.leastMetres) return null;
+  return Math.max(-DRAG_PUSH.maxForce, Math.min(DRAG_PUSH.maxForce, Math.round(metres * DRAG_PUSH.newtonsPerMetre)));
+}
+
 /**
  * Physics steps of `dt` s for a frame that advances the walk by `seconds`, with the time left over
  * from the frames before (`carry`, s); never past the walk's end (`remaining` s). Returns the steps

@@ -10,7 +10,7 @@ import type { AmmoModule } from '../physics/ammo.ts';
 import { LiveWalker } from '../physics/live.ts';
 import type { ChartSample, PageCharts } from './charts.ts';
 import { byId } from './controls.ts';
-import { describeDeparture, liveSteps, PUSH, sameRun } from './live-logic.ts';
+import { describeDeparture, dragPushForce, liveSteps, PUSH, sameRun } from './live-logic.ts';
 import type { Notices } from './notices.ts';
 import type { Walk } from './share.ts';
 import type { LiveSource, WalkerView } from './view3d.ts';
@@ -65,6 +65,10 @@ export class LivePanel implements LiveSource {
     this.slope.max = String(MAX_SLOPE_DEGREES);
     this.slope.addEventListener('input', () => (this.slopeText.textContent = `${this.slope.value}°`));
     this.slope.addEventListener('change', () => parts.slopeEdited(Number(this.slope.value)));
+    parts.view.onWalkerDrag = (metres) => {
+      const force = dragPushForce(metres);
+      if (force !== null) this.push(force);
+    };
     // For the page's tests and bench: the live frames' costs (no DOM work on the hot path).
     (window as unknown as { walkerLive?: unknown }).walkerLive = { costs: () => this.costs };
     loadAmmoBrowser().then(
@@ -172,10 +176,12 @@ export class LivePanel implements LiveSource {
     this.updateCharts();
   }
 
+  /** A push of `force` N along +Z (− backward) on the pelvis centre for PUSH.seconds, from the next step. */
   push(force: number): void {
     const live = this.walker;
     if (!live) return;
     live.push(force, PUSH.seconds);
+    this.status.dataset.lastPush = String(force);
     this.renderStatus();
   }
 

@@ -16,8 +16,11 @@ import {
   MeshStandardMaterial,
   PCFShadowMap,
   PerspectiveCamera,
+  Plane,
   PlaneGeometry,
   Quaternion,
+  Raycaster,
+  Vector2,
   Scene,
   SphereGeometry,
   SRGBColorSpace,
@@ -117,6 +120,9 @@ export class WalkerView {
   private readonly focus = new Vector3(0, 0.9, 0);
   private disposed = false;
   private readonly resizeObserver: ResizeObserver;
+  /** Called when the user drags the walker itself (not the scene around it): how far the drag went
+   *  along the walk (+Z), m, in the walker's plane. Orbiting is off during such a drag. */
+  onWalkerDrag: ((alongWalkMetres: number) => void) | null = null;
   /** Called on every animation frame with the replay clock (main.ts throttles what it does with it). */
   onFrame: ((clock: Readonly<ReplayClock>) => void) | null = null;
   followCamera = true;
@@ -163,6 +169,8 @@ export class WalkerView {
 
     // From the walker's right (−X), a little ahead and above: the walk (+Z) goes left to right.
     this.camera.position.set(-2.7, 1.35, 0.7);
+    // Before OrbitControls' own listener, so that a drag that starts on the walker does not orbit.
+    this.canvas.addEventListener('pointerdown', this.walkerDragStart);
     this.controls = new OrbitControls(this.camera, this.canvas);
     this.controls.target.copy(this.focus);
     this.controls.enableDamping = true;
@@ -244,6 +252,42 @@ export class WalkerView {
     this.renderer.forceContextLoss();
     this.canvas.remove();
   }
+
+  private readonly raycaster = new Raycaster();
+  private readonly pointer = new Vector2();
+
+  /** Where the pointer meets the vertical plane x = `x` (the walker's plane), or null. */
+  private pointOnPlane(event: PointerEvent, x: number): Vector3 | null {
+    const box = this.canvas.getBoundingClientRect();
+    this.pointer.set(((event.clientX - box.left) / box.width) * 2 - 1, -((event.clientY - box.top) / box.height) * 2 + 1);
+    this.raycaster.setFromCamera(this.pointer, this.camera);
+    return this.raycaster.ray.intersectPlane(new Plane(new Vector3(1, 0, 0), -x), new Vector3());
+  }
+
+  private readonly walkerDragStart = (event: PointerEvent): void => {
+    if (!this.onWalkerDrag || event.button !== 0) return;
+    const box = this.canvas.getBoundingClientRect();
+    this.pointer.set(((event.clientX - box.left) / box.width) * 2 - 1, -((event.clientY - box.top) / box.height) * 2 + 1);
+    this.raycaster.setFromCamera(this.pointer, this.camera);
+    const hit = this.raycaster.intersectObjects(this.bodies, true)[0];
+    if (!hit) return;
+    event.stopImmediatePropagation();
+    const x = hit.point.x;
+    const start = this.pointOnPlane(event, x);
+    const pointerId = event.pointerId;
+    this.canvas.setPointerCapture(pointerId);
+    this.canvas.style.cursor = 'grabbing';
+    const end = (up: PointerEvent): void => {
+      if (up.pointerId !== pointerId) return;
+      this.canvas.removeEventListener('pointerup', end);
+      this.canvas.removeEventListener('pointercancel', end);
+      this.canvas.style.cursor = '';
+      const at = up.type === 'pointerup' ? this.pointOnPlane(up, x) : null;
+      if (start && at) this.onWalkerDrag?.(at.z - start.z);
+    };
+    this.canvas.addEventListener('pointerup', end);
+    this.canvas.addEventListener('pointercancel', end);
+  };
 
   /** The drawing-buffer scale now in use (1: full resolution). */
   get resolutionScale(): number {

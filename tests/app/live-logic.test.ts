@@ -2,7 +2,7 @@
 // for leaving the share link's walk.
 import { describe, expect, it } from 'vitest';
 import { DEFAULT_SETTINGS } from '../../src/core/settings.ts';
-import { describeDeparture, liveSteps, sameRun } from '../../src/app/live-logic.ts';
+import { describeDeparture, dragPushForce, liveSteps, sameRun } from '../../src/app/live-logic.ts';
 import type { Walk } from '../../src/app/share.ts';
 
 describe('liveSteps', () => {
@@ -52,5 +52,16 @@ describe('describeDeparture', () => {
     );
     expect(describeDeparture({ time: 4, what: 'push' })).toMatch(/^Pushed at 4.00 s — .*without the push/);
     expect(describeDeparture({ time: 0.5, what: 'slope' })).toMatch(/^Tilted live at 0.50 s/);
+  });
+});
+
+describe('dragPushForce', () => {
+  it('pushes along the drag, in proportion, up to the largest force; a click is no push', () => {
+    expect(dragPushForce(0.5)).toBe(150);
+    expect(dragPushForce(-0.5)).toBe(-150);
+    expect(dragPushForce(5)).toBe(450);
+    expect(dragPushForce(-5)).toBe(-450);
+    expect(dragPushForce(0.01)).toBeNull();
+    expect(dragPushForce(Number.NaN)).toBeNull();
   });
 });

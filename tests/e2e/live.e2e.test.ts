@@ -149,6 +149,62 @@ describe('the live walker on the page', () => {
     await page.close();
   });
 
+  it('a drag on the walker pushes it along the drag; a drag on the sky orbits and pushes nothing', async () => {
+    const { page, errors } = await openLive(context, '?full-resolution');
+    await pause(page);
+    await page.click('#live-restart');
+    await stepTimes(page, 30);
+    // The follow camera glides to the walker over some frames; then it is held still, so that the
+    // walker stays where the canvas shows it.
+    await page.waitForTimeout(2500);
+    await page.setChecked('#follow', false);
+    await page.waitForTimeout(300);
+    // The right leg's orange, found in the canvas (CSS pixels from the page's top left).
+    const leg = await page.evaluate(() => {
+      const source = document.querySelector<HTMLCanvasElement>('#view canvas')!;
+      const copy = document.createElement('canvas');
+      copy.width = source.width;
+      copy.height = source.height;
+      const context = copy.getContext('2d')!;
+      context.drawImage(source, 0, 0);
+      const { data } = context.getImageData(0, 0, copy.width, copy.height);
+      const w = copy.width;
+      const isOrange = (x: number, y: number) => {
+        const i = 4 * (y * w + x);
+        return data[i]! > data[i + 1]! + 30 && data[i]! > data[i + 2]! + 60;
+      };
+      // An orange pixel deep inside the leg (orange 4 px around it), not on its edge.
+      let found: [number, number] | null = null;
+      for (let y = 4; y < copy.height - 4 && !found; y++)
+        for (let x = 4; x < w - 4 && !found; x++)
+          if (isOrange(x, y) && isOrange(x - 4, y) && isOrange(x + 4, y) && isOrange(x, y - 4) && isOrange(x, y + 4))
+            found = [x, y];
+      if (!found) return null;
+      const [x, y] = found;
+      const box = source.getBoundingClientRect();
+      return { x: box.left + ((x + 0.5) * box.width) / copy.width, y: box.top + ((y + 0.5) * box.height) / copy.height };
+    });
+    expect(leg).not.toBeNull();
+    await page.mouse.move(leg!.x, leg!.y);
+    await page.mouse.down();
+    await page.mouse.move(leg!.x + 200, leg!.y, { steps: 5 });
+    await page.mouse.up();
+    expect(Number(await page.getAttribute('#live-status', 'data-last-push'))).toBeGreaterThan(0);
+    expect((await liveState(page)).text).toMatch(/^Pushed at/);
+    // From the sky (top left corner): an orbit, no push.
+    await page.click('#live-restart');
+    const box = (await page.locator('#view canvas').boundingBox())!;
+    await page.evaluate(() => delete document.querySelector<HTMLElement>('#live-status')!.dataset.lastPush);
+    await page.mouse.move(box.x + 20, box.y + 20);
+    await page.mouse.down();
+    await page.mouse.move(box.x + 220, box.y + 20, { steps: 5 });
+    await page.mouse.up();
+    expect(await page.getAttribute('#live-status', 'data-last-push')).toBeNull();
+    expect((await liveState(page)).onLink).toBe(true);
+    expect(unexpected(errors)).toEqual([]);
+    await page.close();
+  });
+
   it('tilts the ground live: the walk takes the slope, and its link with it', async () => {
     const { page, errors } = await openLive(context);
     await page.locator('#live-slope').evaluate((input: HTMLInputElement) => {
