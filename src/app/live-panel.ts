@@ -186,8 +186,18 @@ export class LivePanel implements LiveSource {
   }
 
   private seekNow(): void {
-    const target = this.pendingSeek ?? 0;
+    const target = Math.min(this.pendingSeek ?? 0, this.duration);
     this.pendingSeek = null;
+    const live = this.walker;
+    // Ahead on the link's own walk: step on from here (the same steps a restart would take).
+    if (live && live.departure === null && target >= live.time) {
+      while (live.time < target - 1e-9) this.record(live.step());
+      this.held = 0;
+      this.renderData();
+      this.chartsDue = true;
+      if (!this.parts.view.replay.playing) this.updateCharts();
+      return;
+    }
     if (this.walk && this.ammo) this.start(this.walk, target);
   }
 

@@ -115,6 +115,17 @@ describe('the live walker on the page', () => {
     expect(stepped.steps).toBe(paused.steps + 1);
     const dt = decodeShareLink(new URL(page.url()).hash.slice(1), PRESETS[0]!).walk.settings.dt;
     expect(stepped.time).toBeCloseTo(paused.time + dt, 12);
+    // The scrubber walks the link's walk to the time chosen, ahead or back.
+    for (const seconds of [1.5, 0.5]) {
+      await page.locator('#scrub').evaluate((input: HTMLInputElement, value) => {
+        input.value = String(value);
+        input.dispatchEvent(new Event('input'));
+      }, seconds);
+      const at = await liveState(page);
+      expect(Math.abs(at.time - seconds)).toBeLessThan(dt);
+      expect(at.steps).toBe(Math.round(at.time / dt));
+      expect(at.onLink).toBe(true);
+    }
     // Slow motion, then play: it walks on.
     await page.selectOption('#speed', '0.25');
     await page.click('#play');
