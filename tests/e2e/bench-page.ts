@@ -158,23 +158,40 @@ async function sliderLatencies(page: Page, moves: number): Promise<{ fitness: nu
 const server = await serveStatic(fileURLToPath(new URL('../../dist/', import.meta.url)), '/walker/');
 const browser = await launchChromium();
 try {
+  const idleSeconds = Math.min(8, FRAME_SECONDS);
+  // Live mode at full resolution (no dynamic resolution, which would change the scale between the
+  // figures): playing with the follow camera, paused (drawing only), playing with the camera still.
+  {
+    const full = await browser.newPage({ viewport: { width: 1366, height: 768 } });
+    await full.goto(`${server.url}?full-resolution`);
+    await full.waitForFunction(`Number(document.querySelector('#live-status')?.dataset.steps) > 10`, null, WAIT);
+    const fullCdp = await full.context().newCDPSession(full);
+    const shortSeconds = Math.min(5, FRAME_SECONDS);
+    console.log(`live, full resolution, evolution idle:`);
+    console.log(`  frame time, playing (follow camera): ${frameSummary(await frameDeltas(full, idleSeconds), idleSeconds)}`);
+    console.log(`  live walker's own cost: ${costSummary(await liveCosts(full))}`);
+    console.log(`  main thread (CPU profile, ${idleSeconds} s): ${await mainThreadShares(fullCdp, idleSeconds)}`);
+    await full.click('#play');
+    console.log(`  frame time, paused (drawing only): ${frameSummary(await frameDeltas(full, shortSeconds), shortSeconds)}`);
+    await full.setChecked('#follow', false);
+    await full.click('#play');
+    console.log(`  frame time, playing, camera still: ${frameSummary(await frameDeltas(full, shortSeconds), shortSeconds)}`);
+    console.log(`  live walker's own cost: ${costSummary(await liveCosts(full))}`);
+    await full.close();
+  }
+
   const page = await browser.newPage({ viewport: { width: 1366, height: 768 } });
   await page.goto(server.url);
   await page.waitForFunction(`document.querySelector('#walker-fitness')?.dataset.current === 'true'`, null, WAIT);
   const workers = await page.evaluate('navigator.hardwareConcurrency');
   console.log(`Chromium headless (SwiftShader WebGL), ${workers} logical cores, viewport 1366×768`);
 
+  // The page as it opens (dynamic resolution on).
   const cdp = await page.context().newCDPSession(page);
-  const idleSeconds = Math.min(8, FRAME_SECONDS);
   const idleFrames = await frameDeltas(page, idleSeconds);
   console.log(`frame time, live walker, evolution idle: ${frameSummary(idleFrames, idleSeconds)}`);
   console.log(`  live walker's own cost: ${costSummary(await liveCosts(page))}`);
-  console.log(`  main thread (CPU profile, ${idleSeconds} s): ${await mainThreadShares(cdp, idleSeconds)}`);
-  // The same view paused: no physics and no chart redraws, only drawing.
-  await page.click('#play');
-  const pausedFrames = await frameDeltas(page, Math.min(5, FRAME_SECONDS));
-  console.log(`frame time, live walker paused (drawing only): ${frameSummary(pausedFrames, Math.min(5, FRAME_SECONDS))}`);
-  await page.click('#play');
+  console.log(`  3D view resolution scale: ${(await page.getAttribute('#view', 'data-resolution-scale')) ?? '1'}`);
 
   // Type 3, the thesis's settings (population 50, 4 s evaluations).
   await page.selectOption('#type', '3');
@@ -187,6 +204,7 @@ try {
   console.log(`  live walker's own cost: ${costSummary(await liveCosts(page))}`);
   console.log(`  main thread (CPU profile, ${idleSeconds} s): ${await mainThreadShares(cdp, idleSeconds)}`);
   console.log(`  status then: ${status}`);
+  console.log(`  3D view resolution scale: ${(await page.getAttribute('#view', 'data-resolution-scale')) ?? '1'}`);
 
   // The on-screen walker leaves the best: edits no longer follow it.
   const running = await sliderLatencies(page, MOVES);
