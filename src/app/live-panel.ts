@@ -5,7 +5,7 @@
 // walker charts; the view advances it (view3d.ts LiveSource).
 import { MAX_SLOPE_DEGREES } from '../core/settings.ts';
 import type { TraceSample } from '../core/types.ts';
-import { loadAmmoBrowser } from '../physics/ammo-browser.ts';
+import { compileAmmoWasm, loadAmmoBrowser } from '../physics/ammo-browser.ts';
 import type { AmmoModule } from '../physics/ammo.ts';
 import { LiveWalker } from '../physics/live.ts';
 import type { ChartSample, PageCharts } from './charts.ts';
@@ -30,6 +30,8 @@ export interface LivePanelParts {
   seconds(): number;
   /** The user tilted the ground: the walk on screen takes the new slope (and its link with it). */
   slopeEdited(degrees: number): void;
+  /** ammo.js could not start here: the walk on screen is to be shown as a recorded replay. */
+  unavailable(): void;
 }
 
 /** Costs of the live frames, ms: physics (the steps: controller, ammo, reads) and the charts. */
@@ -71,20 +73,27 @@ export class LivePanel implements LiveSource {
     };
     // For the page's tests and bench: the live frames' costs (no DOM work on the hot path).
     (window as unknown as { walkerLive?: unknown }).walkerLive = { costs: () => this.costs };
-    loadAmmoBrowser().then(
-      (ammo) => {
-        this.ammo = ammo;
-        if (this.walk) this.start(this.walk, 0);
-      },
-      (error: unknown) => {
-        this.loadFailed = true;
-        parts.notices.show(
-          `The live walker could not start (${error instanceof Error ? error.message : String(error)}); the view shows the recorded replay.`,
-          'warning',
-          'live',
-        );
-      },
-    );
+    // The module the workers get, compiled once by the page (else compiled here).
+    compileAmmoWasm()
+      .then(
+        (module) => loadAmmoBrowser(module),
+        () => loadAmmoBrowser(),
+      )
+      .then(
+        (ammo) => {
+          this.ammo = ammo;
+          if (this.walk) this.start(this.walk, 0);
+        },
+        (error: unknown) => {
+          this.loadFailed = true;
+          parts.unavailable();
+          parts.notices.show(
+            `The live walker could not start (${error instanceof Error ? error.message : String(error)}); the view shows the recorded replay.`,
+            'warning',
+            'live',
+          );
+        },
+      );
   }
 
   /** Whether the view cannot draw a live walker (ammo.js failed here): show the recorded replay. */

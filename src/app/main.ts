@@ -95,6 +95,9 @@ const live = new LivePanel({
   notices,
   seconds: () => replay.seconds,
   slopeEdited: (degrees) => walker.editSlope(degrees),
+  unavailable: () => {
+    if (walker.hasShown) walker.refresh();
+  },
 });
 const walker: WalkerPanel = new WalkerPanel({
   pool,

@@ -342,7 +342,7 @@ export class WalkerView {
   private readonly qa = new Quaternion();
   private readonly qb = new Quaternion();
   private pose(t: number, poses: Float32Array | Float64Array | null = this.poses): void {
-    if (!poses) return;
+    if (!poses || poses.length === 0) return;
     const frames = poseFrameCount(poses);
     const exact = t / this.frameDt;
     const k = Math.min(frames - 1, Math.floor(exact));

@@ -7,8 +7,19 @@ export function loadAmmoBrowser(wasmModule?: WebAssembly.Module): Promise<AmmoMo
   return loadAmmo(wasmModule ? { wasmModule, wasmUrl } : { wasmUrl });
 }
 
-/** Compiles the ammo.js wasm once (the page hands the module to each worker). */
-export async function compileAmmoWasm(): Promise<WebAssembly.Module> {
+let compiled: Promise<WebAssembly.Module> | null = null;
+
+/** Compiles the ammo.js wasm once per realm (the page hands the module to each worker and to its
+ *  own live walker); a failed compile is tried again on the next call. */
+export function compileAmmoWasm(): Promise<WebAssembly.Module> {
+  compiled ??= compile().catch((error: unknown) => {
+    compiled = null;
+    throw error;
+  });
+  return compiled;
+}
+
+async function compile(): Promise<WebAssembly.Module> {
   try {
     return await WebAssembly.compileStreaming(fetch(wasmUrl));
   } catch {
