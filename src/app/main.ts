@@ -1,12 +1,14 @@
 // The page's wiring: the parts (each in its own module, owning its state) and how they talk.
 // Evolution runs in workers, one run per type, saved; the walker on screen has its own genome,
-// simulated again on every edit; the walk chooser decides what is on screen.
+// evaluated again on every edit and simulated live on this thread; the walk chooser decides what is
+// on screen.
 import './page.css';
 import { INDIVIDUAL_TYPES } from '../core/types.ts';
 import { createBrowserPool, poolSizeFrom } from './browser-pool.ts';
 import { PageCharts } from './charts.ts';
 import { byId, element } from './controls.ts';
 import { EvolutionPanel } from './evolution-panel.ts';
+import { LivePanel } from './live-panel.ts';
 import { Notices } from './notices.ts';
 import { PopulationView } from './population-view.ts';
 import { RaceView } from './race-view.ts';
@@ -16,7 +18,7 @@ import { StatusLine } from './status-line.ts';
 import { RunLocks } from './run-locks.ts';
 import { browserStore, PageStorage, runKey } from './storage.ts';
 import { WalkChooser } from './walk-chooser.ts';
-import { WalkerPanel } from './walker-panel.ts';
+import { sameWalk, WalkerPanel } from './walker-panel.ts';
 import { WalkerView } from './view3d.ts';
 
 function download(name: string, type: string, text: string): void {
@@ -49,6 +51,13 @@ const status = new StatusLine(byId('status'), {
   state: () => evolution.state,
   elsewhere: () => evolution.elsewhere,
   poolSize: () => pool.size,
+  // Only once the walker on screen is the run's best itself (Start marks the view as following the
+  // best before the first generation has one).
+  bestGait: () => {
+    const best = evolution.bestWalk();
+    if (!best || !walker.hasWalker || walker.screen.source !== 'best' || !sameWalk(best, walker.screen.walk)) return null;
+    return walker.shownGait();
+  },
 });
 const search = new URLSearchParams(location.search);
 // ?workers=N and ?wasm=per-worker are for measuring (npm run bench:page).
@@ -86,15 +95,27 @@ const evolution: EvolutionPanel = new EvolutionPanel(
   },
 );
 const replay = new ReplayControls(view, () => walker.refresh());
+const live = new LivePanel({
+  view,
+  charts,
+  notices,
+  seconds: () => replay.seconds,
+  slopeEdited: (degrees) => walker.editSlope(degrees),
+  unavailable: () => {
+    if (walker.hasShown) walker.refresh();
+  },
+});
 const walker: WalkerPanel = new WalkerPanel({
   pool,
   view,
   charts,
   notices,
+  live,
   replaySeconds: () => replay.seconds,
   bestAvailable: (walk) => evolution.bestWalk() !== null && walk.type === evolution.activeType,
   shown: (screen) =>
     storage.savePage({ activeType: evolution.activeType, onScreen: screen.source !== 'best' ? screen.walk : null }),
+  gaitShown: () => status.schedule(),
 });
 const chooser = new WalkChooser({ walker, evolution, notices, download });
 // The race (several walkers in one world) and the video recorder; a race and the population take turns.

@@ -16,8 +16,11 @@ import {
   MeshStandardMaterial,
   PCFShadowMap,
   PerspectiveCamera,
+  Plane,
   PlaneGeometry,
   Quaternion,
+  Raycaster,
+  Vector2,
   Scene,
   SphereGeometry,
   SRGBColorSpace,
@@ -90,6 +93,20 @@ export interface ViewLayer {
   update(elapsedSeconds: number): Vector3;
 }
 
+/** A walker simulated as it is drawn (the page's live mode): the view advances it by each frame's
+ *  time × speed while playing and draws its pose; seeking is its business. */
+export interface LiveSource {
+  /** Simulates on by `seconds` of walk time (whole physics steps; the remainder carries over). */
+  advance(seconds: number): void;
+  /** Goes to walk time `seconds` (the live source decides how: e.g. from the start again). */
+  seek(seconds: number): void;
+  /** One frame of POSE_BODIES × POSE_STRIDE floats: the bodies now. */
+  readonly pose: Float32Array | Float64Array;
+  /** Walk time now and the walk's length, s. */
+  readonly time: number;
+  readonly duration: number;
+}
+
 export interface ReplayClock {
   /** Replay time, s. */
   time: number;
@@ -109,6 +126,10 @@ export class WalkerView {
   private readonly marks = new Group();
   private marksUpTo = -3;
   private poses: Float32Array | null = null;
+  /** The live walker, when the view draws one instead of recorded poses. */
+  private live: LiveSource | null = null;
+  /** Ground and metre marks: tilted with the slope. */
+  private readonly terrain = new Group();
   private frameDt = 1 / 60;
   private readonly clock: ReplayClock = { time: 0, duration: 0, playing: true, speed: 1 };
   private lastFrame: number | null = null;
@@ -117,6 +138,9 @@ export class WalkerView {
   private disposed = false;
   private readonly layers: ViewLayer[] = [];
   private readonly resizeObserver: ResizeObserver;
+  /** Called when the user drags the walker itself (not the scene around it): how far the drag went
+   *  along the walk (+Z), m, in the walker's plane. Orbiting is off during such a drag. */
+  onWalkerDrag: ((alongWalkMetres: number) => void) | null = null;
   /** Called on every animation frame with the replay clock (main.ts throttles what it does with it). */
   onFrame: ((clock: Readonly<ReplayClock>) => void) | null = null;
   followCamera = true;
@@ -156,12 +180,15 @@ export class WalkerView {
     this.scene.add(this.sun, this.sun.target);
 
     this.addGround();
-    this.scene.add(this.marks);
+    this.terrain.add(this.marks);
+    this.scene.add(this.terrain);
     this.extendMarks(0);
     this.addWalker();
 
     // From the walker's right (−X), a little ahead and above: the walk (+Z) goes left to right.
     this.camera.position.set(-2.7, 1.35, 0.7);
+    // Before OrbitControls' own listener, so that a drag that starts on the walker does not orbit.
+    this.canvas.addEventListener('pointerdown', this.walkerDragStart);
     this.controls = new OrbitControls(this.camera, this.canvas);
     this.controls.target.copy(this.focus);
     this.controls.enableDamping = true;
@@ -198,12 +225,34 @@ export class WalkerView {
     return this.layers.some((layer) => layer.active);
   }
 
+  /** Draws `source` from now on (null: back to the recorded replay). */
+  setLive(source: LiveSource | null): void {
+    this.live = source;
+  }
+
+  get isLive(): boolean {
+    return this.live !== null;
+  }
+
+  /** Tilts the drawn ground to the slope, degrees about X (+ rises along +Z, as the physics' slope),
+   *  and moves it to the plane n·x = `offset` m, where the physics has it. */
+  setSlope(degrees: number, offset = 0): void {
+    // A rotation by −slope about X takes the up normal (0, 1, 0) to n = (0, cos, −sin), the physics'
+    // ground normal; the plane through the origin then moves by offset·n.
+    const slope = (degrees * Math.PI) / 180;
+    this.terrain.rotation.x = -slope;
+    this.terrain.position.set(0, offset * Math.cos(slope), -offset * Math.sin(slope));
+  }
+
   get replay(): Readonly<ReplayClock> {
     return this.clock;
   }
 
   setPlaying(playing: boolean): void {
-    if (playing && this.clock.time >= this.clock.duration) this.clock.time = 0;
+    if (playing && this.clock.time >= this.clock.duration) {
+      if (this.live) this.live.seek(0);
+      else this.clock.time = 0;
+    }
     this.clock.playing = playing;
   }
 
@@ -212,6 +261,10 @@ export class WalkerView {
   }
 
   seek(time: number): void {
+    if (this.live) {
+      this.live.seek(time);
+      return;
+    }
     this.clock.time = Math.min(Math.max(0, time), this.clock.duration);
   }
 
@@ -229,6 +282,42 @@ export class WalkerView {
     this.renderer.forceContextLoss();
     this.canvas.remove();
   }
+
+  private readonly raycaster = new Raycaster();
+  private readonly pointer = new Vector2();
+
+  /** Where the pointer meets the vertical plane x = `x` (the walker's plane), or null. */
+  private pointOnPlane(event: PointerEvent, x: number): Vector3 | null {
+    const box = this.canvas.getBoundingClientRect();
+    this.pointer.set(((event.clientX - box.left) / box.width) * 2 - 1, -((event.clientY - box.top) / box.height) * 2 + 1);
+    this.raycaster.setFromCamera(this.pointer, this.camera);
+    return this.raycaster.ray.intersectPlane(new Plane(new Vector3(1, 0, 0), -x), new Vector3());
+  }
+
+  private readonly walkerDragStart = (event: PointerEvent): void => {
+    if (!this.onWalkerDrag || event.button !== 0) return;
+    const box = this.canvas.getBoundingClientRect();
+    this.pointer.set(((event.clientX - box.left) / box.width) * 2 - 1, -((event.clientY - box.top) / box.height) * 2 + 1);
+    this.raycaster.setFromCamera(this.pointer, this.camera);
+    const hit = this.raycaster.intersectObjects(this.bodies, true)[0];
+    if (!hit) return;
+    event.stopImmediatePropagation();
+    const x = hit.point.x;
+    const start = this.pointOnPlane(event, x);
+    const pointerId = event.pointerId;
+    this.canvas.setPointerCapture(pointerId);
+    this.canvas.style.cursor = 'grabbing';
+    const end = (up: PointerEvent): void => {
+      if (up.pointerId !== pointerId) return;
+      this.canvas.removeEventListener('pointerup', end);
+      this.canvas.removeEventListener('pointercancel', end);
+      this.canvas.style.cursor = '';
+      const at = up.type === 'pointerup' ? this.pointOnPlane(up, x) : null;
+      if (start && at) this.onWalkerDrag?.(at.z - start.z);
+    };
+    this.canvas.addEventListener('pointerup', end);
+    this.canvas.addEventListener('pointercancel', end);
+  };
 
   /** The drawing-buffer scale now in use (1: full resolution). */
   get resolutionScale(): number {
@@ -264,7 +353,13 @@ export class WalkerView {
     const elapsed = this.lastFrame === null ? 0 : Math.min(0.1, (now - this.lastFrame) / 1000);
     this.lastFrame = now;
     const clock = this.clock;
-    if (clock.playing && this.poses) {
+    const live = this.live;
+    if (live) {
+      if (clock.playing) live.advance(elapsed * clock.speed);
+      clock.time = live.time;
+      clock.duration = live.duration;
+      this.pose(0, live.pose);
+    } else if (clock.playing && this.poses) {
       clock.time += elapsed * clock.speed;
       // Hold the last frame a moment, then start over.
       if (clock.time > clock.duration + 1) clock.time = 0;
@@ -272,7 +367,7 @@ export class WalkerView {
     for (const l of this.layers) l.object.visible = l === layer;
     for (const body of this.bodies) body.visible = !layer;
     if (layer) this.follow(layer.update(elapsed));
-    else this.pose(Math.min(clock.time, clock.duration));
+    else if (!live) this.pose(Math.min(clock.time, clock.duration));
     this.controls.update();
     this.renderer.render(this.scene, this.camera);
     this.onFrame?.(clock);
@@ -281,9 +376,8 @@ export class WalkerView {
   /** Places the bodies at replay time t, between two recorded frames. */
   private readonly qa = new Quaternion();
   private readonly qb = new Quaternion();
-  private pose(t: number): void {
-    const poses = this.poses;
-    if (!poses) return;
+  private pose(t: number, poses: Float32Array | Float64Array | null = this.poses): void {
+    if (!poses || poses.length === 0) return;
     const frames = poseFrameCount(poses);
     const exact = t / this.frameDt;
     const k = Math.min(frames - 1, Math.floor(exact));
@@ -342,7 +436,7 @@ export class WalkerView {
     ground.rotation.x = -Math.PI / 2;
     ground.position.z = 190;
     ground.receiveShadow = true;
-    this.scene.add(ground);
+    this.terrain.add(ground);
   }
 
   /** Lays a line across the walk every metre and a label every metre, up to `z` + MARKS_AHEAD. */

@@ -1,10 +1,14 @@
-// npm run bench:page — the built page in headless Chromium: frame times while every worker evolves
-// (requestAnimationFrame deltas) and the latency from a slider move to the new walk on screen,
-// with the evolution running and paused. Prints the figures; asserts nothing (shared machine).
+// npm run bench:page — the built page in headless Chromium: frame times while the walker walks live
+// and while every worker evolves (requestAnimationFrame deltas), what the live walker costs the
+// main thread per frame (physics and charts, the page's own measure), where the main thread's time
+// goes (a V8 CPU profile: the page's script, ammo.js's wasm, garbage collection, the browser's own
+// work, idle), and the latency from a slider move to the new F and replay, with the evolution
+// running and paused. Prints the figures; asserts nothing (shared machine).
+// Then the crowd's figures: frames while evolving with the population shown and hidden, and racing.
 //   tsx tests/e2e/bench-page.ts [--seconds 15] [--moves 12] [--crowd-only]
 import { fileURLToPath } from 'node:url';
 import { parseArgs } from 'node:util';
-import type { Page } from 'playwright-core';
+import type { CDPSession, Page } from 'playwright-core';
 import { launchChromium } from './browser.ts';
 import { serveStatic } from './static-server.ts';
 
@@ -57,6 +61,74 @@ function frameDeltas(page: Page, seconds: number): Promise<{ deltas: number[]; l
 function frameSummary({ deltas, longTasks }: { deltas: number[]; longTasks: number[] }, seconds: number): string {
   const blocked = longTasks.reduce((a, b) => a + b, 0);
   return `${summary(deltas)}; main-thread tasks > 50 ms: ${longTasks.length} (${((100 * blocked) / (seconds * 1000)).toFixed(1)} % of the time, longest ${Math.max(0, ...longTasks).toFixed(0)} ms)`;
+}
+
+/** The live walker's own per-frame costs over the last frames (the page's test hook), ms. */
+function liveCosts(page: Page): Promise<{ physicsMs: number[]; chartMs: number[]; stepsPerFrame: number[] }> {
+  return page.evaluate(`(() => {
+    const c = window.walkerLive.costs();
+    return { physicsMs: [...c.physicsMs], chartMs: [...c.chartMs], stepsPerFrame: [...c.stepsPerFrame] };
+  })()`);
+}
+
+function costSummary(costs: { physicsMs: number[]; chartMs: number[]; stepsPerFrame: number[] }): string {
+  const physics = [...costs.physicsMs].sort((a, b) => a - b);
+  const charts = costs.chartMs.filter((ms) => ms > 0).sort((a, b) => a - b);
+  const steps = costs.stepsPerFrame.reduce((a, b) => a + b, 0) / Math.max(1, costs.stepsPerFrame.length);
+  const f = (x: number) => x.toFixed(2);
+  return (
+    `physics per frame median ${f(quantile(physics, 0.5))} ms, p95 ${f(quantile(physics, 0.95))} ms (${steps.toFixed(2)} steps a frame); ` +
+    `chart redraws (${charts.length} of ${costs.chartMs.length} frames) median ${f(quantile(charts, 0.5))} ms, p95 ${f(quantile(charts, 0.95))} ms`
+  );
+}
+
+interface ProfileNode {
+  id: number;
+  callFrame: { functionName: string; url: string };
+}
+
+/** Main-thread time by kind over `seconds`, from a V8 CPU profile (Chromium's Profiler domain). */
+async function mainThreadShares(cdp: CDPSession, seconds: number): Promise<string> {
+  await cdp.send('Profiler.enable');
+  await cdp.send('Profiler.setSamplingInterval', { interval: 1000 });
+  await cdp.send('Profiler.start');
+  await new Promise((done) => setTimeout(done, seconds * 1000));
+  const { profile } = (await cdp.send('Profiler.stop')) as unknown as {
+    profile: { nodes: ProfileNode[]; samples: number[]; timeDeltas: number[] };
+  };
+  await cdp.send('Profiler.disable');
+  const kindOf = new Map<number, string>();
+  for (const node of profile.nodes) {
+    const { functionName, url } = node.callFrame;
+    const kind =
+      functionName === '(idle)'
+        ? 'idle'
+        : functionName === '(garbage collector)'
+          ? 'garbage collection'
+          : functionName === '(program)' || functionName === '(root)'
+            ? 'browser (style, layout, paint, GL calls)'
+            : url.startsWith('wasm://') || /^\$?wasm-function|^\$/.test(functionName)
+              ? 'ammo.js wasm (physics)'
+              : url.includes('/walker/')
+                ? "page script (own code, three.js, chart.js, ammo's glue)"
+                : 'other script';
+    kindOf.set(node.id, kind);
+  }
+  const time = new Map<string, number>();
+  let total = 0;
+  profile.samples.forEach((id, i) => {
+    const dt = profile.timeDeltas[i + 1] ?? 0;
+    total += dt;
+    const kind = kindOf.get(id) ?? 'other script';
+    time.set(kind, (time.get(kind) ?? 0) + dt);
+  });
+  const busy = total - (time.get('idle') ?? 0);
+  const page =
+    (time.get("page script (own code, three.js, chart.js, ammo's glue)") ?? 0) + (time.get('ammo.js wasm (physics)') ?? 0);
+  const parts = [...time.entries()]
+    .sort((a, b) => b[1] - a[1])
+    .map(([kind, us]) => `${kind} ${((100 * us) / total).toFixed(1)} %`);
+  return `${parts.join(', ')}; the page's code (script + wasm) ${((100 * page) / Math.max(1, busy)).toFixed(1)} % of the busy time`;
 }
 
 /** Moves one gene slider one step `moves` times; the page's own measure of each, from the input
@@ -164,6 +236,28 @@ async function crowdFigures(page: Page): Promise<void> {
 const server = await serveStatic(fileURLToPath(new URL('../../dist/', import.meta.url)), '/walker/');
 const browser = await launchChromium();
 try {
+  const idleSeconds = Math.min(8, FRAME_SECONDS);
+  // Live mode at full resolution (no dynamic resolution, which would change the scale between the
+  // figures): playing with the follow camera, paused (drawing only), playing with the camera still.
+  {
+    const full = await browser.newPage({ viewport: { width: 1366, height: 768 } });
+    await full.goto(`${server.url}?full-resolution`);
+    await full.waitForFunction(`Number(document.querySelector('#live-status')?.dataset.steps) > 10`, null, WAIT);
+    const fullCdp = await full.context().newCDPSession(full);
+    const shortSeconds = Math.min(5, FRAME_SECONDS);
+    console.log(`live, full resolution, evolution idle:`);
+    console.log(`  frame time, playing (follow camera): ${frameSummary(await frameDeltas(full, idleSeconds), idleSeconds)}`);
+    console.log(`  live walker's own cost: ${costSummary(await liveCosts(full))}`);
+    console.log(`  main thread (CPU profile, ${idleSeconds} s): ${await mainThreadShares(fullCdp, idleSeconds)}`);
+    await full.click('#play');
+    console.log(`  frame time, paused (drawing only): ${frameSummary(await frameDeltas(full, shortSeconds), shortSeconds)}`);
+    await full.setChecked('#follow', false);
+    await full.click('#play');
+    console.log(`  frame time, playing, camera still: ${frameSummary(await frameDeltas(full, shortSeconds), shortSeconds)}`);
+    console.log(`  live walker's own cost: ${costSummary(await liveCosts(full))}`);
+    await full.close();
+  }
+
   const page = await browser.newPage({ viewport: { width: 1366, height: 768 } });
   await page.goto(server.url);
   await page.waitForFunction(`document.querySelector('#walker-fitness')?.dataset.current === 'true'`, null, WAIT);
@@ -178,9 +272,12 @@ try {
     process.exit(0);
   }
 
-  const idleSeconds = Math.min(5, FRAME_SECONDS);
+  // The page as it opens (dynamic resolution on).
+  const cdp = await page.context().newCDPSession(page);
   const idleFrames = await frameDeltas(page, idleSeconds);
-  console.log(`frame time, evolution idle:          ${frameSummary(idleFrames, idleSeconds)}`);
+  console.log(`frame time, live walker, evolution idle: ${frameSummary(idleFrames, idleSeconds)}`);
+  console.log(`  live walker's own cost: ${costSummary(await liveCosts(page))}`);
+  console.log(`  3D view resolution scale: ${(await page.getAttribute('#view', 'data-resolution-scale')) ?? '1'}`);
 
   // Type 3, the thesis's settings (population 50, 4 s evaluations).
   await page.selectOption('#type', '3');
@@ -189,8 +286,11 @@ try {
   await page.waitForTimeout(2000);
   const busyFrames = await frameDeltas(page, FRAME_SECONDS);
   const status = await page.textContent('#status');
-  console.log(`frame time, all workers evolving:    ${frameSummary(busyFrames, FRAME_SECONDS)}`);
+  console.log(`frame time, live walker, all workers evolving: ${frameSummary(busyFrames, FRAME_SECONDS)}`);
+  console.log(`  live walker's own cost: ${costSummary(await liveCosts(page))}`);
+  console.log(`  main thread (CPU profile, ${idleSeconds} s): ${await mainThreadShares(cdp, idleSeconds)}`);
   console.log(`  status then: ${status}`);
+  console.log(`  3D view resolution scale: ${(await page.getAttribute('#view', 'data-resolution-scale')) ?? '1'}`);
 
   // The on-screen walker leaves the best: edits no longer follow it.
   const running = await sliderLatencies(page, MOVES);
