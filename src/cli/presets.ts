@@ -1,8 +1,7 @@
 // npm run presets [-- --runs runs --out public/presets.json]
 // The gallery: the best genome of each type from the thesis baseline, and the best walker of each
-// walk configuration, each replayed for 30 s; ordered walkers that stand on their own (free pelvis)
-// first, then walking, then by distance without a fall, so that the page opens on the best walker
-// that needs no help. Writes a small JSON file that the page and a test read. A configuration with no
+// walk configuration, each replayed for 30 s; ordered walking first, then by distance without a
+// fall, so that the page opens on the best walker. Writes a small JSON file that the page and a test read. A configuration with no
 // runs here keeps its presets from the file as they were (the runs of every configuration need not
 // be on one machine).
 import { existsSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
@@ -94,14 +93,9 @@ runMain('presets', async () => {
   process.stdout.write(`wrote ${presets.length} presets to ${out}\n`);
 });
 
-/** Walking on its own (a free pelvis) first, then walking, then distance without falling. */
+/** Walking first, then distance without falling. */
 function rank(p: Preset): number {
-  return (
-    (p.settings.pelvis === 'free' && p.replay.gait === 'walking' ? 10_000 : 0) +
-    (p.replay.gait === 'walking' ? 1000 : 0) +
-    (p.replay.fallTime === null ? 100 : 0) +
-    p.replay.distance
-  );
+  return (p.replay.gait === 'walking' ? 1000 : 0) + (p.replay.fallTime === null ? 100 : 0) + p.replay.distance;
 }
 
 function toPreset(
