@@ -2,7 +2,7 @@
 // the URL hash, so that opening the link reproduces the same F to the last digit.
 //
 // Format, version 1 ('/'-separated fields, each `key=value` after the version):
-//   #v1/t=3/s=4/dt=0.008333333333333333/it=10/tq=segment/ph=seed/kn=thesis/fall=0/gr=0/lim=motor/pv=locked/push=/sl=0/g=1.5,-0.25,…
+//   #v1/t=3/s=4/dt=0.008333333333333333/it=10/tq=segment/ph=seed/kn=thesis/fall=0/gr=0/lim=motor/pv=locked/push=/sl=0/ct=height/g=1.5,-0.25,…
 // Numbers are written as the shortest decimal that reads back as the same float64 (String(x), with
 // −0 kept), so the round trip is exact. Pure: no DOM.
 import { GenomeError, parseIndividualType, typeInfo } from '../core/genome.ts';
@@ -40,6 +40,7 @@ const SHORT_KEYS: Partial<Record<keyof SimulationSettings, string>> = {
   pelvis: 'pv',
   pushes: 'push',
   slope: 'sl',
+  contact: 'ct',
 };
 
 /** Settings every v1 link carries; the others were added later and default when absent. */

@@ -28,6 +28,10 @@ const HELP: Partial<Record<SettingName, { help: string; value?: string }>> = {
   gaitReward: { help: 'multiply F by the gait term' },
   limits: { help: 'how the joint limits are held: motor or speculative', value: 'MODE' },
   pelvis: { help: "locked (the thesis's) or free (turns in pitch)", value: 'MODE' },
+  contact: {
+    help: "how the gait reads foot contact and slip: height (foot within mm of the ground) or manifold (Bullet's contact points)",
+    value: 'MODE',
+  },
   pushes: { help: "pushes on the pelvis, 'T:F:D,…' (s, N, s)", value: 'LIST' },
   slope: { help: 'ground slope, degrees', value: 'DEG' },
 };

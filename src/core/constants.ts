@@ -91,6 +91,19 @@ export const FOOT_CONTACT = {
   liftOffClearance: 0.015,
 } as const;
 
+/**
+ * Foot contact from Bullet's contact manifolds (docs/MODEL.md §6.1; chosen). Bullet keeps a
+ * manifold point while the shapes are within its breaking threshold (2 cm); a point counts as
+ * contact only within `distance` of touching (negative: penetrating).
+ */
+export const CONTACT_POINTS = {
+  /** Largest signed distance (m) of a manifold point that counts as contact. */
+  distance: 0.001,
+  /** A point on the foot body counts as the foot's (not the shin capsule's, when kneeling) within
+   *  this distance (m) of the foot capsule's surface. */
+  footSurface: 0.005,
+} as const;
+
 /** Genes may exceed their range by this fraction of the range's largest bound (rounding in text round trips). */
 export const GENE_RANGE_TOLERANCE = 1e-12;
 

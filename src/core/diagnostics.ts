@@ -2,15 +2,19 @@
 // They tell a walk from a slide or a fall, which F alone does not (docs/MODEL.md §12).
 
 import { FALL_HEIGHT_FRACTION, FOOT_CONTACT } from './constants.ts';
-import { sampleIsFinite } from './fitness.ts';
-import type { GaitDiagnostics, TraceReference, TraceSample } from './types.ts';
+import { gaitSlip, sampleIsFinite } from './fitness.ts';
+import type { ContactMode } from './settings.ts';
+import type { FootContact, GaitDiagnostics, TraceReference, TraceSample } from './types.ts';
 
 type Foot = 'left' | 'right';
 
 /**
  * Diagnostics of one evaluation, fed one sample per physics step (no allocation per sample).
- * Each foot starts in contact; it lifts off when its clearance rises above
- * FOOT_CONTACT.liftOffClearance and touches down when it falls below FOOT_CONTACT.touchDownClearance.
+ * Each foot starts in contact. By its height (always, for stanceSlip; for the touch-downs with
+ * contact "height"), it lifts off when its clearance rises above FOOT_CONTACT.liftOffClearance and
+ * touches down when it falls below FOOT_CONTACT.touchDownClearance. With contact "manifold" the
+ * touch-downs, airborne and flight fractions read the samples' manifold contacts instead (a foot
+ * is down while it has a contact point), and the contact-point slip is integrated.
  * Non-finite samples set `nonFinite` and count in `samples` but are otherwise ignored.
  */
 export class GaitAccumulator {
@@ -35,9 +39,16 @@ export class GaitAccumulator {
   private stanceSlip = 0;
   private readonly leftLast = { x: 0, z: 0, contact: false };
   private readonly rightLast = { x: 0, z: 0, contact: false };
+  private readonly manifold: boolean;
+  /** With contact "manifold": each foot down by its manifold contact, and its slip, m. */
+  private leftDown = true;
+  private rightDown = true;
+  private leftContactSlip = 0;
+  private rightContactSlip = 0;
 
   /** The distance counts from ref.pelvisStartZ, or from the first sample's pelvis z when it is absent. */
-  constructor(ref: TraceReference) {
+  constructor(ref: TraceReference, contact: ContactMode = 'height') {
+    this.manifold = contact === 'manifold';
     this.startHeight = ref.pelvisHeight;
     this.fallHeight = FALL_HEIGHT_FRACTION * ref.pelvisHeight;
     this.startZ = ref.pelvisStartZ;
@@ -50,6 +61,7 @@ export class GaitAccumulator {
       return;
     }
     this.finiteSampleCount++;
+    const dt = sample.t - this.lastT;
     const pelvisY = sample.pelvisHeight;
     const pelvisZ = sample.pelvis[2];
     this.startZ ??= pelvisZ;
@@ -64,19 +76,23 @@ export class GaitAccumulator {
       if (left > FOOT_CONTACT.liftOffClearance) this.leftInContact = false;
     } else if (left < FOOT_CONTACT.touchDownClearance) {
       this.leftInContact = true;
-      this.leftTouchdowns++;
-      this.countTouchdown('left');
+      if (!this.manifold) this.touchdown('left');
     }
     const right = sample.rightFootClearance;
     if (this.rightInContact) {
       if (right > FOOT_CONTACT.liftOffClearance) this.rightInContact = false;
     } else if (right < FOOT_CONTACT.touchDownClearance) {
       this.rightInContact = true;
-      this.rightTouchdowns++;
-      this.countTouchdown('right');
+      if (!this.manifold) this.touchdown('right');
     }
-    if (!this.leftInContact || !this.rightInContact) this.airborneSampleCount++;
-    if (!this.leftInContact && !this.rightInContact) this.flightSampleCount++;
+    let leftDown = this.leftInContact;
+    let rightDown = this.rightInContact;
+    if (this.manifold) {
+      leftDown = this.manifoldContact('left', sample.leftContact, dt);
+      rightDown = this.manifoldContact('right', sample.rightContact, dt);
+    }
+    if (!leftDown || !rightDown) this.airborneSampleCount++;
+    if (!leftDown && !rightDown) this.flightSampleCount++;
     this.slip(sample.leftFoot, this.leftInContact, this.leftLast);
     this.slip(sample.rightFoot, this.rightInContact, this.rightLast);
   }
@@ -89,6 +105,27 @@ export class GaitAccumulator {
     last.x = x;
     last.z = z;
     last.contact = inContact;
+  }
+
+  /** Follows a foot's manifold contact (touching down when it comes back) and adds its slip over dt s. */
+  private manifoldContact(foot: Foot, contact: FootContact | undefined, dt: number): boolean {
+    if (!contact) throw new Error('contact "manifold" needs samples with leftContact and rightContact');
+    const wasDown = foot === 'left' ? this.leftDown : this.rightDown;
+    if (contact.inContact && !wasDown) this.touchdown(foot);
+    if (foot === 'left') {
+      this.leftDown = contact.inContact;
+      this.leftContactSlip += contact.slipSpeed * dt;
+    } else {
+      this.rightDown = contact.inContact;
+      this.rightContactSlip += contact.slipSpeed * dt;
+    }
+    return contact.inContact;
+  }
+
+  private touchdown(foot: Foot): void {
+    if (foot === 'left') this.leftTouchdowns++;
+    else this.rightTouchdowns++;
+    this.countTouchdown(foot);
   }
 
   private countTouchdown(foot: Foot): void {
@@ -104,6 +141,13 @@ export class GaitAccumulator {
   result(): GaitDiagnostics {
     const distance = this.startZ === undefined ? 0 : this.lastZ - this.startZ;
     const duration = this.lastT;
+    const contactSlip = this.manifold
+      ? {
+          leftContactSlip: this.leftContactSlip,
+          rightContactSlip: this.rightContactSlip,
+          contactSlip: this.leftContactSlip + this.rightContactSlip,
+        }
+      : {};
     return {
       distance,
       meanSpeed: duration > 0 ? distance / duration : 0,
@@ -120,6 +164,7 @@ export class GaitAccumulator {
       duration,
       samples: this.sampleCount,
       nonFinite: this.nonFinite,
+      ...contactSlip,
     };
   }
 }
@@ -145,8 +190,12 @@ export function emptyGaitDiagnostics(): GaitDiagnostics {
 }
 
 /** The diagnostics of a recorded trace; identical to streaming the same samples. */
-export function gaitFromTrace(trace: readonly TraceSample[], ref: TraceReference): GaitDiagnostics {
-  const accumulator = new GaitAccumulator(ref);
+export function gaitFromTrace(
+  trace: readonly TraceSample[],
+  ref: TraceReference,
+  contact: ContactMode = 'height',
+): GaitDiagnostics {
+  const accumulator = new GaitAccumulator(ref, contact);
   for (const sample of trace) accumulator.add(sample);
   return accumulator.result();
 }
@@ -172,7 +221,7 @@ export const GAIT_CLASSES = {
 /**
  * What kind of motion the diagnostics describe: walking means alternating touch-downs (each foot
  * lifts off between its touch-downs, by the hysteresis that counts them), enough of them for the
- * distance, and feet that do not slide much while down. Sliding moves with few steps; shuffling
+ * distance, and feet that do not slide much while down (gaitSlip). Sliding moves with few steps; shuffling
  * steps but slides or does not alternate.
  */
 export function classifyGait(d: GaitDiagnostics, startHeight: number): GaitClass {
@@ -184,6 +233,6 @@ export function classifyGait(d: GaitDiagnostics, startHeight: number): GaitClass
   const enoughSteps = d.steps >= Math.abs(d.distance) / c.metresPerStep;
   if (!enoughSteps) return 'sliding';
   const alternating = d.steps > 0 && (d.alternatingSteps + 1) / d.steps >= c.alternatingFraction;
-  if (!alternating || d.stanceSlip > c.slipFraction * Math.abs(d.distance)) return 'shuffling';
+  if (!alternating || gaitSlip(d) > c.slipFraction * Math.abs(d.distance)) return 'shuffling';
   return 'walking';
 }

@@ -157,15 +157,21 @@ export function fitnessFromTrace(
   return { modules: accumulator.modules(), fitness: accumulator.fitness() };
 }
 
+/** The slip the gait reads: the contact-point slip where it was measured (contact "manifold"),
+ *  else the foot centres' travel while down (stanceSlip), m. */
+export function gaitSlip(d: GaitDiagnostics): number {
+  return d.contactSlip ?? d.stanceSlip;
+}
+
 /**
  * The gait term (beyond the thesis; docs/MODEL.md §6): alternating touch-downs against
  * FITNESS.targetCadence over the whole evaluation of `seconds` s (capped at 1), times
  * exp(−slip / distance) for feet that slide while down (slip, distance in m; the distance counts at
- * least 1 m). In [0, 1].
+ * least 1 m; the slip is gaitSlip's: at the contact points with contact "manifold"). In [0, 1].
  */
 export function gaitTerm(diagnostics: GaitDiagnostics, seconds: number): number {
   const cadence = Math.min(1, diagnostics.alternatingSteps / (FITNESS.targetCadence * seconds));
-  return cadence * Math.exp(-diagnostics.stanceSlip / Math.max(1, Math.abs(diagnostics.distance)));
+  return cadence * Math.exp(-gaitSlip(diagnostics) / Math.max(1, Math.abs(diagnostics.distance)));
 }
 
 /**

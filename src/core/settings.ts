@@ -16,6 +16,15 @@ export type LimitMode = 'motor' | 'speculative';
  *  (README "Free pelvis"); then nothing outside acts on it but gravity and the ground. */
 export type PelvisMode = 'locked' | 'free';
 
+/** How the gait diagnostics, the gait term and the gait class read a foot's ground contact.
+ *  "height": the foot is down while its lowest point is within a few millimetres of the ground, with
+ *  hysteresis (FOOT_CONTACT), and slip is the foot centre's travel while down (`stanceSlip`); every
+ *  run, link and preset made before "manifold" uses it. "manifold": the foot is down while Bullet's
+ *  contact manifolds hold a point of its capsule on the ground, and slip is the tangential speed of
+ *  the foot's material point at the contact, integrated over contact time (`contactSlip`;
+ *  docs/MODEL.md §6.1). */
+export type ContactMode = 'height' | 'manifold';
+
 /** A horizontal push on the pelvis centre: `force` N along +Z (forward; negative pushes back) from
  *  `time` s for `duration` s. */
 export interface Push {
@@ -48,6 +57,7 @@ export interface SimulationSettings {
   gaitReward: boolean;
   limits: LimitMode;
   pelvis: PelvisMode;
+  contact: ContactMode;
   /** Pushes during the evaluation, written "T:F:D" (s, N, s), comma-separated; "" for none. */
   pushes: string;
   /** The ground's tilt about X, degrees: + is uphill along +Z. Heights are measured from the
@@ -68,14 +78,18 @@ export const DEFAULT_SETTINGS: Readonly<SimulationSettings> = Object.freeze({
   gaitReward: false,
   limits: 'motor',
   pelvis: 'locked',
+  contact: 'height',
   pushes: '',
   slope: 0,
 });
 
 /** What every new walk and run takes over DEFAULT_SETTINGS, whatever its type. */
-export const NEW_RUN_SETTINGS: Readonly<Partial<SimulationSettings>> = Object.freeze({ limits: 'speculative' });
+export const NEW_RUN_SETTINGS: Readonly<Partial<SimulationSettings>> = Object.freeze({
+  limits: 'speculative',
+  contact: 'manifold',
+});
 
-/** Settings for a new run of `type`: speculative limits, the type's own defaults (its step, and for
+/** Settings for a new run of `type`: speculative limits and contact from the manifolds, the type's own defaults (its step, and for
  *  type 7 a free pelvis with internal torques and anatomical knees), the thesis's values for the
  *  rest, then `partial`. */
 export function settingsForType(
@@ -95,6 +109,7 @@ const CHOICES = {
   knee: ['thesis', 'anatomical'],
   limits: ['motor', 'speculative'],
   pelvis: ['locked', 'free'],
+  contact: ['height', 'manifold'],
 } as const;
 
 /** Fills defaults and checks every field; throws SettingsError with a one-line message. */
@@ -123,6 +138,7 @@ export function resolveSettings(partial: Partial<Record<keyof SimulationSettings
     gaitReward: boolean(merged.gaitReward, 'gaitReward'),
     limits: choice(merged.limits, 'limits', CHOICES.limits),
     pelvis: choice(merged.pelvis, 'pelvis', CHOICES.pelvis),
+    contact: choice(merged.contact, 'contact', CHOICES.contact),
     pushes: pushText(merged.pushes),
     slope: slopeDegrees(merged.slope),
   };

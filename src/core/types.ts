@@ -39,6 +39,21 @@ export interface JointAngles {
   rightAnkle: number;
 }
 
+/** A foot's ground contact as Bullet's contact manifolds hold it after a step (docs/MODEL.md §6.1). */
+export interface FootContact {
+  /** Some point of the foot's capsule is on the ground: a manifold point with the ground within
+   *  CONTACT_POINTS.distance. */
+  inContact: boolean;
+  /** Contact points counted. */
+  points: number;
+  /** Their mean position on the ground, m ([0, 0, 0] out of contact). */
+  point: Vec3;
+  /** Mean over the points of the tangential speed of the foot's material point there, m/s:
+   *  |v + ω × r| less its component along the ground normal, r from the foot body's centre of mass
+   *  to the point. 0 out of contact. */
+  slipSpeed: number;
+}
+
 /** One physics step's state: what fitness and diagnostics read. */
 export interface TraceSample {
   /** Simulated time at the end of the step, s. */
@@ -58,6 +73,10 @@ export interface TraceSample {
   /** Height of each foot's lowest point above the ground, m (contact detection). */
   leftFootClearance: number;
   rightFootClearance: number;
+  /** Each foot's contact from the manifolds: present when the world reads them (a recorded trace,
+   *  or settings with contact "manifold"), absent otherwise. */
+  leftContact?: FootContact;
+  rightContact?: FootContact;
   /** Torques applied during this step, N·m. */
   torques: SegmentTorques;
   joints: JointAngles;
@@ -98,8 +117,17 @@ export interface GaitDiagnostics {
   airborneFootFraction: number;
   /** Fraction of the time with both feet in the air (hopping, running). */
   flightFraction: number;
-  /** Horizontal travel of the feet while in contact, both feet, m (sliding rather than stepping). */
+  /** Horizontal travel of the feet's centres while down by the height measure (FOOT_CONTACT), both
+   *  feet, m: sliding, but also rolling on the capsule and the start and end of each swing. */
   stanceSlip: number;
+  /** How touch-downs, airborne and flight fractions were read: "height" (absent in runs saved
+   *  before the manifold contact) or "manifold". */
+  contact?: 'height' | 'manifold';
+  /** With contact "manifold": the tangential travel of each foot's material point at its contact
+   *  points, integrated over contact time, m (FootContact.slipSpeed × time), and both feet's sum. */
+  leftContactSlip?: number;
+  rightContactSlip?: number;
+  contactSlip?: number;
   /** First time the pelvis was below FALL_HEIGHT_FRACTION·h0, s; null if never. */
   fallTime: number | null;
   minPelvisHeight: number;

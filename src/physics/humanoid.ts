@@ -7,6 +7,7 @@ import type { SegmentTorques, TorqueMode, TraceReference, TraceSample, Vec3 } fr
 import type { AmmoModule } from './ammo.ts';
 import { AmmoOwner } from './ammo-owner.ts';
 import { ANKLE_HEIGHT, HIP_HEIGHT, KNEE_HEIGHT, POSE_BODY_ORDER, POSE_STRIDE, SHIN_FOOT } from './body-layout.ts';
+import { emptyFootContact, FootContactReader } from './foot-contact.ts';
 import { capsuleInertia } from './inertia.ts';
 import {
   IDENTITY,
@@ -65,6 +66,9 @@ export interface HumanoidOptions {
   /** For tests of conservation laws: gravity (m/s², default the model's) and whether there is ground. */
   gravity?: number;
   ground?: boolean;
+  /** Read each foot's contact from Bullet's manifolds into every sample (leftContact, rightContact):
+   *  a pass over the manifolds per sample, so only when something reads them. */
+  readContacts?: boolean;
 }
 
 /** A hinge with limits that the guard keeps: its state as last read. */
@@ -119,11 +123,14 @@ export class HumanoidWorld {
   private readonly bodies: RigidBody[] = [];
   private readonly torques: SegmentTorques = { leftThigh: 0, rightThigh: 0, leftShin: 0, rightShin: 0 };
   private readonly limited: LimitedJoint[] = [];
+  /** Scratch for the contact reader: the sample's two feet. */
+  private readonly contactPair = [emptyFootContact(), emptyFootContact()];
   /** The tilted ground's unit normal; null on level ground (y = 0). */
   private readonly groundNormal: Point | null;
   private readonly pushList: Push[];
   /** The five bodies in pose order (POSE_BODY_ORDER). */
   private readonly segments: Segment[];
+  private readonly contacts: FootContactReader | null = null;
   /** Simulated time, s. */
   private elapsed = 0;
   private destroyed = false;
@@ -152,7 +159,8 @@ export class HumanoidWorld {
     if (this.groundNormal) this.scratch.setValue(...this.groundNormal);
     else this.scratch.setValue(0, 1, 0);
     const groundShape = owner.own(new A.btStaticPlaneShape(this.scratch, 0));
-    if (options.ground ?? true) this.addBody(groundShape, 0, [0, 0, 0], [0, 0, 0], IDENTITY, CONTACT.groundFriction);
+    const ground =
+      (options.ground ?? true) ? this.addBody(groundShape, 0, [0, 0, 0], [0, 0, 0], IDENTITY, CONTACT.groundFriction) : null;
 
     const { pelvis, thigh, shin, foot } = BODY;
     const pelvisShape = owner.own(new A.btSphereShape(pelvis.radius));
@@ -198,6 +206,10 @@ export class HumanoidWorld {
     this.rightShin = this.segment(shinFootShape, frame.mass, frame.inertia, shinCentre(-side), shinRotation);
     this.segments = POSE_BODY_ORDER.map((name) => this[name]);
     if (!locked) this.keepInSagittalPlane();
+    if (options.readContacts) {
+      const feet = [this.leftShin, this.rightShin].map(({ body }) => ({ body, ends: this.footEnds, radius: foot.radius }));
+      this.contacts = new FootContactReader(ammo, dispatcher, ground, feet);
+    }
 
     const hip = JOINT_LIMITS.hip;
     this.leftHip = this.hinge(this.pelvis, this.leftThigh, [side, HIP_HEIGHT, 0], hip);
@@ -330,10 +342,15 @@ export class HumanoidWorld {
     // Shin and foot are one rigid body: the ankle cannot bend.
     j.leftAnkle = 0;
     j.rightAnkle = 0;
+    if (this.contacts) {
+      this.contactPair[0] = out.leftContact ??= emptyFootContact();
+      this.contactPair[1] = out.rightContact ??= emptyFootContact();
+      this.contacts.read(this.contactPair);
+    }
   }
 
   emptySample(): TraceSample {
-    return {
+    const sample: TraceSample = {
       t: 0,
       pelvis: [0, 0, 0],
       pelvisVelocity: [0, 0, 0],
@@ -346,6 +363,11 @@ export class HumanoidWorld {
       torques: { leftThigh: 0, rightThigh: 0, leftShin: 0, rightShin: 0 },
       joints: { leftHip: 0, rightHip: 0, leftKnee: 0, rightKnee: 0, leftAnkle: 0, rightAnkle: 0 },
     };
+    if (this.contacts) {
+      sample.leftContact = emptyFootContact();
+      sample.rightContact = emptyFootContact();
+    }
+    return sample;
   }
 
   /** Poses for drawing: position and rotation [x,y,z,w] of each body, in a fixed order. */

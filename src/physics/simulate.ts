@@ -45,11 +45,13 @@ export function simulate(
   const controller = createWalkerController(type, genes, settings.phaseMode);
   const { dt } = settings;
   const steps = Math.round(settings.seconds / dt);
-  const world = new HumanoidWorld(ammo, settings);
+  // The manifold contacts cost a pass over Bullet's manifolds per step: read only when the gait or the trace needs them.
+  const readContacts = settings.contact === 'manifold' || options.trace === true;
+  const world = new HumanoidWorld(ammo, { ...settings, readContacts });
   try {
     const reference = world.reference;
     const fitness = new FitnessAccumulator(reference);
-    const gait = new GaitAccumulator(reference);
+    const gait = new GaitAccumulator(reference, settings.contact);
     const trace: TraceSample[] | undefined = options.trace ? [] : undefined;
     const posesEvery = options.posesEvery;
     const poseFrame = new Float64Array(POSE_BODIES * POSE_STRIDE);

@@ -66,7 +66,7 @@ describe('share links', () => {
   it('are compact and readable', () => {
     const link = encodeShareLink(walkOf(1));
     expect(link).toMatch(
-      /^v1\/t=1\/s=4\/dt=0\.008333333333333333\/it=10\/tq=segment\/ph=seed\/kn=thesis\/fall=0\/gr=0\/lim=motor\/pv=locked\/push=\/sl=0\/g=/,
+      /^v1\/t=1\/s=4\/dt=0\.008333333333333333\/it=10\/tq=segment\/ph=seed\/kn=thesis\/fall=0\/gr=0\/lim=motor\/pv=locked\/push=\/sl=0\/ct=height\/g=/,
     );
     expect(link.length).toBeLessThan(350);
   });
@@ -79,6 +79,18 @@ describe('share links', () => {
     expect(decoded.walk.settings).toEqual(walk.settings);
     expect(decoded.walk.settings.limits).toBe('motor');
     expect(decoded.walk.settings.pelvis).toBe('locked');
+  });
+
+  it('made before the contact mode replay with the height contact they were made with; new ones carry manifold', () => {
+    const walk = walkOf(6);
+    const old = encodeShareLink(walk).replace('/ct=height', '');
+    expect(old).not.toMatch(/ct=/);
+    const decoded = decodeShareLink(old, walkOf(6, 2, resolveSettings({ contact: 'manifold' })));
+    expect(decoded.problems).toEqual([]);
+    expect(decoded.walk.settings.contact).toBe('height');
+    const manifold: Walk = { ...walk, settings: resolveSettings({ contact: 'manifold' }) };
+    expect(encodeShareLink(manifold)).toMatch(/\/ct=manifold\//);
+    expect(decodeShareLink(encodeShareLink(manifold), walk).walk).toEqual(manifold);
   });
 
   it('carry pushes and a slope exactly', () => {
@@ -165,6 +177,7 @@ describe('faulty share links', () => {
       .replace('t=3', 't=9')
       .replace('s=4', 's=-1')
       .replace('tq=segment', 'tq=sideways')
+      .replace('ct=height', 'ct=grip')
       .replace(/g=[^,]+,/, 'g=abc,')
       .concat('/zz=1');
     const decoded = decodeShareLink(mangled, fallback);
@@ -172,11 +185,13 @@ describe('faulty share links', () => {
     expect(text).toMatch(/individual type must be one of 1, 2, 3, .*, got '9'/);
     expect(text).toMatch(/seconds must be a positive number, got '-1'/);
     expect(text).toMatch(/torqueMode must be one of segment, joint, got 'sideways'/);
+    expect(text).toMatch(/contact must be one of height, manifold, got 'grip'/);
     expect(text).toMatch(/gene 0 not a number/);
     expect(text).toMatch(/unknown field 'zz' ignored/);
     expect(decoded.walk.type).toBe(fallback.type);
     expect(decoded.walk.settings.seconds).toBe(fallback.settings.seconds);
     expect(decoded.walk.settings.torqueMode).toBe(fallback.settings.torqueMode);
+    expect(decoded.walk.settings.contact).toBe(fallback.settings.contact);
     expect(decoded.walk.genes[0]).toBe(fallback.genes[0]);
   });
 

@@ -136,6 +136,7 @@ describe('npm run simulate, free pelvis options', () => {
     [['--push', '3:150'], "simulate: push '3:150' must be T:F:D (start s, force N, duration s), e.g. 5:150:0.2"],
     [['--slope', '45'], 'simulate: slope 45° is beyond ±30°'],
     [['--pelvis', 'floating'], "simulate: pelvis must be one of locked, free, got 'floating'"],
+    [['--contact', 'grip'], "simulate: contact must be one of height, manifold, got 'grip'"],
   ])('rejects %j with one line', (extra, message) => {
     const result = spawnSync('npx', ['tsx', 'src/cli/simulate.ts', '--type', '7', `--genes=${genes}`, ...extra], {
       encoding: 'utf8',

@@ -8,6 +8,7 @@ describe('settings', () => {
     const old = resolveSettings({ seconds: 4, knee: 'thesis' });
     expect(old.dt).toBe(1 / 120);
     expect(old.limits).toBe('motor');
+    expect(old.contact).toBe('height');
     expect(DEFAULT_SETTINGS.dt).toBe(1 / 120);
   });
 
@@ -16,6 +17,7 @@ describe('settings', () => {
       const settings = settingsForType(type);
       expect(settings.dt).toBe(typeInfo(type).simulation.dt);
       expect(settings.limits).toBe('speculative');
+      expect(settings.contact).toBe('manifold');
     }
     expect(settingsForType(3, { dt: 1 / 240, limits: 'motor' })).toMatchObject({ dt: 1 / 240, limits: 'motor' });
     expect(settingsForType(3, { dt: undefined })).toMatchObject({ dt: typeInfo(3).simulation.dt });
@@ -24,5 +26,10 @@ describe('settings', () => {
   it('reject an unknown limit mode with a one-line message', () => {
     expect(() => resolveSettings({ limits: 'soft' })).toThrow(SettingsError);
     expect(() => resolveSettings({ limits: 'soft' })).toThrow("limits must be one of motor, speculative, got 'soft'");
+  });
+
+  it('reject an unknown contact mode with a one-line message', () => {
+    expect(() => resolveSettings({ contact: 'grip' })).toThrow("contact must be one of height, manifold, got 'grip'");
+    expect(resolveSettings({ contact: 'manifold' }).contact).toBe('manifold');
   });
 });

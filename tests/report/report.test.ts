@@ -63,6 +63,7 @@ function runFile(
         gaitReward: true,
         limits: 'motor',
         pelvis: 'locked',
+        contact: 'height',
         pushes: '',
         slope: 0,
       },

@@ -1,0 +1,153 @@
+// Each foot's ground contact read from Bullet's contact manifolds after a step (docs/MODEL.md §6.1):
+// which manifold points join a foot's capsule to the ground, where they are, and how fast the foot's
+// material point there moves along the ground (v + ω × r, less its component along the normal).
+// Reads only: nothing here changes the simulation, so reading or not gives the same physics bit for bit.
+import { CONTACT_POINTS } from '../core/constants.ts';
+import type { FootContact } from '../core/types.ts';
+import type { AmmoModule } from './ammo.ts';
+import { rotateInto, type Point, type Quat } from './rotation.ts';
+
+type Ammo = AmmoModule;
+type RigidBody = InstanceType<Ammo['btRigidBody']>;
+type Dispatcher = InstanceType<Ammo['btDispatcher']>;
+
+/** A foot: the rigid body it is part of, its capsule's segment ends in that body's frame (whose
+ *  origin is the body's centre of mass), m, and the capsule's radius, m. */
+export interface FootShape {
+  body: RigidBody;
+  ends: readonly [Point, Point];
+  radius: number;
+}
+
+/** A foot's ground contact with nothing in it. */
+export function emptyFootContact(): FootContact {
+  return { inContact: false, points: 0, point: [0, 0, 0], slipSpeed: 0 };
+}
+
+interface Foot {
+  shape: FootShape;
+  /** Ammo.getPointer of its body: manifolds name bodies by wrapped pointers, compared as numbers. */
+  pointer: number;
+  /** The segment's first end and its direction (end − start), body frame, m; and |direction|², m². */
+  start: Point;
+  direction: Point;
+  lengthSquared: number;
+}
+
+/** Reads the feet's contacts with one ground body; allocates nothing per read. */
+export class FootContactReader {
+  private readonly feet: Foot[];
+  private readonly groundPointer: number;
+  /** Scratch: a contact's segment point (body frame), the same in the world, and the normal. */
+  private readonly local: Point = [0, 0, 0];
+  private readonly world: Point = [0, 0, 0];
+  private readonly normal: Point = [0, 0, 0];
+  private readonly rotation: Quat = [0, 0, 0, 1];
+
+  /** `ground` null: no ground, so no contact ever. */
+  constructor(
+    private readonly ammo: Ammo,
+    private readonly dispatcher: Dispatcher,
+    ground: RigidBody | null,
+    feet: readonly FootShape[],
+  ) {
+    this.groundPointer = ground ? ammo.getPointer(ground) : -1;
+    this.feet = feet.map((shape) => {
+      const [a, b] = shape.ends;
+      const direction: Point = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+      const lengthSquared = direction[0] ** 2 + direction[1] ** 2 + direction[2] ** 2;
+      return { shape, pointer: ammo.getPointer(shape.body), start: [...a], direction, lengthSquared };
+    });
+  }
+
+  /** Fills out[i] with feet[i]'s contact as the manifolds hold it now. */
+  read(out: readonly FootContact[]): void {
+    for (const contact of out) {
+      contact.inContact = false;
+      contact.points = 0;
+      contact.point[0] = contact.point[1] = contact.point[2] = 0;
+      contact.slipSpeed = 0;
+    }
+    if (this.groundPointer < 0) return;
+    const A = this.ammo;
+    const count = this.dispatcher.getNumManifolds();
+    for (let m = 0; m < count; m++) {
+      // Owned by the dispatcher (a pool in the collision configuration): never destroyed here.
+      const manifold = this.dispatcher.getManifoldByIndexInternal(m);
+      const body0 = A.getPointer(manifold.getBody0());
+      const body1 = A.getPointer(manifold.getBody1());
+      const footIsA = body1 === this.groundPointer;
+      if (!footIsA && body0 !== this.groundPointer) continue;
+      const footPointer = footIsA ? body0 : body1;
+      let index = 0;
+      while (index < this.feet.length && this.feet[index]!.pointer !== footPointer) index++;
+      if (index === this.feet.length) continue;
+      const points = manifold.getNumContacts();
+      for (let p = 0; p < points; p++) this.addPoint(manifold.getContactPoint(p), footIsA, this.feet[index]!, out[index]!);
+    }
+    for (const contact of out) {
+      if (contact.points === 0) continue;
+      contact.inContact = true;
+      contact.point[0] /= contact.points;
+      contact.point[1] /= contact.points;
+      contact.point[2] /= contact.points;
+      contact.slipSpeed /= contact.points;
+    }
+  }
+
+  private addPoint(point: InstanceType<Ammo['btManifoldPoint']>, footIsA: boolean, foot: Foot, out: FootContact): void {
+    if (point.getDistance() > CONTACT_POINTS.distance) return;
+    // The point on the foot body, in its frame; is it on the foot's capsule (not the shin's)?
+    const onFoot = footIsA ? point.get_m_localPointA() : point.get_m_localPointB();
+    const { start, direction, lengthSquared } = foot;
+    const { radius, body } = foot.shape;
+    const px = onFoot.x() - start[0];
+    const py = onFoot.y() - start[1];
+    const pz = onFoot.z() - start[2];
+    const along = Math.min(1, Math.max(0, (px * direction[0] + py * direction[1] + pz * direction[2]) / lengthSquared));
+    const c = this.local;
+    c[0] = start[0] + along * direction[0];
+    c[1] = start[1] + along * direction[1];
+    c[2] = start[2] + along * direction[2];
+    if (Math.hypot(px + start[0] - c[0], py + start[1] - c[1], pz + start[2] - c[2]) > radius + CONTACT_POINTS.footSurface)
+      return;
+
+    // The ground's normal, pointing into the foot: Bullet's normal on B points from B towards A.
+    const normalOnB = point.get_m_normalWorldOnB();
+    const sign = footIsA ? 1 : -1;
+    const n = this.normal;
+    n[0] = sign * normalOnB.x();
+    n[1] = sign * normalOnB.y();
+    n[2] = sign * normalOnB.z();
+    const onGround = footIsA ? point.getPositionWorldOnB() : point.getPositionWorldOnA();
+    out.point[0] += onGround.x();
+    out.point[1] += onGround.y();
+    out.point[2] += onGround.z();
+    out.points++;
+
+    // r: from the body's centre of mass to the capsule's surface point nearest the ground, at the
+    // contact's place along the segment, in the current pose (the manifold's world positions are
+    // from the step's start, before the bodies moved).
+    const q = body.getWorldTransform().getRotation();
+    const rotation = this.rotation;
+    rotation[0] = q.x();
+    rotation[1] = q.y();
+    rotation[2] = q.z();
+    rotation[3] = q.w();
+    const r = rotateInto(rotation, c, this.world);
+    r[0] -= radius * n[0];
+    r[1] -= radius * n[1];
+    r[2] -= radius * n[2];
+    const v = body.getLinearVelocity();
+    const w = body.getAngularVelocity();
+    const wx = w.x();
+    const wy = w.y();
+    const wz = w.z();
+    // v + ω × r, then less its component along n.
+    const sx = v.x() + wy * r[2] - wz * r[1];
+    const sy = v.y() + wz * r[0] - wx * r[2];
+    const sz = v.z() + wx * r[1] - wy * r[0];
+    const normal = sx * n[0] + sy * n[1] + sz * n[2];
+    out.slipSpeed += Math.hypot(sx - normal * n[0], sy - normal * n[1], sz - normal * n[2]);
+  }
+}
