@@ -102,6 +102,10 @@ export const CONTACT_POINTS = {
   /** A point on the foot body counts as the foot's (not the shin capsule's, when kneeling) within
    *  this distance (m) of the foot capsule's surface. */
   footSurface: 0.005,
+  /** A return to contact counts as a touch-down only after this long out of contact, s: shorter
+   *  gaps are bounces and skims within one stance (chosen, measured on the gallery's walkers and
+   *  type 7: gaps are under 0.045 s or from 0.05 s up, swings from about 0.2 s; docs/MODEL.md §6.1). */
+  minAirTime: 0.05,
 } as const;
 
 /** Genes may exceed their range by this fraction of the range's largest bound (rounding in text round trips). */

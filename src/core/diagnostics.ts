@@ -1,7 +1,7 @@
 // Gait diagnostics beside the fitness (docs/MODEL.md §6, beyond the thesis): distance, speed, steps, falls.
 // They tell a walk from a slide or a fall, which F alone does not (docs/MODEL.md §12).
 
-import { FALL_HEIGHT_FRACTION, FOOT_CONTACT } from './constants.ts';
+import { CONTACT_POINTS, FALL_HEIGHT_FRACTION, FOOT_CONTACT } from './constants.ts';
 import { gaitSlip, sampleIsFinite } from './fitness.ts';
 import type { ContactMode } from './settings.ts';
 import type { FootContact, GaitDiagnostics, TraceReference, TraceSample } from './types.ts';
@@ -14,7 +14,8 @@ type Foot = 'left' | 'right';
  * contact "height"), it lifts off when its clearance rises above FOOT_CONTACT.liftOffClearance and
  * touches down when it falls below FOOT_CONTACT.touchDownClearance. With contact "manifold" the
  * touch-downs, airborne and flight fractions read the samples' manifold contacts instead (a foot
- * is down while it has a contact point), and the contact-point slip is integrated.
+ * is down while it has a contact point; it touches down when it comes back after
+ * CONTACT_POINTS.minAirTime without one), and the contact-point slip is integrated.
  * Non-finite samples set `nonFinite` and count in `samples` but are otherwise ignored.
  */
 export class GaitAccumulator {
@@ -40,9 +41,9 @@ export class GaitAccumulator {
   private readonly leftLast = { x: 0, z: 0, contact: false };
   private readonly rightLast = { x: 0, z: 0, contact: false };
   private readonly manifold: boolean;
-  /** With contact "manifold": each foot down by its manifold contact, and its slip, m. */
-  private leftDown = true;
-  private rightDown = true;
+  /** With contact "manifold": each foot's time out of contact so far, s, and its slip, m. */
+  private leftAir = 0;
+  private rightAir = 0;
   private leftContactSlip = 0;
   private rightContactSlip = 0;
 
@@ -107,16 +108,19 @@ export class GaitAccumulator {
     last.contact = inContact;
   }
 
-  /** Follows a foot's manifold contact (touching down when it comes back) and adds its slip over dt s. */
+  /** Follows a foot's manifold contact over dt s: a touch-down when it comes back after at least
+   *  CONTACT_POINTS.minAirTime out of contact; adds its slip. */
   private manifoldContact(foot: Foot, contact: FootContact | undefined, dt: number): boolean {
     if (!contact) throw new Error('contact "manifold" needs samples with leftContact and rightContact');
-    const wasDown = foot === 'left' ? this.leftDown : this.rightDown;
-    if (contact.inContact && !wasDown) this.touchdown(foot);
+    const air = foot === 'left' ? this.leftAir : this.rightAir;
+    // The tolerance keeps an air time of exactly minAirTime (a whole number of steps) in.
+    if (contact.inContact && air >= CONTACT_POINTS.minAirTime - 1e-9) this.touchdown(foot);
+    const airNow = contact.inContact ? 0 : air + dt;
     if (foot === 'left') {
-      this.leftDown = contact.inContact;
+      this.leftAir = airNow;
       this.leftContactSlip += contact.slipSpeed * dt;
     } else {
-      this.rightDown = contact.inContact;
+      this.rightAir = airNow;
       this.rightContactSlip += contact.slipSpeed * dt;
     }
     return contact.inContact;

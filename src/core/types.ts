@@ -46,7 +46,8 @@ export interface FootContact {
   inContact: boolean;
   /** Contact points counted. */
   points: number;
-  /** Their mean position on the ground, m ([0, 0, 0] out of contact). */
+  /** Where they are now, m: the mean of the foot capsule's surface points nearest the ground at
+   *  each contact's place along the foot, in the pose at the step's end ([0, 0, 0] out of contact). */
   point: Vec3;
   /** Mean over the points of the tangential speed of the foot's material point there, m/s:
    *  |v + ω × r| less its component along the ground normal, r from the foot body's centre of mass

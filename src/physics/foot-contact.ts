@@ -96,6 +96,8 @@ export class FootContactReader {
   }
 
   private addPoint(point: InstanceType<Ammo['btManifoldPoint']>, footIsA: boolean, foot: Foot, out: FootContact): void {
+    // The distance as Bullet's collision pass at the step's start found it: the contacts the solver
+    // acted on during the step.
     if (point.getDistance() > CONTACT_POINTS.distance) return;
     // The point on the foot body, in its frame; is it on the foot's capsule (not the shin's)?
     const onFoot = footIsA ? point.get_m_localPointA() : point.get_m_localPointB();
@@ -119,16 +121,12 @@ export class FootContactReader {
     n[0] = sign * normalOnB.x();
     n[1] = sign * normalOnB.y();
     n[2] = sign * normalOnB.z();
-    const onGround = footIsA ? point.getPositionWorldOnB() : point.getPositionWorldOnA();
-    out.point[0] += onGround.x();
-    out.point[1] += onGround.y();
-    out.point[2] += onGround.z();
-    out.points++;
 
     // r: from the body's centre of mass to the capsule's surface point nearest the ground, at the
-    // contact's place along the segment, in the current pose (the manifold's world positions are
-    // from the step's start, before the bodies moved).
-    const q = body.getWorldTransform().getRotation();
+    // contact's place along the segment, in the current pose (the manifold's points are from the
+    // step's start, before the bodies moved: Bullet refreshes them at the next step's start).
+    const transform = body.getWorldTransform();
+    const q = transform.getRotation();
     const rotation = this.rotation;
     rotation[0] = q.x();
     rotation[1] = q.y();
@@ -138,6 +136,14 @@ export class FootContactReader {
     r[0] -= radius * n[0];
     r[1] -= radius * n[1];
     r[2] -= radius * n[2];
+    const o = transform.getOrigin();
+    const x = o.x() + r[0];
+    const y = o.y() + r[1];
+    const z = o.z() + r[2];
+    out.point[0] += x;
+    out.point[1] += y;
+    out.point[2] += z;
+    out.points++;
     const v = body.getLinearVelocity();
     const w = body.getAngularVelocity();
     const wx = w.x();

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { FALL_HEIGHT_FRACTION, FOOT_CONTACT } from '../../src/core/constants.ts';
+import { CONTACT_POINTS, FALL_HEIGHT_FRACTION, FOOT_CONTACT } from '../../src/core/constants.ts';
 import { GaitAccumulator, classifyGait, gaitFromTrace } from '../../src/core/diagnostics.ts';
-import type { TraceSample } from '../../src/core/types.ts';
+import type { FootContact, TraceSample } from '../../src/core/types.ts';
 import { DT, H0, LEFT_X, REFERENCE, sample } from './trace-fixtures.ts';
 
 /** Foot clearance, m, for a trace whose feet follow a script of 'ground' | 'air' per sample. */
@@ -145,5 +145,60 @@ describe('flight, slip and the gait class', () => {
     expect(classifyGait({ ...walk, minPelvisHeight: 0.6 }, H0)).toBe('kneeling');
     expect(classifyGait({ ...walk, distance: 0.1 }, H0)).toBe('standing');
     expect(classifyGait({ ...walk, fallTime: 2 }, H0)).toBe('fallen');
+  });
+});
+
+describe('gait from the manifold contact', () => {
+  const contact = (inContact: boolean, slipSpeed = 0): FootContact => ({
+    inContact,
+    points: inContact ? 1 : 0,
+    point: [0, 0, 0],
+    slipSpeed: inContact ? slipSpeed : 0,
+  });
+  /** Samples from scripts of the feet's contact, one letter per step: 'g' on the ground, 'a' in the
+   *  air; clearances stay 0 (the height measure sees both feet down all the time). */
+  const scripted = (left: string, right: string, slipSpeed = 0): TraceSample[] =>
+    [...left].map((l, i) => ({
+      ...sample({ t: (i + 1) * DT }),
+      leftContact: contact(l === 'g', slipSpeed),
+      rightContact: contact(right[i] === 'g', slipSpeed),
+    }));
+  const air = 'a'.repeat(Math.round(CONTACT_POINTS.minAirTime / DT));
+
+  it('counts a touch-down when a foot comes back after minAirTime out of contact, not after a shorter bounce', () => {
+    const left = `gg${air}${'g'.repeat(12)}`;
+    const right = `${'g'.repeat(8)}${air}gagggg`;
+    const trace = scripted(left, right);
+    expect(left.length).toBe(right.length);
+    const d = gaitFromTrace(trace, REFERENCE, 'manifold');
+    // Left: one swing of minAirTime; right: one swing, then a one-step bounce that is no step.
+    expect(d.leftTouchdowns).toBe(1);
+    expect(d.rightTouchdowns).toBe(1);
+    expect(d.alternatingSteps).toBe(1);
+    // By height both feet never left the ground: no steps.
+    expect(gaitFromTrace(trace, REFERENCE).steps).toBe(0);
+    expect(d.airborneFootFraction).toBeCloseTo((2 * air.length + 1) / trace.length, 12);
+  });
+
+  it('integrates the contact-point slip speed over contact time, per foot and in all', () => {
+    const trace = scripted('gggggaaaaa', 'gggggggggg', 0.3);
+    const d = gaitFromTrace(trace, REFERENCE, 'manifold');
+    expect(d.leftContactSlip).toBeCloseTo(0.3 * 5 * DT, 12);
+    expect(d.rightContactSlip).toBeCloseTo(0.3 * 10 * DT, 12);
+    expect(d.contactSlip).toBe(d.leftContactSlip! + d.rightContactSlip!);
+    // The height mode measures none (and says so by leaving the fields out).
+    expect(gaitFromTrace(trace, REFERENCE).contactSlip).toBeUndefined();
+  });
+
+  it('refuses samples without manifold contacts in manifold mode', () => {
+    expect(() => gaitFromTrace([sample({ t: DT })], REFERENCE, 'manifold')).toThrow(/needs samples with leftContact/);
+  });
+
+  it('classifies by the contact-point slip where it was measured', () => {
+    const base = gaitFromTrace([sample({ t: DT })], REFERENCE);
+    const walk = { ...base, distance: 10, steps: 20, alternatingSteps: 19, stanceSlip: 8, minPelvisHeight: 0.85 };
+    expect(classifyGait(walk, H0)).toBe('shuffling');
+    expect(classifyGait({ ...walk, contactSlip: 0.5 }, H0)).toBe('walking');
+    expect(classifyGait({ ...walk, stanceSlip: 0.5, contactSlip: 8 }, H0)).toBe('shuffling');
   });
 });

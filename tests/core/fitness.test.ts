@@ -149,6 +149,11 @@ describe('F beyond the thesis', () => {
     expect(gaitTerm(diagnostics(0, 0, 8), 10)).toBe(0);
   });
 
+  it('gait term: the contact-point slip where it was measured (contact "manifold"), else the foot-centre slip', () => {
+    expect(gaitTerm({ ...diagnostics(15, 2, 8), contactSlip: 0 }, 10)).toBe(1);
+    expect(gaitTerm({ ...diagnostics(15, 0, 8), contactSlip: 2 }, 10)).toBeCloseTo(Math.exp(-0.25), 14);
+  });
+
   it('scales the thesis F by the fraction survived and by the gait term only when asked', () => {
     const gait = diagnostics(6, 0, 8);
     const settings = { seconds: 10, stopAtFall: false, gaitReward: false };

@@ -2,16 +2,25 @@
 // on level and tilted ground: resting reads as contact, lifted clear does not; a capsule sliding
 // at a known speed slips speed × time; one rolling without sliding slips (almost) nothing while its
 // centre travels the rolled distance, which is what the old foot-centre measure counts as slip.
+import { readFileSync } from 'node:fs';
 import { afterEach, beforeAll, describe, expect, it } from 'vitest';
-import { GaitAccumulator } from '../../src/core/diagnostics.ts';
+import { GaitAccumulator, gaitFromTrace } from '../../src/core/diagnostics.ts';
+import { randomGenes } from '../../src/core/genome.ts';
+import type { Preset } from '../../src/core/presets.ts';
+import { Random } from '../../src/core/random.ts';
+import { resolveSettings, settingsForType } from '../../src/core/settings.ts';
 import type { FootContact, Vec3 } from '../../src/core/types.ts';
 import type { AmmoModule } from '../../src/physics/ammo.ts';
 import { AmmoOwner } from '../../src/physics/ammo-owner.ts';
 import { emptyFootContact, FootContactReader, type FootShape } from '../../src/physics/foot-contact.ts';
+import { HumanoidWorld } from '../../src/physics/humanoid.ts';
 import { capsuleInertia } from '../../src/physics/inertia.ts';
 import { axisAngle, multiply, rotate, type Point, type Quat } from '../../src/physics/rotation.ts';
 import { REFERENCE, sample } from '../core/trace-fixtures.ts';
+import { simulate } from '../../src/physics/simulate.ts';
 import { ammoPromise } from './ammo.ts';
+
+const presets = JSON.parse(readFileSync(new URL('../../public/presets.json', import.meta.url), 'utf8')) as Preset[];
 
 let ammo: AmmoModule;
 beforeAll(async () => {
@@ -255,4 +264,109 @@ describe('contact-point slip', () => {
       expect(d.stanceSlip).toBeGreaterThan(2 * 0.99 * travel * Math.cos((slope * Math.PI) / 180));
     });
   }
+});
+
+describe("the humanoid's feet", () => {
+  const ZERO = { leftThigh: 0, rightThigh: 0, leftShin: 0, rightShin: 0 };
+
+  for (const slope of [0, 10, -10]) {
+    it(`stand on the ground at the start pose: both in contact, at the foot's lowest point (slope ${slope}°)`, () => {
+      const humanoid = new HumanoidWorld(ammo, { ...resolveSettings({ slope }), readContacts: true });
+      try {
+        const s = humanoid.emptySample();
+        for (let k = 0; k < 3; k++) {
+          humanoid.applyTorques(ZERO);
+          humanoid.step();
+        }
+        humanoid.sample(s, 0);
+        const n = [0, Math.cos((slope * Math.PI) / 180), -Math.sin((slope * Math.PI) / 180)];
+        for (const [contact, clearance] of [
+          [s.leftContact!, s.leftFootClearance],
+          [s.rightContact!, s.rightFootClearance],
+        ] as const) {
+          expect(contact.inContact).toBe(true);
+          // The contact point is as far from the ground as the foot's lowest point (its clearance,
+          // computed from the pose alone). On a slope the level foot starts with one end in the
+          // ground (1.6 cm at 10°), and the ground pushes it out over the first steps.
+          const above = contact.point[0] * n[0]! + contact.point[1] * n[1]! + contact.point[2] * n[2]!;
+          expect(Math.abs(above - clearance)).toBeLessThan(1e-3);
+          if (slope === 0) expect(Math.abs(above)).toBeLessThan(1e-3);
+        }
+      } finally {
+        humanoid.destroy();
+      }
+    });
+  }
+
+  it('read no contact without a ground, and none in the samples unless asked', () => {
+    const floating = new HumanoidWorld(ammo, { ...resolveSettings({}), ground: false, readContacts: true });
+    const plain = new HumanoidWorld(ammo, resolveSettings({}));
+    try {
+      floating.step();
+      const s = floating.emptySample();
+      floating.sample(s, 0);
+      expect(s.leftContact).toEqual(emptyFootContact());
+      expect(s.rightContact).toEqual(emptyFootContact());
+      plain.step();
+      const p = plain.emptySample();
+      plain.sample(p, 0);
+      expect(p.leftContact).toBeUndefined();
+    } finally {
+      floating.destroy();
+      plain.destroy();
+    }
+  });
+
+  it("agree with the foot's height over a walker's replay: in contact only within 1 cm of the ground, never above it", () => {
+    const walker = presets[0]!;
+    const settings = { ...resolveSettings(walker.settings), seconds: 10, contact: 'manifold' as const };
+    const { trace } = simulate(ammo, walker.type, walker.genes, settings, { trace: true });
+    let inContact = 0;
+    for (const s of trace!) {
+      for (const [contact, clearance] of [
+        [s.leftContact!, s.leftFootClearance],
+        [s.rightContact!, s.rightFootClearance],
+      ] as const) {
+        if (contact.inContact) inContact++;
+        if (clearance > 0.01) expect(contact.inContact).toBe(false);
+      }
+    }
+    // Both feet are down for much of a walk, and each lifts for its swing.
+    expect(inContact).toBeGreaterThan(0.5 * trace!.length);
+    expect(inContact).toBeLessThan(1.9 * trace!.length);
+  });
+
+  it('reading them changes nothing: the same F, modules and physics with or without, in either mode', () => {
+    const walker = presets[0]!;
+    const settings = { ...resolveSettings(walker.settings), seconds: 3 };
+    const height = simulate(ammo, walker.type, walker.genes, settings);
+    const traced = simulate(ammo, walker.type, walker.genes, settings, { trace: true });
+    const manifold = simulate(ammo, walker.type, walker.genes, { ...settings, contact: 'manifold' });
+    const manifoldTraced = simulate(ammo, walker.type, walker.genes, { ...settings, contact: 'manifold' }, { trace: true });
+    expect(traced.fitness).toBe(height.fitness);
+    expect(traced.diagnostics).toEqual(height.diagnostics);
+    expect(manifold.modules).toEqual(height.modules);
+    expect(manifold.diagnostics.distance).toBe(height.diagnostics.distance);
+    expect(manifold.diagnostics.stanceSlip).toBe(height.diagnostics.stanceSlip);
+    expect(manifoldTraced.fitness).toBe(manifold.fitness);
+    expect(manifoldTraced.diagnostics).toEqual(manifold.diagnostics);
+    expect(gaitFromTrace(manifoldTraced.trace!, manifoldTraced.reference, 'manifold')).toEqual(manifold.diagnostics);
+  });
+
+  it('keep the wasm heap and the wrapper caches flat over hundreds of evaluations', () => {
+    const settings = settingsForType(6, { seconds: 0.25 });
+    const rng = new Random(3);
+    // ammo.js keeps one JS wrapper per pointer it has handed out, per class (not in its typings).
+    const { getCache } = ammo as unknown as { getCache(type: unknown): Record<string, unknown> };
+    const cached = () =>
+      Object.keys(getCache(ammo.btPersistentManifold)).length + Object.keys(getCache(ammo.btManifoldPoint)).length;
+    const run = () => simulate(ammo, 6, randomGenes(6, rng), settings);
+    for (let k = 0; k < 20; k++) run();
+    const heap = ammo.HEAP8.length;
+    const wrappers = cached();
+    for (let k = 0; k < 300; k++) run();
+    expect(ammo.HEAP8.length).toBe(heap);
+    // Manifolds come from a pool whose addresses the next world reuses: a few new ones at most.
+    expect(cached()).toBeLessThan(wrappers + 10);
+  });
 });
