@@ -65,7 +65,7 @@ export function simulationFlags(): FlagTable {
     const newRun = NEW_RUN_SETTINGS[setting];
     const typeDefault =
       newRun !== undefined
-        ? `${defaultText(newRun)}; ${defaultText(value)} in files made before it`
+        ? `${TYPE_DEFAULTS.has(setting) ? "the type's, else " : ''}${defaultText(newRun)}; ${defaultText(value)} in files made before it`
         : TYPE_DEFAULTS.has(setting)
           ? `the type's, else ${defaultText(value)}`
           : undefined;

@@ -56,7 +56,9 @@ function periodicType(type: IndividualType, actuator: ActuatorKind, hasStartFunc
     hasStartFunction,
     genes: periodicGenes(actuator, hasStartFunction),
     optimizer: 'ga',
-    simulation: { dt: 1 / 100 },
+    // Their controllers sense nothing and F reads no contact: the height contact, which costs nothing,
+    // where reading Bullet's manifolds each step costs 6–13 % of an evaluation (README "Speed").
+    simulation: { dt: 1 / 100, contact: 'height' },
     createController: (genes, phaseMode) =>
       createPeriodicController(decodePeriodic(type, actuator, hasStartFunction, genes), phaseMode),
   });

@@ -89,9 +89,9 @@ export const NEW_RUN_SETTINGS: Readonly<Partial<SimulationSettings>> = Object.fr
   contact: 'manifold',
 });
 
-/** Settings for a new run of `type`: speculative limits and contact from the manifolds, the type's own defaults (its step, and for
- *  type 7 a free pelvis with internal torques and anatomical knees), the thesis's values for the
- *  rest, then `partial`. */
+/** Settings for a new run of `type`: speculative limits and contact from the manifolds, the type's
+ *  own defaults (its step; for types 1–5 the height contact, for type 7 a free pelvis with internal
+ *  torques and anatomical knees), the thesis's values for the rest, then `partial`. */
 export function settingsForType(
   type: IndividualType,
   partial: Partial<Record<keyof SimulationSettings, unknown>> = {},

@@ -32,23 +32,28 @@ interface Foot {
   start: Point;
   direction: Point;
   lengthSquared: number;
+  /** The body's pose and velocities, read once per read() at its first contact point. */
+  posed: boolean;
+  origin: Point;
+  rotation: Quat;
+  velocity: Point;
+  spin: Point;
 }
 
-/** Reads the feet's contacts with one ground body; allocates nothing per read. */
+/** Reads the feet's contacts with one ground plane; allocates nothing per read. */
 export class FootContactReader {
   private readonly feet: Foot[];
   private readonly groundPointer: number;
-  /** Scratch: a contact's segment point (body frame), the same in the world, and the normal. */
+  /** Scratch: a contact's segment point in the body frame, and from the centre of mass in the world. */
   private readonly local: Point = [0, 0, 0];
   private readonly world: Point = [0, 0, 0];
-  private readonly normal: Point = [0, 0, 0];
-  private readonly rotation: Quat = [0, 0, 0, 1];
 
-  /** `ground` null: no ground, so no contact ever. */
+  /** `ground`: a static plane of unit normal `normal` (null: no ground, so no contact ever). */
   constructor(
     private readonly ammo: Ammo,
     private readonly dispatcher: Dispatcher,
     ground: RigidBody | null,
+    private readonly normal: Readonly<Point>,
     feet: readonly FootShape[],
   ) {
     this.groundPointer = ground ? ammo.getPointer(ground) : -1;
@@ -56,7 +61,18 @@ export class FootContactReader {
       const [a, b] = shape.ends;
       const direction: Point = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
       const lengthSquared = direction[0] ** 2 + direction[1] ** 2 + direction[2] ** 2;
-      return { shape, pointer: ammo.getPointer(shape.body), start: [...a], direction, lengthSquared };
+      return {
+        shape,
+        pointer: ammo.getPointer(shape.body),
+        start: [...a],
+        direction,
+        lengthSquared,
+        posed: false,
+        origin: [0, 0, 0],
+        rotation: [0, 0, 0, 1],
+        velocity: [0, 0, 0],
+        spin: [0, 0, 0],
+      };
     });
   }
 
@@ -69,19 +85,20 @@ export class FootContactReader {
       contact.slipSpeed = 0;
     }
     if (this.groundPointer < 0) return;
+    for (const foot of this.feet) foot.posed = false;
     const A = this.ammo;
     const count = this.dispatcher.getNumManifolds();
     for (let m = 0; m < count; m++) {
       // Owned by the dispatcher (a pool in the collision configuration): never destroyed here.
       const manifold = this.dispatcher.getManifoldByIndexInternal(m);
       const body0 = A.getPointer(manifold.getBody0());
-      const body1 = A.getPointer(manifold.getBody1());
-      const footIsA = body1 === this.groundPointer;
-      if (!footIsA && body0 !== this.groundPointer) continue;
-      const footPointer = footIsA ? body0 : body1;
+      const footIsA = body0 !== this.groundPointer;
+      const footPointer = footIsA ? body0 : A.getPointer(manifold.getBody1());
       let index = 0;
       while (index < this.feet.length && this.feet[index]!.pointer !== footPointer) index++;
       if (index === this.feet.length) continue;
+      // The pair must be the foot's and the ground's.
+      if (footIsA && A.getPointer(manifold.getBody1()) !== this.groundPointer) continue;
       const points = manifold.getNumContacts();
       for (let p = 0; p < points; p++) this.addPoint(manifold.getContactPoint(p), footIsA, this.feet[index]!, out[index]!);
     }
@@ -102,7 +119,7 @@ export class FootContactReader {
     // The point on the foot body, in its frame; is it on the foot's capsule (not the shin's)?
     const onFoot = footIsA ? point.get_m_localPointA() : point.get_m_localPointB();
     const { start, direction, lengthSquared } = foot;
-    const { radius, body } = foot.shape;
+    const radius = foot.shape.radius;
     const px = onFoot.x() - start[0];
     const py = onFoot.y() - start[1];
     const pz = onFoot.z() - start[2];
@@ -113,47 +130,52 @@ export class FootContactReader {
     c[2] = start[2] + along * direction[2];
     if (Math.hypot(px + start[0] - c[0], py + start[1] - c[1], pz + start[2] - c[2]) > radius + CONTACT_POINTS.footSurface)
       return;
-
-    // The ground's normal, pointing into the foot: Bullet's normal on B points from B towards A.
-    const normalOnB = point.get_m_normalWorldOnB();
-    const sign = footIsA ? 1 : -1;
-    const n = this.normal;
-    n[0] = sign * normalOnB.x();
-    n[1] = sign * normalOnB.y();
-    n[2] = sign * normalOnB.z();
+    if (!foot.posed) readPose(foot);
 
     // r: from the body's centre of mass to the capsule's surface point nearest the ground, at the
-    // contact's place along the segment, in the current pose (the manifold's points are from the
-    // step's start, before the bodies moved: Bullet refreshes them at the next step's start).
-    const transform = body.getWorldTransform();
-    const q = transform.getRotation();
-    const rotation = this.rotation;
-    rotation[0] = q.x();
-    rotation[1] = q.y();
-    rotation[2] = q.z();
-    rotation[3] = q.w();
-    const r = rotateInto(rotation, c, this.world);
+    // contact's place along the segment, in the pose at the step's end (the manifold's points are
+    // from the step's start, before the bodies moved: Bullet refreshes them at the next step's start).
+    const n = this.normal;
+    const r = rotateInto(foot.rotation, c, this.world);
     r[0] -= radius * n[0];
     r[1] -= radius * n[1];
     r[2] -= radius * n[2];
-    const o = transform.getOrigin();
-    const x = o.x() + r[0];
-    const y = o.y() + r[1];
-    const z = o.z() + r[2];
-    out.point[0] += x;
-    out.point[1] += y;
-    out.point[2] += z;
+    const o = foot.origin;
+    out.point[0] += o[0] + r[0];
+    out.point[1] += o[1] + r[1];
+    out.point[2] += o[2] + r[2];
     out.points++;
-    const v = body.getLinearVelocity();
-    const w = body.getAngularVelocity();
-    const wx = w.x();
-    const wy = w.y();
-    const wz = w.z();
-    // v + ω × r, then less its component along n.
-    const sx = v.x() + wy * r[2] - wz * r[1];
-    const sy = v.y() + wz * r[0] - wx * r[2];
-    const sz = v.z() + wx * r[1] - wy * r[0];
+
+    // v + ω × r, then less its component along the normal.
+    const v = foot.velocity;
+    const [wx, wy, wz] = foot.spin;
+    const sx = v[0] + wy * r[2] - wz * r[1];
+    const sy = v[1] + wz * r[0] - wx * r[2];
+    const sz = v[2] + wx * r[1] - wy * r[0];
     const normal = sx * n[0] + sy * n[1] + sz * n[2];
     out.slipSpeed += Math.hypot(sx - normal * n[0], sy - normal * n[1], sz - normal * n[2]);
   }
+}
+
+function readPose(foot: Foot): void {
+  const body = foot.shape.body;
+  const transform = body.getWorldTransform();
+  const o = transform.getOrigin();
+  const q = transform.getRotation();
+  const v = body.getLinearVelocity();
+  const w = body.getAngularVelocity();
+  foot.origin[0] = o.x();
+  foot.origin[1] = o.y();
+  foot.origin[2] = o.z();
+  foot.rotation[0] = q.x();
+  foot.rotation[1] = q.y();
+  foot.rotation[2] = q.z();
+  foot.rotation[3] = q.w();
+  foot.velocity[0] = v.x();
+  foot.velocity[1] = v.y();
+  foot.velocity[2] = v.z();
+  foot.spin[0] = w.x();
+  foot.spin[1] = w.y();
+  foot.spin[2] = w.z();
+  foot.posed = true;
 }

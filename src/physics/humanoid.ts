@@ -208,7 +208,7 @@ export class HumanoidWorld {
     if (!locked) this.keepInSagittalPlane();
     if (options.readContacts) {
       const feet = [this.leftShin, this.rightShin].map(({ body }) => ({ body, ends: this.footEnds, radius: foot.radius }));
-      this.contacts = new FootContactReader(ammo, dispatcher, ground, feet);
+      this.contacts = new FootContactReader(ammo, dispatcher, ground, this.groundNormal ?? [0, 1, 0], feet);
     }
 
     const hip = JOINT_LIMITS.hip;

@@ -17,7 +17,8 @@ describe('settings', () => {
       const settings = settingsForType(type);
       expect(settings.dt).toBe(typeInfo(type).simulation.dt);
       expect(settings.limits).toBe('speculative');
-      expect(settings.contact).toBe('manifold');
+      // The thesis's types keep the height contact: nothing of theirs reads the manifolds.
+      expect(settings.contact).toBe(type <= 5 ? 'height' : 'manifold');
     }
     expect(settingsForType(3, { dt: 1 / 240, limits: 'motor' })).toMatchObject({ dt: 1 / 240, limits: 'motor' });
     expect(settingsForType(3, { dt: undefined })).toMatchObject({ dt: typeInfo(3).simulation.dt });

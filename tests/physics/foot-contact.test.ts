@@ -151,7 +151,7 @@ afterEach(() => {
 
 /** One step, then each foot's contact. */
 function contactsAfterStep(w: CapsuleWorld, feet: FootShape[]): FootContact[] {
-  const reader = new FootContactReader(ammo, w.dispatcher, w.ground, feet);
+  const reader = new FootContactReader(ammo, w.dispatcher, w.ground, w.normal, feet);
   const out = feet.map(() => emptyFootContact());
   w.step();
   reader.read(out);
@@ -209,6 +209,7 @@ function slide(w: CapsuleWorld, feet: RigidBody[], steps: number, linear: Vec3, 
     ammo,
     w.dispatcher,
     w.ground,
+    w.normal,
     feet.map((body) => footOf(body)),
   );
   const gait = new GaitAccumulator(REFERENCE, 'manifold');
