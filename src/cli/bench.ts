@@ -1,9 +1,10 @@
 // npm run bench [-- --json] [--repeats N] [--evaluations N] [--workers W]
 // Speed figures (medians of several repeats; the machine is shared and noisy, so read ratios):
 // single-thread evaluations/s and µs per physics step per type at its default step, beside a bare
-// ammo.js loop of the same world (bare · project · bare in each repeat), the worst joint-limit
-// overrun, the cost of building and freeing one world, evaluations/s with 1 worker and with all
-// workers with the parallel efficiency, and the wall time of a thesis-sized run.
+// ammo.js loop of the same world (bare · project · bare in each repeat), the cost of reading the
+// contact manifolds, the worst joint-limit overrun, the cost of building and freeing one world,
+// evaluations/s with 1 worker and with all workers with the parallel efficiency, and the wall time
+// of a thesis-sized run.
 import { JOINT_LIMITS } from '../core/constants.ts';
 import { randomGenes, typeInfo } from '../core/genome.ts';
 import { Random } from '../core/random.ts';
@@ -112,6 +113,29 @@ runMain('bench', async () => {
     );
   }
 
+  // Contact from the manifolds (docs/MODEL.md §6.1): the same genomes with contact "height" and
+  // "manifold", interleaved in each repeat. Returns each one's ms per evaluation.
+  const contact: Record<string, { heightMs: number; manifoldMs: number; cost: number }> = {};
+  for (const type of INDIVIDUAL_TYPES) {
+    const genomes = Array.from({ length: perRepeat }, () => randomGenes(type, rng));
+    const times = { height: [] as number[], manifold: [] as number[] };
+    for (let r = 0; r < repeats; r++) {
+      for (const mode of ['height', 'manifold'] as const) {
+        const modeSettings = settingsForType(type, { contact: mode });
+        const start = performance.now();
+        for (const genes of genomes) simulate(ammo, type, genes, modeSettings);
+        times[mode].push((performance.now() - start) / perRepeat);
+      }
+    }
+    const heightMs = median(times.height);
+    const manifoldMs = median(times.manifold);
+    contact[type] = { heightMs, manifoldMs, cost: manifoldMs / heightMs - 1 };
+    log(
+      `type ${type}, contact height ${heightMs.toFixed(2)} ms, manifold ${manifoldMs.toFixed(2)} ms per evaluation: ` +
+        `reading the manifolds costs ${(100 * (manifoldMs / heightMs - 1)).toFixed(1)} %`,
+    );
+  }
+
   // Joint limits (docs/MODEL.md §2.1): the worst overrun over whole evaluations of random genomes of every type,
   // half of them with every amplitude and constant at its range's edge (the largest torques).
   let hipOverrun = 0;
@@ -192,6 +216,7 @@ runMain('bench', async () => {
       `${JSON.stringify({
         repeats,
         single,
+        contact,
         limits: { hipOverrun, kneeOverrun },
         worldMicroseconds: worldMs * 1000,
         pool: { type: 3 as IndividualType, dt: settings.dt, oneWorker: one, workers, allWorkers: all, efficiency },

@@ -5,7 +5,7 @@ import { parseIndividualType, validateGenes } from '../core/genome.ts';
 import { resolveSettings, settingsForType } from '../core/settings.ts';
 import { loadAmmoNode } from '../physics/ammo-node.ts';
 import { simulate } from '../physics/simulate.ts';
-import { INDIVIDUAL_TYPES } from '../core/types.ts';
+import { INDIVIDUAL_TYPES, type GaitDiagnostics } from '../core/types.ts';
 import { UsageError, parseCommand, runMain, type Command, type FlagTable } from './cli.ts';
 import { readWalkFile } from './run-file.ts';
 import { simulationFlags, simulationOverrides } from './simulation-flags.ts';
@@ -65,8 +65,20 @@ runMain('simulate', async () => {
     `F = ${result.fitness}   (H ${m.H.toFixed(4)}, V ${m.V.toFixed(4)}, D ${m.D.toFixed(4)}, S ${m.S.toFixed(4)}, PA ${m.PA.toFixed(4)})`,
     `distance ${d.distance.toFixed(3)} m, mean speed ${d.meanSpeed.toFixed(3)} m/s, steps ${d.steps} (${d.alternatingSteps} alternating), ` +
       `fall ${d.fallTime === null ? 'none' : `at ${d.fallTime.toFixed(3)} s`}${d.nonFinite ? ', physics went non-finite: F = 0' : ''}`,
-    `gait: ${classifyGait(d, result.reference.pelvisHeight)} (both feet up ${(100 * d.flightFraction).toFixed(0)}% of the time, ` +
-      `feet slid ${d.stanceSlip.toFixed(2)} m while down, lowest pelvis ${d.minPelvisHeight.toFixed(3)} m)`,
+    `gait: ${classifyGait(d, result.reference.pelvisHeight)} (contact by ${settings.contact}; both feet up ${(100 * d.flightFraction).toFixed(0)}% of the time, ` +
+      `lowest pelvis ${d.minPelvisHeight.toFixed(3)} m)`,
+    slipLine(d),
   ];
   process.stdout.write(`${lines.join('\n')}\n`);
 });
+
+/** The two slip measures, in m and as a share of the distance walked. */
+function slipLine(d: GaitDiagnostics): string {
+  const share = (slip: number) => (d.distance === 0 ? '' : ` (${((100 * slip) / Math.abs(d.distance)).toFixed(1)}% of the distance)`);
+  const centres = `foot centres' travel while down ${d.stanceSlip.toFixed(2)} m${share(d.stanceSlip)}`;
+  if (d.contactSlip === undefined) return `slip: ${centres}; at the contact points not measured (--contact manifold)`;
+  return (
+    `slip at the contact points ${d.contactSlip.toFixed(2)} m${share(d.contactSlip)}: left ${d.leftContactSlip!.toFixed(2)} m, ` +
+    `right ${d.rightContactSlip!.toFixed(2)} m; ${centres}`
+  );
+}

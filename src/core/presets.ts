@@ -15,6 +15,8 @@ export interface ReplaySummary {
   minPelvisHeight: number;
   /** Feet's horizontal travel while down, m. */
   stanceSlip: number;
+  /** With contact "manifold": the feet's slip at their contact points, m (GaitDiagnostics.contactSlip). */
+  contactSlip?: number;
   gait: GaitClass;
 }
 

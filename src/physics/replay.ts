@@ -33,6 +33,7 @@ export function replayWalker(
       fallTime: d.fallTime,
       minPelvisHeight: d.minPelvisHeight,
       stanceSlip: d.stanceSlip,
+      ...(d.contactSlip === undefined ? {} : { contactSlip: d.contactSlip }),
       gait: classifyGait(d, result.reference.pelvisHeight),
     },
   };
