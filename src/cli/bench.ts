@@ -113,26 +113,39 @@ runMain('bench', async () => {
     );
   }
 
-  // Contact from the manifolds (docs/MODEL.md §6.1): the same genomes with contact "height" and
-  // "manifold", interleaved in each repeat. Returns each one's ms per evaluation.
+  // Contact from the manifolds (docs/MODEL.md §6.1): each genome with contact "height" and then
+  // "manifold" (the other order in every other repeat), so that the machine's load falls on both alike;
+  // the cost is the median over repeats of the ratio of their sums.
   const contact: Record<string, { heightMs: number; manifoldMs: number; cost: number }> = {};
   for (const type of INDIVIDUAL_TYPES) {
     const genomes = Array.from({ length: perRepeat }, () => randomGenes(type, rng));
+    const modeSettings = {
+      height: settingsForType(type, { contact: 'height' }),
+      manifold: settingsForType(type, { contact: 'manifold' }),
+    };
     const times = { height: [] as number[], manifold: [] as number[] };
+    const ratios: number[] = [];
     for (let r = 0; r < repeats; r++) {
-      for (const mode of ['height', 'manifold'] as const) {
-        const modeSettings = settingsForType(type, { contact: mode });
-        const start = performance.now();
-        for (const genes of genomes) simulate(ammo, type, genes, modeSettings);
-        times[mode].push((performance.now() - start) / perRepeat);
+      const sums = { height: 0, manifold: 0 };
+      const order = r % 2 === 0 ? (['height', 'manifold'] as const) : (['manifold', 'height'] as const);
+      for (const genes of genomes) {
+        for (const mode of order) {
+          const start = performance.now();
+          simulate(ammo, type, genes, modeSettings[mode]);
+          sums[mode] += performance.now() - start;
+        }
       }
+      times.height.push(sums.height / perRepeat);
+      times.manifold.push(sums.manifold / perRepeat);
+      ratios.push(sums.manifold / sums.height);
     }
     const heightMs = median(times.height);
     const manifoldMs = median(times.manifold);
-    contact[type] = { heightMs, manifoldMs, cost: manifoldMs / heightMs - 1 };
+    const cost = median(ratios) - 1;
+    contact[type] = { heightMs, manifoldMs, cost };
     log(
       `type ${type}, contact height ${heightMs.toFixed(2)} ms, manifold ${manifoldMs.toFixed(2)} ms per evaluation: ` +
-        `reading the manifolds costs ${(100 * (manifoldMs / heightMs - 1)).toFixed(1)} %`,
+        `reading the manifolds costs ${(100 * cost).toFixed(1)} %`,
     );
   }
 
