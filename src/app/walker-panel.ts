@@ -1,6 +1,7 @@
 // The walker on screen: its genome (from the run's best, a preset, a link, a file or the sliders),
 // simulated again on every change, latest wish first; its F, modules and gait; the 3D replay and
 // the walker charts; the URL hash that links to it.
+import { gaitFromTrace } from '../core/diagnostics.ts';
 import { typeInfo } from '../core/genome.ts';
 import type { SimulationSettings } from '../core/settings.ts';
 import type { SimulationResult } from '../physics/simulate.ts';
@@ -219,7 +220,19 @@ export class WalkerPanel {
     const d = replay.diagnostics;
     byId('walker-diagnostics').textContent =
       `${this.evaluationSummary} In the ${replay.settings.seconds} s replay: ${d.distance.toFixed(2)} m at ${d.meanSpeed.toFixed(2)} m/s, ` +
-      `${d.steps} touch-downs (${d.alternatingSteps} alternating)${d.fallTime === null ? ', no fall' : `, fell at ${d.fallTime.toFixed(2)} s`}.`;
+      `${d.steps} touch-downs (${d.alternatingSteps} alternating)${d.fallTime === null ? ', no fall' : `, fell at ${d.fallTime.toFixed(2)} s`}` +
+      `${contactSlipText(replay)}.`;
     this.markLatency(request, 'latencyMs');
   }
+}
+
+/** ", feet slid X m at their contact points (Y % of the distance)": measured in the replay with
+ *  contact "manifold", else from its trace's manifold contacts (which every trace carries). */
+function contactSlipText(replay: SimulationResult): string {
+  const d = replay.diagnostics;
+  const slip =
+    d.contactSlip ?? (replay.trace ? gaitFromTrace(replay.trace, replay.reference, 'manifold').contactSlip : undefined);
+  if (slip === undefined) return '';
+  const share = Math.abs(d.distance) > 0 ? ` (${((100 * slip) / Math.abs(d.distance)).toFixed(0)} % of the distance)` : '';
+  return `, feet slid ${slip.toFixed(2)} m at their contact points${share}`;
 }

@@ -74,7 +74,8 @@ runMain('simulate', async () => {
 
 /** The two slip measures, in m and as a share of the distance walked. */
 function slipLine(d: GaitDiagnostics): string {
-  const share = (slip: number) => (d.distance === 0 ? '' : ` (${((100 * slip) / Math.abs(d.distance)).toFixed(1)}% of the distance)`);
+  const share = (slip: number) =>
+    d.distance === 0 ? '' : ` (${((100 * slip) / Math.abs(d.distance)).toFixed(1)}% of the distance)`;
   const centres = `foot centres' travel while down ${d.stanceSlip.toFixed(2)} m${share(d.stanceSlip)}`;
   if (d.contactSlip === undefined) return `slip: ${centres}; at the contact points not measured (--contact manifold)`;
   return (
