@@ -114,8 +114,9 @@ runMain('bench', async () => {
   }
 
   // Contact from the manifolds (docs/MODEL.md §6.1): each genome with contact "height" and then
-  // "manifold" (the other order in every other repeat), so that the machine's load falls on both alike;
-  // the cost is the median over repeats of the ratio of their sums.
+  // "manifold" (the other order in every other repeat), so that the machine's load falls on both alike,
+  // timed in this process's CPU time (other processes' load moves it less than the wall clock); the
+  // cost is the median over repeats of the ratio of their sums.
   const contact: Record<string, { heightMs: number; manifoldMs: number; cost: number }> = {};
   for (const type of INDIVIDUAL_TYPES) {
     const genomes = Array.from({ length: perRepeat }, () => randomGenes(type, rng));
@@ -130,9 +131,10 @@ runMain('bench', async () => {
       const order = r % 2 === 0 ? (['height', 'manifold'] as const) : (['manifold', 'height'] as const);
       for (const genes of genomes) {
         for (const mode of order) {
-          const start = performance.now();
+          const start = process.cpuUsage();
           simulate(ammo, type, genes, modeSettings[mode]);
-          sums[mode] += performance.now() - start;
+          const used = process.cpuUsage(start);
+          sums[mode] += (used.user + used.system) / 1000;
         }
       }
       times.height.push(sums.height / perRepeat);
@@ -144,7 +146,7 @@ runMain('bench', async () => {
     const cost = median(ratios) - 1;
     contact[type] = { heightMs, manifoldMs, cost };
     log(
-      `type ${type}, contact height ${heightMs.toFixed(2)} ms, manifold ${manifoldMs.toFixed(2)} ms per evaluation: ` +
+      `type ${type}, contact height ${heightMs.toFixed(2)} ms, manifold ${manifoldMs.toFixed(2)} ms CPU per evaluation: ` +
         `reading the manifolds costs ${(100 * cost).toFixed(1)} %`,
     );
   }
