@@ -116,12 +116,16 @@ export class GaitAccumulator {
     // The tolerance keeps an air time of exactly minAirTime (a whole number of steps) in.
     if (contact.inContact && air >= CONTACT_POINTS.minAirTime - 1e-9) this.touchdown(foot);
     const airNow = contact.inContact ? 0 : air + dt;
+    // A non-finite speed is flagged, not added: the slip (and the gait term) stay finite.
+    const finite = Number.isFinite(contact.slipSpeed);
+    if (!finite) this.nonFinite = true;
+    const slip = finite ? contact.slipSpeed * dt : 0;
     if (foot === 'left') {
       this.leftAir = airNow;
-      this.leftContactSlip += contact.slipSpeed * dt;
+      this.leftContactSlip += slip;
     } else {
       this.rightAir = airNow;
-      this.rightContactSlip += contact.slipSpeed * dt;
+      this.rightContactSlip += slip;
     }
     return contact.inContact;
   }

@@ -190,6 +190,14 @@ describe('gait from the manifold contact', () => {
     expect(gaitFromTrace(trace, REFERENCE).contactSlip).toBeUndefined();
   });
 
+  it('flags a non-finite slip speed and keeps the slip finite', () => {
+    const trace = scripted('ggg', 'ggg', 0.3);
+    trace[1]!.leftContact!.slipSpeed = Number.NaN;
+    const d = gaitFromTrace(trace, REFERENCE, 'manifold');
+    expect(d.nonFinite).toBe(true);
+    expect(d.leftContactSlip).toBeCloseTo(0.3 * 2 * DT, 12);
+  });
+
   it('refuses samples without manifold contacts in manifold mode', () => {
     expect(() => gaitFromTrace([sample({ t: DT })], REFERENCE, 'manifold')).toThrow(/needs samples with leftContact/);
   });
