@@ -5,7 +5,8 @@
 import { CONTACT_POINTS } from '../core/constants.ts';
 import type { FootContact } from '../core/types.ts';
 import type { AmmoModule } from './ammo.ts';
-import { rotateInto, type Point, type Quat } from './rotation.ts';
+import { bodyStateView, originOf, type BodyStateView } from './body-state.ts';
+import type { Point } from './rotation.ts';
 
 type Ammo = AmmoModule;
 type RigidBody = InstanceType<Ammo['btRigidBody']>;
@@ -32,12 +33,8 @@ interface Foot {
   start: Point;
   direction: Point;
   lengthSquared: number;
-  /** The body's pose and velocities, read once per read() at its first contact point. */
-  posed: boolean;
-  origin: Point;
-  rotation: Quat;
-  velocity: Point;
-  spin: Point;
+  /** Where the body's state lives in the wasm heap. */
+  state: BodyStateView;
 }
 
 /** Reads the feet's contacts with one ground plane; allocates nothing per read. */
@@ -67,11 +64,7 @@ export class FootContactReader {
         start: [...a],
         direction,
         lengthSquared,
-        posed: false,
-        origin: [0, 0, 0],
-        rotation: [0, 0, 0, 1],
-        velocity: [0, 0, 0],
-        spin: [0, 0, 0],
+        state: bodyStateView(ammo, shape.body),
       };
     });
   }
@@ -85,7 +78,6 @@ export class FootContactReader {
       contact.slipSpeed = 0;
     }
     if (this.groundPointer < 0) return;
-    for (const foot of this.feet) foot.posed = false;
     const A = this.ammo;
     const count = this.dispatcher.getNumManifolds();
     for (let m = 0; m < count; m++) {
@@ -113,6 +105,7 @@ export class FootContactReader {
   }
 
   private addPoint(point: InstanceType<Ammo['btManifoldPoint']>, footIsA: boolean, foot: Foot, out: FootContact): void {
+    const heap = this.ammo.HEAPF32;
     // The distance as Bullet's collision pass at the step's start found it: the contacts the solver
     // acted on during the step.
     if (point.getDistance() > CONTACT_POINTS.distance) return;
@@ -130,52 +123,33 @@ export class FootContactReader {
     c[2] = start[2] + along * direction[2];
     if (Math.hypot(px + start[0] - c[0], py + start[1] - c[1], pz + start[2] - c[2]) > radius + CONTACT_POINTS.footSurface)
       return;
-    if (!foot.posed) readPose(foot);
 
     // r: from the body's centre of mass to the capsule's surface point nearest the ground, at the
     // contact's place along the segment, in the pose at the step's end (the manifold's points are
     // from the step's start, before the bodies moved: Bullet refreshes them at the next step's start).
     const n = this.normal;
-    const r = rotateInto(foot.rotation, c, this.world);
-    r[0] -= radius * n[0];
-    r[1] -= radius * n[1];
-    r[2] -= radius * n[2];
-    const o = foot.origin;
-    out.point[0] += o[0] + r[0];
-    out.point[1] += o[1] + r[1];
-    out.point[2] += o[2] + r[2];
+    const r = this.world;
+    // The basis's rows are heap[b + 4·row + column] (body-state.ts).
+    const b = foot.state.transform;
+    for (let row = 0; row < 3; row++) {
+      const at = b + 4 * row;
+      r[row] = heap[at]! * c[0] + heap[at + 1]! * c[1] + heap[at + 2]! * c[2] - radius * n[row]!;
+    }
+    out.point[0] += originOf(heap, foot.state, 0) + r[0];
+    out.point[1] += originOf(heap, foot.state, 1) + r[1];
+    out.point[2] += originOf(heap, foot.state, 2) + r[2];
     out.points++;
 
     // v + ω × r, then less its component along the normal.
-    const v = foot.velocity;
-    const [wx, wy, wz] = foot.spin;
-    const sx = v[0] + wy * r[2] - wz * r[1];
-    const sy = v[1] + wz * r[0] - wx * r[2];
-    const sz = v[2] + wx * r[1] - wy * r[0];
+    const lv = foot.state.linearVelocity;
+    const av = foot.state.angularVelocity;
+    const wx = heap[av]!;
+    const wy = heap[av + 1]!;
+    const wz = heap[av + 2]!;
+    const sx = heap[lv]! + wy * r[2] - wz * r[1];
+    const sy = heap[lv + 1]! + wz * r[0] - wx * r[2];
+    const sz = heap[lv + 2]! + wx * r[1] - wy * r[0];
     const normal = sx * n[0] + sy * n[1] + sz * n[2];
     out.slipSpeed += Math.hypot(sx - normal * n[0], sy - normal * n[1], sz - normal * n[2]);
   }
-}
-
-function readPose(foot: Foot): void {
-  const body = foot.shape.body;
-  const transform = body.getWorldTransform();
-  const o = transform.getOrigin();
-  const q = transform.getRotation();
-  const v = body.getLinearVelocity();
-  const w = body.getAngularVelocity();
-  foot.origin[0] = o.x();
-  foot.origin[1] = o.y();
-  foot.origin[2] = o.z();
-  foot.rotation[0] = q.x();
-  foot.rotation[1] = q.y();
-  foot.rotation[2] = q.z();
-  foot.rotation[3] = q.w();
-  foot.velocity[0] = v.x();
-  foot.velocity[1] = v.y();
-  foot.velocity[2] = v.z();
-  foot.spin[0] = w.x();
-  foot.spin[1] = w.y();
-  foot.spin[2] = w.z();
-  foot.posed = true;
 }
