@@ -20,6 +20,33 @@ export interface FootShape {
   radius: number;
 }
 
+/** Where a manifold's and its points' members lie, in bytes from their addresses (Bullet 2.82's
+ *  btPersistentManifold and btManifoldPoint), found through the bindings and checked once. */
+interface ManifoldLayout {
+  /** The first point, and the distance between points. */
+  firstPoint: number;
+  pointStride: number;
+  /** m_body0, m_body1 (pointers) and m_cachedPoints (int), one after another. */
+  body0: number;
+  /** In a point: m_localPointA, m_localPointB (btVector3, 4 floats each) and m_distance1. */
+  localPointA: number;
+  localPointB: number;
+  distance: number;
+  /** In the dispatcher: its manifolds' array (btAlignedObjectArray), as m_size, then m_data two
+   *  ints on. */
+  manifoldCount: number;
+}
+
+/** The dispatcher's first bytes searched for its manifold array. */
+const DISPATCHER_SEARCH_BYTES = 64;
+
+const FLOAT_BYTES = 4;
+/** btManifoldPoint: localPointA, localPointB, positionWorldOnB, positionWorldOnA, normalWorldOnB
+ *  (btVector3s of 16 bytes), then m_distance1. */
+const POINT_DISTANCE_OFFSET = 5 * 16;
+/** btPersistentManifold holds 4 points (MANIFOLD_CACHE_SIZE), then m_body0. */
+const MANIFOLD_POINTS = 4;
+
 /** A foot's ground contact with nothing in it. */
 export function emptyFootContact(): FootContact {
   return { inContact: false, points: 0, point: [0, 0, 0], slipSpeed: 0 };
@@ -44,6 +71,9 @@ export class FootContactReader {
   /** Scratch: a contact's segment point in the body frame, and from the centre of mass in the world. */
   private readonly local: Point = [0, 0, 0];
   private readonly world: Point = [0, 0, 0];
+  /** Found at the first manifold with a point: each read through the bindings is a call into wasm
+   *  and a wrapper lookup (0.1–0.6 µs here), so the manifolds are read from the heap. */
+  private layout: ManifoldLayout | null = null;
 
   /** `ground`: a static plane of unit normal `normal` (null: no ground, so no contact ever). */
   constructor(
@@ -79,20 +109,30 @@ export class FootContactReader {
     }
     if (this.groundPointer < 0) return;
     const A = this.ammo;
-    const count = this.dispatcher.getNumManifolds();
+    const layout = this.layout ?? this.findLayout();
+    if (!layout) return;
+    const ints = A.HEAP32;
+    const dispatcher = (A.getPointer(this.dispatcher) + layout.manifoldCount) / FLOAT_BYTES;
+    const count = ints[dispatcher]!;
+    // The array's storage moves as it grows: read where it is now.
+    const manifolds = ints[dispatcher + 2]! / FLOAT_BYTES;
     for (let m = 0; m < count; m++) {
-      // Owned by the dispatcher (a pool in the collision configuration): never destroyed here.
-      const manifold = this.dispatcher.getManifoldByIndexInternal(m);
-      const body0 = A.getPointer(manifold.getBody0());
-      const footIsA = body0 !== this.groundPointer;
-      const footPointer = footIsA ? body0 : A.getPointer(manifold.getBody1());
+      // Owned by the dispatcher (a pool in the collision configuration): only read here.
+      const at = ints[manifolds + m]!;
+      const bodies = (at + layout.body0) / FLOAT_BYTES;
+      const body0 = ints[bodies]!;
+      const body1 = ints[bodies + 1]!;
+      const footIsA = body1 === this.groundPointer;
+      if (!footIsA && body0 !== this.groundPointer) continue;
+      const footPointer = footIsA ? body0 : body1;
       let index = 0;
       while (index < this.feet.length && this.feet[index]!.pointer !== footPointer) index++;
       if (index === this.feet.length) continue;
-      // The pair must be the foot's and the ground's.
-      if (footIsA && A.getPointer(manifold.getBody1()) !== this.groundPointer) continue;
-      const points = manifold.getNumContacts();
-      for (let p = 0; p < points; p++) this.addPoint(manifold.getContactPoint(p), footIsA, this.feet[index]!, out[index]!);
+      const points = ints[bodies + 2]!;
+      for (let p = 0; p < points; p++) {
+        const point = (at + layout.firstPoint + p * layout.pointStride) / FLOAT_BYTES;
+        this.addPoint(point, layout, footIsA, this.feet[index]!, out[index]!);
+      }
     }
     for (const contact of out) {
       if (contact.points === 0) continue;
@@ -104,18 +144,77 @@ export class FootContactReader {
     }
   }
 
-  private addPoint(point: InstanceType<Ammo['btManifoldPoint']>, footIsA: boolean, foot: Foot, out: FootContact): void {
+  /** The layout, found through the bindings and checked against them at the first read where a
+   *  manifold has a point; null before. */
+  private findLayout(): ManifoldLayout | null {
+    const A = this.ammo;
+    const d = this.dispatcher;
+    const count = d.getNumManifolds();
+    let manifold: InstanceType<Ammo['btPersistentManifold']> | null = null;
+    for (let m = 0; m < count && !manifold; m++) {
+      const candidate = d.getManifoldByIndexInternal(m);
+      if (candidate.getNumContacts() > 0) manifold = candidate;
+    }
+    if (!manifold) return null;
+    const fail = (what: string): never => {
+      throw new Error(`ammo.js ${what} layout is not as expected: cannot read contacts from the heap`);
+    };
+    const ints = A.HEAP32;
+    // The manifold array: the offset in the dispatcher whose int is the count and whose storage,
+    // two ints on, holds the manifolds the bindings return, in order.
+    const base = A.getPointer(d);
+    let manifoldCount = -1;
+    for (let offset = FLOAT_BYTES; offset < DISPATCHER_SEARCH_BYTES && manifoldCount < 0; offset += FLOAT_BYTES) {
+      const at = (base + offset) / FLOAT_BYTES;
+      if (ints[at] !== count) continue;
+      const storage = ints[at + 2]! / FLOAT_BYTES;
+      let same = storage > 0;
+      for (let m = 0; m < count && same; m++) same = ints[storage + m] === A.getPointer(d.getManifoldByIndexInternal(m));
+      if (same) manifoldCount = offset;
+    }
+    if (manifoldCount < 0) fail('btCollisionDispatcher');
+    const at = A.getPointer(manifold);
+    const first = manifold.getContactPoint(0);
+    const point = A.getPointer(first);
+    const firstPoint = point - at;
+    const pointStride = A.getPointer(manifold.getContactPoint(1)) - point;
+    const layout: ManifoldLayout = {
+      firstPoint,
+      pointStride,
+      body0: firstPoint + MANIFOLD_POINTS * pointStride,
+      localPointA: A.getPointer(first.get_m_localPointA()) - point,
+      localPointB: A.getPointer(first.get_m_localPointB()) - point,
+      distance: POINT_DISTANCE_OFFSET,
+      manifoldCount,
+    };
+    const bodies = (at + layout.body0) / FLOAT_BYTES;
+    if (
+      ints[bodies] !== A.getPointer(manifold.getBody0()) ||
+      ints[bodies + 1] !== A.getPointer(manifold.getBody1()) ||
+      ints[bodies + 2] !== manifold.getNumContacts() ||
+      A.HEAPF32[(point + layout.distance) / FLOAT_BYTES] !== first.getDistance() ||
+      layout.localPointA % FLOAT_BYTES !== 0 ||
+      layout.localPointB % FLOAT_BYTES !== 0
+    ) {
+      fail('btPersistentManifold');
+    }
+    this.layout = layout;
+    return layout;
+  }
+
+  /** Adds the point at float index `point` of the heap, if it is a contact of the foot's capsule. */
+  private addPoint(point: number, layout: ManifoldLayout, footIsA: boolean, foot: Foot, out: FootContact): void {
     const heap = this.ammo.HEAPF32;
     // The distance as Bullet's collision pass at the step's start found it: the contacts the solver
     // acted on during the step.
-    if (point.getDistance() > CONTACT_POINTS.distance) return;
+    if (heap[point + layout.distance / FLOAT_BYTES]! > CONTACT_POINTS.distance) return;
     // The point on the foot body, in its frame; is it on the foot's capsule (not the shin's)?
-    const onFoot = footIsA ? point.get_m_localPointA() : point.get_m_localPointB();
+    const onFoot = point + (footIsA ? layout.localPointA : layout.localPointB) / FLOAT_BYTES;
     const { start, direction, lengthSquared } = foot;
     const radius = foot.shape.radius;
-    const px = onFoot.x() - start[0];
-    const py = onFoot.y() - start[1];
-    const pz = onFoot.z() - start[2];
+    const px = heap[onFoot]! - start[0];
+    const py = heap[onFoot + 1]! - start[1];
+    const pz = heap[onFoot + 2]! - start[2];
     const along = Math.min(1, Math.max(0, (px * direction[0] + py * direction[1] + pz * direction[2]) / lengthSquared));
     const c = this.local;
     c[0] = start[0] + along * direction[0];

@@ -5,7 +5,8 @@
 import { readFileSync } from 'node:fs';
 import { afterEach, beforeAll, describe, expect, it } from 'vitest';
 import { GaitAccumulator, gaitFromTrace } from '../../src/core/diagnostics.ts';
-import { randomGenes } from '../../src/core/genome.ts';
+import { CONTACT_POINTS } from '../../src/core/constants.ts';
+import { createWalkerController, randomGenes } from '../../src/core/genome.ts';
 import type { Preset } from '../../src/core/presets.ts';
 import { Random } from '../../src/core/random.ts';
 import { resolveSettings, settingsForType } from '../../src/core/settings.ts';
@@ -335,6 +336,49 @@ describe("the humanoid's feet", () => {
     // Both feet are down for much of a walk, and each lifts for its swing.
     expect(inContact).toBeGreaterThan(0.5 * trace!.length);
     expect(inContact).toBeLessThan(1.9 * trace!.length);
+  });
+
+  it("read from the wasm heap the same points as ammo.js's bindings give, step by step over a walk", () => {
+    const walker = presets[0]!;
+    const settings = { ...resolveSettings(walker.settings), seconds: 3 };
+    const humanoid = new HumanoidWorld(ammo, { ...settings, readContacts: true });
+    const controller = createWalkerController(walker.type, walker.genes, settings.phaseMode);
+    // The world's dispatcher, through the bindings: the reference the heap reads are checked against.
+    const { world } = humanoid as unknown as { world: InstanceType<AmmoModule['btDiscreteDynamicsWorld']> };
+    const dispatcher = world.getDispatcher();
+    const { leftShin, rightShin } = humanoid as unknown as Record<'leftShin' | 'rightShin', { body: RigidBody }>;
+    const feet = [leftShin.body, rightShin.body].map((body) => ammo.getPointer(body));
+    try {
+      let sample = humanoid.emptySample();
+      humanoid.sample(sample, 0);
+      let points = 0;
+      for (let step = 0; step < Math.round(settings.seconds / settings.dt); step++) {
+        humanoid.applyTorques(controller.torquesAt(step * settings.dt, sample));
+        humanoid.step();
+        sample = humanoid.emptySample();
+        humanoid.sample(sample, (step + 1) * settings.dt);
+        // Each foot's points within the distance, by the bindings (foot or shin capsule alike).
+        const near = [0, 0];
+        for (let m = 0; m < dispatcher.getNumManifolds(); m++) {
+          const manifold = dispatcher.getManifoldByIndexInternal(m);
+          const pair = [ammo.getPointer(manifold.getBody0()), ammo.getPointer(manifold.getBody1())];
+          const foot = feet.findIndex((f) => pair.includes(f));
+          if (foot < 0 || pair.some((b) => feet.includes(b) && b !== feet[foot])) continue;
+          for (let p = 0; p < manifold.getNumContacts(); p++) {
+            if (manifold.getContactPoint(p).getDistance() <= CONTACT_POINTS.distance) near[foot]!++;
+          }
+        }
+        // The heap reads count a subset (the foot's capsule only), never a point the bindings lack.
+        expect(sample.leftContact!.points).toBeLessThanOrEqual(near[0]!);
+        expect(sample.rightContact!.points).toBeLessThanOrEqual(near[1]!);
+        expect(sample.leftContact!.inContact).toBe(sample.leftContact!.points > 0);
+        points += sample.leftContact!.points + sample.rightContact!.points;
+        if (near[0]! > 0 && sample.leftFoot[1] < 0.06) expect(sample.leftContact!.points).toBe(near[0]);
+      }
+      expect(points).toBeGreaterThan(0);
+    } finally {
+      humanoid.destroy();
+    }
   });
 
   it('reading them changes nothing: the same F, modules and physics with or without, in either mode', () => {
