@@ -57,7 +57,7 @@ function periodicType(type: IndividualType, actuator: ActuatorKind, hasStartFunc
     genes: periodicGenes(actuator, hasStartFunction),
     optimizer: 'ga',
     // Their controllers sense nothing and F reads no contact: the height contact, which costs nothing,
-    // where reading Bullet's manifolds each step costs 6–13 % of an evaluation (README "Speed").
+    // where reading Bullet's manifolds each step costs up to 6 % of an evaluation (`npm run bench`).
     simulation: { dt: 1 / 100, contact: 'height' },
     createController: (genes, phaseMode) =>
       createPeriodicController(decodePeriodic(type, actuator, hasStartFunction, genes), phaseMode),
