@@ -66,6 +66,8 @@ function runFile(
         contact: 'height',
         pushes: '',
         slope: 0,
+        targetSpeed: 0.7,
+        trials: '',
       },
       workers: 2,
     },
