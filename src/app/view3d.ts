@@ -25,6 +25,7 @@ import {
   WebGLRenderer,
   type BufferGeometry as Geometry,
   type Material,
+  type Object3D,
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { median } from '../core/statistics.ts';
@@ -67,10 +68,26 @@ const RESOLUTION_SCALES = [1, 0.75, 0.5] as const;
 /** Frames slower than this (median over a window), ms, lower the resolution one step. */
 const SLOW_FRAME_MS = 30;
 const FRAME_WINDOW = 45;
+/** Frames per second of a sparing layer on a CPU rasteriser (chosen: the population's ghosts stay
+ *  readable; measured in README "The population, the race and the video"). */
+const SPARING_FPS = 10;
 
 export interface ViewOptions {
   /** Lower the resolution while frames are slow (a CPU rasteriser); off for full-quality captures. */
   adaptiveResolution: boolean;
+}
+
+/** Something else the view draws (the population's walkers, a race: src/app/crowd-figures.ts). While
+ *  one is active, the view's own walker is hidden and the camera follows what the layer says. */
+export interface ViewLayer {
+  readonly object: Object3D;
+  readonly active: boolean;
+  /** Drawn at most SPARING_FPS on a CPU rasteriser, where each frame of it takes main-thread time
+   *  that the evolution's workers wait on (their answers are handled between frames). */
+  readonly sparing?: boolean;
+  /** Called on every frame while active, with the real time since the last frame, s; returns the
+   *  point the camera follows. */
+  update(elapsedSeconds: number): Vector3;
 }
 
 export interface ReplayClock {
@@ -98,6 +115,7 @@ export class WalkerView {
   private frameRequest = 0;
   private readonly focus = new Vector3(0, 0.9, 0);
   private disposed = false;
+  private readonly layers: ViewLayer[] = [];
   private readonly resizeObserver: ResizeObserver;
   /** Called on every animation frame with the replay clock (main.ts throttles what it does with it). */
   onFrame: ((clock: Readonly<ReplayClock>) => void) | null = null;
@@ -168,6 +186,18 @@ export class WalkerView {
     this.clock.time = Math.min(this.clock.time, this.clock.duration);
   }
 
+  /** Adds a layer to the scene (shown only while active). */
+  addLayer(layer: ViewLayer): void {
+    this.layers.push(layer);
+    layer.object.visible = false;
+    this.scene.add(layer.object);
+  }
+
+  /** Whether a layer is shown instead of the replayed walker. */
+  get layerActive(): boolean {
+    return this.layers.some((layer) => layer.active);
+  }
+
   get replay(): Readonly<ReplayClock> {
     return this.clock;
   }
@@ -228,6 +258,8 @@ export class WalkerView {
   private readonly animate = (now: number): void => {
     if (this.disposed) return;
     this.frameRequest = requestAnimationFrame(this.animate);
+    const layer = this.layers.find((l) => l.active);
+    if (layer?.sparing && this.software && this.lastFrame !== null && now - this.lastFrame < 1000 / SPARING_FPS - 1) return;
     if (this.lastFrame !== null) this.adaptResolution(now - this.lastFrame);
     const elapsed = this.lastFrame === null ? 0 : Math.min(0.1, (now - this.lastFrame) / 1000);
     this.lastFrame = now;
@@ -237,7 +269,10 @@ export class WalkerView {
       // Hold the last frame a moment, then start over.
       if (clock.time > clock.duration + 1) clock.time = 0;
     }
-    this.pose(Math.min(clock.time, clock.duration));
+    for (const l of this.layers) l.object.visible = l === layer;
+    for (const body of this.bodies) body.visible = !layer;
+    if (layer) this.follow(layer.update(elapsed));
+    else this.pose(Math.min(clock.time, clock.duration));
     this.controls.update();
     this.renderer.render(this.scene, this.camera);
     this.onFrame?.(clock);
@@ -267,7 +302,11 @@ export class WalkerView {
       this.qb.set(poses[c + 3]!, poses[c + 4]!, poses[c + 5]!, poses[c + 6]!);
       body.quaternion.slerpQuaternions(this.qa, this.qb, w);
     }
-    const pelvis = this.bodies[0]!.position;
+    this.follow(this.bodies[0]!.position);
+  }
+
+  /** Lays marks ahead of `pelvis` and moves the camera (when following) and the sun with it. */
+  private follow(pelvis: Vector3): void {
     this.extendMarks(pelvis.z);
     if (this.followCamera) {
       // Move camera and target together: the user's orbit around the walker is kept.

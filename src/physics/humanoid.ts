@@ -74,6 +74,18 @@ export interface HumanoidOptions {
   readContacts?: boolean;
 }
 
+/** How a humanoid joins a world that others share (src/physics/race.ts): the race builds the world,
+ *  its gravity, solver and ground, and steps it; the humanoid adds its bodies there, moved rigidly
+ *  by `offset` (m) from the usual start, each body's user index set to `tag` (to tell whose body a
+ *  contact touches) and in collision group `group`, colliding with `mask`. */
+export interface SharedPlacement {
+  world: InstanceType<Ammo['btDiscreteDynamicsWorld']>;
+  offset: Point;
+  tag: number;
+  group: number;
+  mask: number;
+}
+
 /** A hinge with limits that the guard keeps: its state as last read. */
 interface LimitedJoint {
   hinge: Hinge;
@@ -142,23 +154,25 @@ export class HumanoidWorld {
   /** Counts the world's steps: the bodies' cached rotations are of this state or older. */
   private stateVersion = 0;
   private destroyed = false;
+  /** Set when the humanoid lives in a world it shares (a race), which it then neither owns nor steps. */
+  private readonly shared: SharedPlacement | null;
 
   constructor(
     private readonly ammo: Ammo,
     private readonly options: HumanoidOptions,
+    shared?: SharedPlacement,
   ) {
     const A = ammo;
     const owner = new AmmoOwner(ammo);
     this.owner = owner;
-    const config = owner.own(new A.btDefaultCollisionConfiguration());
-    const dispatcher = owner.own(new A.btCollisionDispatcher(config));
-    const broadphase = owner.own(new A.btDbvtBroadphase());
-    const solver = owner.own(new A.btSequentialImpulseConstraintSolver());
-    const world = owner.own(new A.btDiscreteDynamicsWorld(dispatcher, broadphase, solver, config));
+    this.shared = shared ?? null;
+    const world = shared?.world ?? createWorld(A, owner);
     this.world = world;
     this.scratch = owner.own(new A.btVector3(0, -(options.gravity ?? GRAVITY), 0));
-    world.setGravity(this.scratch);
-    world.getSolverInfo().set_m_numIterations(options.solverIterations);
+    if (!shared) {
+      world.setGravity(this.scratch);
+      world.getSolverInfo().set_m_numIterations(options.solverIterations);
+    }
 
     // Ground: a static plane through the origin, tilted about X by the slope (+ rises along +Z).
     const slope = (options.slope * Math.PI) / 180;
@@ -168,7 +182,9 @@ export class HumanoidWorld {
     else this.scratch.setValue(0, 1, 0);
     const groundShape = owner.own(new A.btStaticPlaneShape(this.scratch, 0));
     const ground =
-      (options.ground ?? true) ? this.addBody(groundShape, 0, [0, 0, 0], [0, 0, 0], IDENTITY, CONTACT.groundFriction) : null;
+      (options.ground ?? true) && !shared
+        ? this.addBody(groundShape, 0, [0, 0, 0], [0, 0, 0], IDENTITY, CONTACT.groundFriction)
+        : null;
 
     const { pelvis, thigh, shin, foot } = BODY;
     const pelvisShape = owner.own(new A.btSphereShape(pelvis.radius));
@@ -214,9 +230,10 @@ export class HumanoidWorld {
     this.rightShin = this.segment(shinFootShape, frame.mass, frame.inertia, shinCentre(-side), shinRotation);
     this.segments = POSE_BODY_ORDER.map((name) => this[name]);
     if (!locked) this.keepInSagittalPlane();
-    if (options.readContacts) {
+    // In a shared world (a race) the ground is the race's: contacts are not read there.
+    if (options.readContacts && !shared) {
       const feet = [this.leftShin, this.rightShin].map(({ body }) => ({ body, ends: this.footEnds, radius: foot.radius }));
-      this.contacts = new FootContactReader(ammo, dispatcher, ground, this.groundNormal ?? [0, 1, 0], feet);
+      this.contacts = new FootContactReader(ammo, world.getDispatcher(), ground, this.groundNormal ?? [0, 1, 0], feet);
     }
 
     const hip = JOINT_LIMITS.hip;
@@ -235,6 +252,7 @@ export class HumanoidWorld {
       this.guard(this.leftKnee, this.leftThigh, this.leftShin, this.kneeLimits, shinAboutKnee, 'leftShin');
       this.guard(this.rightKnee, this.rightThigh, this.rightShin, this.kneeLimits, shinAboutKnee, 'rightShin');
     }
+    if (shared) this.translate(shared.offset);
 
     const start = this.emptySample();
     this.sample(start, 0);
@@ -255,53 +273,57 @@ export class HumanoidWorld {
   /** Advances exactly one step of dt (docs/MODEL.md §11: the default arguments would step 1/60 s). When a
    *  limited joint may reach its limit, the step is split into substeps, each guarded (see limitGuard). */
   step(): void {
-    if (this.options.limits === 'speculative') this.stepSpeculative();
-    else this.stepWithMotorGuard();
-  }
-
-  private stepWithMotorGuard(): void {
-    const dt = this.options.dt;
-    let near = false;
-    const heap = this.ammo.HEAPF32;
-    for (const joint of this.limited) {
-      this.read(heap, joint);
-      near ||= nearLimit(joint, dt);
-    }
-    const substeps = near ? LIMIT_SUBSTEPS : 1;
-    const subDt = dt / substeps;
-    const tq = this.torques;
+    const substeps = this.substepsWanted();
+    const subDt = this.options.dt / substeps;
     for (let k = 0; k < substeps; k++) {
-      this.applyActuatorTorques();
-      for (const limited of this.limited) {
-        if (k > 0) this.read(this.ammo.HEAPF32, limited);
-        limitGuard(limited, tq[limited.torque], subDt);
-      }
+      this.beforeSubstep(k, subDt);
       this.world.stepSimulation(subDt, 0);
-      this.stateVersion++;
-      this.elapsed += subDt;
+      this.afterSubstep(k, substeps, subDt);
     }
   }
 
-  /** A step with speculative limits: each limited joint's nearer limit bounds its rate to what
-   *  reaches the limit at the step's end; a step in which a joint moves fast is split. */
-  private stepSpeculative(): void {
+  // A step's phases, which a race (src/physics/race.ts: several humanoids in one world) calls for
+  // each humanoid around its one world step per substep; step() calls them for a world of its own.
+  // Motor guard: every limited joint is read as the step begins, the step is split in LIMIT_SUBSTEPS
+  // when one may reach a limit, and before each substep the guard predicts and brakes. Speculative:
+  // the step is split when a joint moves fast, and before each substep each limited joint's nearer
+  // limit is armed as a bound on its rate (see armSpeculativeLimit).
+
+  /** Reads the limited joints, as a step begins; returns the substeps this humanoid wants. */
+  substepsWanted(): number {
     const dt = this.options.dt;
-    let fast = false;
     const heap = this.ammo.HEAPF32;
+    const speculative = this.options.limits === 'speculative';
+    let split = false;
     for (const joint of this.limited) {
       this.read(heap, joint);
-      fast ||= Math.abs(joint.velocity) * dt + Math.abs(joint.acceleration) * dt * dt > FAST_STEP;
+      split ||= speculative
+        ? Math.abs(joint.velocity) * dt + Math.abs(joint.acceleration) * dt * dt > FAST_STEP
+        : nearLimit(joint, dt);
     }
-    const substeps = fast ? LIMIT_SUBSTEPS : 1;
-    const subDt = dt / substeps;
-    for (let k = 0; k < substeps; k++) {
-      this.applyActuatorTorques();
+    return split ? LIMIT_SUBSTEPS : 1;
+  }
+
+  /** Before substep k (of `subDt` s): the actuator torques, and the limits armed or guarded. */
+  beforeSubstep(k: number, subDt: number): void {
+    this.applyActuatorTorques();
+    if (this.options.limits === 'speculative') {
       for (const joint of this.limited) armSpeculativeLimit(joint);
-      this.world.stepSimulation(subDt, 0);
-      this.stateVersion++;
-      this.elapsed += subDt;
-      if (k + 1 < substeps) for (const joint of this.limited) this.read(this.ammo.HEAPF32, joint);
+      return;
     }
+    for (const joint of this.limited) {
+      if (k > 0) this.read(this.ammo.HEAPF32, joint);
+      limitGuard(joint, this.torques[joint.torque], subDt);
+    }
+  }
+
+  /** After the world stepped substep k of `substeps`: the clock, the state's version, and with
+   *  speculative limits the joints read for the next substep. */
+  afterSubstep(k: number, substeps: number, subDt: number): void {
+    this.stateVersion++;
+    this.elapsed += subDt;
+    if (this.options.limits === 'speculative' && k + 1 < substeps)
+      for (const joint of this.limited) this.read(this.ammo.HEAPF32, joint);
   }
 
   private applyActuatorTorques(): void {
@@ -327,8 +349,7 @@ export class HumanoidWorld {
   stepUnguarded(): void {
     this.applyActuatorTorques();
     this.world.stepSimulation(this.options.dt, 0);
-    this.stateVersion++;
-    this.elapsed += this.options.dt;
+    this.afterSubstep(0, 1, this.options.dt);
   }
 
   /** Fills `out` with the current state at time t (reuses its arrays: no allocation). */
@@ -448,6 +469,18 @@ export class HumanoidWorld {
     return { y: c.y / mass, z: c.z / mass, vy: c.vy / mass, vz: c.vz / mass };
   }
 
+  /** Moves every body rigidly by `offset`, m (the joints' frames are in the bodies' own frames). */
+  private translate(offset: Point): void {
+    for (const { body } of this.segments) {
+      const transform = body.getWorldTransform();
+      const o = transform.getOrigin();
+      o.setValue(o.x() + offset[0], o.y() + offset[1], o.z() + offset[2]);
+      body.setCenterOfMassTransform(transform);
+      body.getMotionState().setWorldTransform(transform);
+    }
+    this.stateVersion++;
+  }
+
   destroy(): void {
     if (this.destroyed) return;
     this.destroyed = true;
@@ -491,7 +524,10 @@ export class HumanoidWorld {
     const body = owner.own(new A.btRigidBody(info));
     body.setFriction(friction);
     body.setRestitution(CONTACT.restitution);
-    this.world.addRigidBody(body);
+    if (this.shared) {
+      body.setUserIndex(this.shared.tag);
+      this.world.addRigidBody(body, this.shared.group, this.shared.mask);
+    } else this.world.addRigidBody(body);
     this.bodies.push(body);
     return body;
   }
@@ -614,6 +650,15 @@ export class HumanoidWorld {
     const n = this.groundNormal!;
     return p[1] + (p[2] * n[2]) / n[1];
   }
+}
+
+/** A world of its own: collision configuration, dispatcher, broadphase, solver, in this order. */
+function createWorld(A: Ammo, owner: AmmoOwner): InstanceType<Ammo['btDiscreteDynamicsWorld']> {
+  const config = owner.own(new A.btDefaultCollisionConfiguration());
+  const dispatcher = owner.own(new A.btCollisionDispatcher(config));
+  const broadphase = owner.own(new A.btDbvtBroadphase());
+  const solver = owner.own(new A.btSequentialImpulseConstraintSolver());
+  return owner.own(new A.btDiscreteDynamicsWorld(dispatcher, broadphase, solver, config));
 }
 
 /** Could the joint pass a limit within this step, moving as it does now, with a margin? */
