@@ -2,7 +2,7 @@
 // evaluated again on every change, latest wish first; its F, modules and gait over the replay; the
 // URL hash that links to it. The 3D view and the walker charts show it live (live-panel.ts); only
 // where the live walker cannot start do they show the recorded replay.
-import { classifyGait } from '../core/diagnostics.ts';
+import { classifyGait, gaitFromTrace } from '../core/diagnostics.ts';
 import { typeInfo } from '../core/genome.ts';
 import type { SimulationSettings } from '../core/settings.ts';
 import type { SimulationResult } from '../physics/simulate.ts';
@@ -248,7 +248,8 @@ export class WalkerPanel {
     const gait = classifyGait(d, replay.reference.pelvisHeight);
     byId('walker-diagnostics').textContent =
       `${this.evaluationSummary} In the ${replay.settings.seconds} s replay: ${d.distance.toFixed(2)} m at ${d.meanSpeed.toFixed(2)} m/s, ` +
-      `${d.steps} touch-downs (${d.alternatingSteps} alternating)${d.fallTime === null ? ', no fall' : `, fell at ${d.fallTime.toFixed(2)} s`}.`;
+      `${d.steps} touch-downs (${d.alternatingSteps} alternating)${d.fallTime === null ? ', no fall' : `, fell at ${d.fallTime.toFixed(2)} s`}` +
+      `${contactSlipText(replay)}.`;
     const shown = byId('walker-gait');
     shown.textContent = `${gait} (${replay.settings.seconds} s replay)`;
     shown.dataset.gait = gait;
@@ -258,4 +259,15 @@ export class WalkerPanel {
     this.parts.gaitShown();
     this.markLatency(request, 'latencyMs');
   }
+}
+
+/** ", feet slid X m at their contact points (Y % of the distance)": measured in the replay with
+ *  contact "manifold", else from its trace's manifold contacts (which every trace carries). */
+function contactSlipText(replay: SimulationResult): string {
+  const d = replay.diagnostics;
+  const slip =
+    d.contactSlip ?? (replay.trace ? gaitFromTrace(replay.trace, replay.reference, 'manifold').contactSlip : undefined);
+  if (slip === undefined) return '';
+  const share = Math.abs(d.distance) > 0 ? ` (${((100 * slip) / Math.abs(d.distance)).toFixed(0)} % of the distance)` : '';
+  return `, feet slid ${slip.toFixed(2)} m at their contact points${share}`;
 }

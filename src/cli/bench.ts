@@ -2,9 +2,9 @@
 // Speed figures (medians of several repeats; the machine is shared and noisy, so read ratios):
 // single-thread evaluations/s and µs per physics step per type at its default step, in CPU time,
 // beside a bare ammo.js loop of the same world (bare · project · bare in each repeat), driven by
-// sines and by the evaluations' own torques, the worst joint-limit
-// overrun, the cost of building and freeing one world, evaluations/s with 1 worker and with all
-// workers with the parallel efficiency, and the wall time of a thesis-sized run.
+// sines and by the evaluations' own torques, the cost of reading the contact manifolds, the worst
+// joint-limit overrun, the cost of building and freeing one world, evaluations/s with 1 worker and
+// with all workers with the parallel efficiency, and the wall time of a thesis-sized run.
 import { JOINT_LIMITS } from '../core/constants.ts';
 import { randomGenes, typeInfo } from '../core/genome.ts';
 import { Random } from '../core/random.ts';
@@ -148,6 +148,44 @@ runMain('bench', async () => {
     );
   }
 
+  // Contact from the manifolds (docs/MODEL.md §6.1): each genome with contact "height" and then
+  // "manifold" (the other order in every other repeat), so that the machine's load falls on both alike,
+  // timed in this process's CPU time (other processes' load moves it less than the wall clock); the
+  // cost is the median over repeats of the ratio of their sums.
+  const contact: Record<string, { heightMs: number; manifoldMs: number; cost: number }> = {};
+  for (const type of INDIVIDUAL_TYPES) {
+    const genomes = Array.from({ length: perRepeat }, () => randomGenes(type, rng));
+    const modeSettings = {
+      height: settingsForType(type, { contact: 'height' }),
+      manifold: settingsForType(type, { contact: 'manifold' }),
+    };
+    const times = { height: [] as number[], manifold: [] as number[] };
+    const ratios: number[] = [];
+    for (let r = 0; r < repeats; r++) {
+      const sums = { height: 0, manifold: 0 };
+      const order = r % 2 === 0 ? (['height', 'manifold'] as const) : (['manifold', 'height'] as const);
+      for (const genes of genomes) {
+        for (const mode of order) {
+          const start = process.cpuUsage();
+          simulate(ammo, type, genes, modeSettings[mode]);
+          const used = process.cpuUsage(start);
+          sums[mode] += (used.user + used.system) / 1000;
+        }
+      }
+      times.height.push(sums.height / perRepeat);
+      times.manifold.push(sums.manifold / perRepeat);
+      ratios.push(sums.manifold / sums.height);
+    }
+    const heightMs = median(times.height);
+    const manifoldMs = median(times.manifold);
+    const cost = median(ratios) - 1;
+    contact[type] = { heightMs, manifoldMs, cost };
+    log(
+      `type ${type}, contact height ${heightMs.toFixed(2)} ms, manifold ${manifoldMs.toFixed(2)} ms CPU per evaluation: ` +
+        `reading the manifolds costs ${(100 * cost).toFixed(1)} %`,
+    );
+  }
+
   // Joint limits (docs/MODEL.md §2.1): the worst overrun over whole evaluations of random genomes of every type,
   // half of them with every amplitude and constant at its range's edge (the largest torques).
   let hipOverrun = 0;
@@ -228,6 +266,7 @@ runMain('bench', async () => {
       `${JSON.stringify({
         repeats,
         single,
+        contact,
         limits: { hipOverrun, kneeOverrun },
         worldMicroseconds: worldMs * 1000,
         pool: { type: 3 as IndividualType, dt: settings.dt, oneWorker: one, workers, allWorkers: all, efficiency },

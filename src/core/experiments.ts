@@ -109,7 +109,8 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     seeds: [1, 2, 3],
     optimizer: 'cmaes',
     optimizerSettings: {},
-    simulation: settingsForType(7, { stopAtFall: true, gaitReward: true, seconds: 10 }),
+    // Found with contact read by height (before the manifolds): kept so, so that its runs reproduce.
+    simulation: settingsForType(7, { stopAtFall: true, gaitReward: true, seconds: 10, contact: 'height' }),
     evaluations: 6_000,
   },
   'walk-robust': {
@@ -126,6 +127,8 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
       seconds: 10,
       targetSpeed: 0.9,
       trials: 'push=2.5:150:0.2+5:-150:0.2+7.5:150:0.2;push=3.7:-150:0.2+6.2:150:0.2+8.7:-150:0.2;slope=5;slope=-5',
+      // As walk-free-pelvis: the gait term's slip and touch-downs by foot height, as its runs were made.
+      contact: 'height',
     }),
     evaluations: 3_500,
   },

@@ -57,7 +57,9 @@ function periodicType(type: IndividualType, actuator: ActuatorKind, hasStartFunc
     hasStartFunction,
     genes: periodicGenes(actuator, hasStartFunction),
     optimizer: 'ga',
-    simulation: { dt: 1 / 100 },
+    // Their controllers sense nothing and F reads no contact: the height contact, which costs nothing,
+    // where reading Bullet's manifolds each step costs up to 6 % of an evaluation (`npm run bench`).
+    simulation: { dt: 1 / 100, contact: 'height' },
     createController: (genes, phaseMode) => {
       const controller = createPeriodicController(decodePeriodic(type, actuator, hasStartFunction, genes), phaseMode);
       return Object.assign(controller, {

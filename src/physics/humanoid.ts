@@ -8,6 +8,7 @@ import type { AmmoModule } from './ammo.ts';
 import { AmmoOwner } from './ammo-owner.ts';
 import { bodyStateView, originOf, rotationOf, type BodyStateView } from './body-state.ts';
 import { ANKLE_HEIGHT, HIP_HEIGHT, KNEE_HEIGHT, POSE_BODY_ORDER, POSE_STRIDE, SHIN_FOOT } from './body-layout.ts';
+import { emptyFootContact, FootContactReader } from './foot-contact.ts';
 import { capsuleInertia } from './inertia.ts';
 import {
   IDENTITY,
@@ -68,6 +69,9 @@ export interface HumanoidOptions {
   /** For tests of conservation laws: gravity (m/s², default the model's) and whether there is ground. */
   gravity?: number;
   ground?: boolean;
+  /** Read each foot's contact from Bullet's manifolds into every sample (leftContact, rightContact):
+   *  a pass over the manifolds per sample, so only when something reads them. */
+  readContacts?: boolean;
 }
 
 /** How a humanoid joins a world that others share (src/physics/race.ts): the race builds the world,
@@ -143,9 +147,13 @@ export class HumanoidWorld {
   private groundOffset = 0;
   /** The ground body (null without ground): setSlope replaces it. */
   private groundBody: RigidBody | null = null;
+  /** Scratch for the contact reader: the sample's two feet. */
+  private readonly contactPair = [emptyFootContact(), emptyFootContact()];
   private readonly pushList: Push[];
   /** The five bodies in pose order (POSE_BODY_ORDER). */
   private readonly segments: Segment[];
+  /** Rebuilt by setSlope, which replaces the ground. */
+  private contacts: FootContactReader | null = null;
   /** Simulated time, s. */
   private elapsed = 0;
   /** Counts the world's steps: the bodies' cached rotations are of this state or older. */
@@ -225,6 +233,8 @@ export class HumanoidWorld {
     this.rightShin = this.segment(shinFootShape, frame.mass, frame.inertia, shinCentre(-side), shinRotation);
     this.segments = POSE_BODY_ORDER.map((name) => this[name]);
     if (!locked) this.keepInSagittalPlane();
+    // In a shared world (a race) the ground is the race's: contacts are not read there.
+    if (options.readContacts && !shared) this.contacts = this.contactReader();
 
     const hip = JOINT_LIMITS.hip;
     this.leftHip = this.hinge(this.pelvis, this.leftThigh, [side, HIP_HEIGHT, 0], hip);
@@ -370,6 +380,13 @@ export class HumanoidWorld {
     this.scratch.setValue(...normal);
     const shape = this.owner.own(new this.ammo.btStaticPlaneShape(this.scratch, offset));
     this.groundBody = this.addBody(shape, 0, [0, 0, 0], [0, 0, 0], IDENTITY, CONTACT.groundFriction);
+    if (this.contacts) this.contacts = this.contactReader();
+  }
+
+  /** The feet's contact reader, with the ground as it is now. */
+  private contactReader(): FootContactReader {
+    const feet = [this.leftShin, this.rightShin].map(({ body }) => ({ body, ends: this.footEnds, radius: BODY.foot.radius }));
+    return new FootContactReader(this.ammo, this.world.getDispatcher(), this.groundBody, this.groundNormal ?? [0, 1, 0], feet);
   }
 
   /** The ground plane n·x = offset (n unit, offset m): for drawing it where the physics has it. */
@@ -409,10 +426,15 @@ export class HumanoidWorld {
     // Shin and foot are one rigid body: the ankle cannot bend.
     j.leftAnkle = 0;
     j.rightAnkle = 0;
+    if (this.contacts) {
+      this.contactPair[0] = out.leftContact ??= emptyFootContact();
+      this.contactPair[1] = out.rightContact ??= emptyFootContact();
+      this.contacts.read(this.contactPair);
+    }
   }
 
   emptySample(): TraceSample {
-    return {
+    const sample: TraceSample = {
       t: 0,
       pelvis: [0, 0, 0],
       pelvisVelocity: [0, 0, 0],
@@ -425,6 +447,11 @@ export class HumanoidWorld {
       torques: { leftThigh: 0, rightThigh: 0, leftShin: 0, rightShin: 0 },
       joints: { leftHip: 0, rightHip: 0, leftKnee: 0, rightKnee: 0, leftAnkle: 0, rightAnkle: 0 },
     };
+    if (this.contacts) {
+      sample.leftContact = emptyFootContact();
+      sample.rightContact = emptyFootContact();
+    }
+    return sample;
   }
 
   /** Poses for drawing: position and rotation [x,y,z,w] of each body, in a fixed order. */

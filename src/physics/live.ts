@@ -38,7 +38,8 @@ export class LiveWalker {
     this.controller = createWalkerController(type, genes, settings.phaseMode);
     this.dt = settings.dt;
     this.slopeDegrees = settings.slope;
-    this.world = new HumanoidWorld(ammo, settings);
+    // Contacts read as a traced evaluation reads them (the page shows the feet's slip).
+    this.world = new HumanoidWorld(ammo, { ...settings, readContacts: true });
     this.state = this.world.emptySample();
     this.world.sample(this.state, 0);
     this.world.bodyPoses(this.pose);
