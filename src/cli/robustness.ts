@@ -31,7 +31,10 @@ runMain('robustness', async () => {
   out(
     `  touch-downs: ${w.touchdowns}, ${(100 * w.alternatingShare).toFixed(1)} % on the other foot; least lift ${w.minLift === null ? '—' : `${(100 * w.minLift).toFixed(1)} cm`}`,
   );
-  out(`  stance feet's travel while down (foot-centre measure): ${(100 * w.stanceSlipShare).toFixed(1)} % of the distance`);
+  out(
+    `  stance feet slide: ${w.contactSlipShare === null ? '—' : `${(100 * w.contactSlipShare).toFixed(1)} %`} of the distance at their contact points ` +
+      `(foot-centre travel while down: ${(100 * w.stanceSlipShare).toFixed(1)} %)`,
+  );
   const survived = report.pushes.filter((p) => p.survived).length;
   out(
     `pushes of ${PUSH_TEST.force} N for ${PUSH_TEST.duration} s: ${survived} of ${report.pushes.length} walk on to 30 s (` +

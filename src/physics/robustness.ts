@@ -2,6 +2,7 @@
 // spread times, slopes, and the largest push it survives. Every figure comes from a replay of the
 // walker (no stop at a fall), so what is measured is what the body does.
 import { FOOT_CONTACT } from '../core/constants.ts';
+import { gaitFromTrace } from '../core/diagnostics.ts';
 import { MAX_PUSH_FORCE, type SimulationSettings } from '../core/settings.ts';
 import type { IndividualType } from '../core/types.ts';
 import type { AmmoModule } from './ammo.ts';
@@ -31,6 +32,10 @@ export interface WalkFigures {
   fallTime: number | null;
   /** The feet's travel while down (the old foot-centre measure), over the distance. */
   stanceSlipShare: number;
+  /** The slip of the feet's material points at their contacts with the ground (from Bullet's
+   *  manifolds, v + ω × r integrated over contact time), over the distance; null without contacts
+   *  in the trace. */
+  contactSlipShare: number | null;
 }
 
 export interface PushOutcome {
@@ -53,6 +58,9 @@ export interface RobustnessReport {
 export function walkFigures(result: SimulationResult): WalkFigures {
   const trace = result.trace ?? [];
   const d = result.diagnostics;
+  // Read from the trace's manifold contacts whatever contact the walk itself was run with.
+  const contactSlip =
+    d.contactSlip ?? (trace[0]?.leftContact ? gaitFromTrace(trace, result.reference, 'manifold').contactSlip : undefined);
   let maxPitch = 0;
   for (const s of trace) maxPitch = Math.max(maxPitch, Math.abs(s.pelvisPitch));
   let minLift: number | null = null;
@@ -87,6 +95,7 @@ export function walkFigures(result: SimulationResult): WalkFigures {
     minLift,
     fallTime: d.fallTime,
     stanceSlipShare: d.stanceSlip / Math.max(1, Math.abs(d.distance)),
+    contactSlipShare: contactSlip === undefined ? null : contactSlip / Math.max(1, Math.abs(d.distance)),
   };
 }
 
