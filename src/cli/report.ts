@@ -107,13 +107,17 @@ runMain('report', async () => {
     const replays = pelvis.get(c.config);
     if (replays && replays.length > 0)
       figures.push({ config: c.config, figure: pelvisFigure(c.config, replays, FITNESS.targetSpeed) });
-    // A walker on a free pelvis balances itself: its pitch, and how it takes a push.
-    const best = replays?.[0];
-    if (best && EXPERIMENTS[c.config]!.simulation.pelvis === 'free') {
+    // A walker on a free pelvis balances itself: its pitch, and how it takes a push; for every seed,
+    // since the highest F need not be the walker that holds up best.
+    if (EXPERIMENTS[c.config]!.simulation.pelvis === 'free') {
       ammo ??= await loadAmmoNode();
       const { force, duration } = PUSH_TEST;
-      const pushed = pushedReplays(ammo, best.entry, [force, -force], LARGEST_PUSH.time, duration);
-      figures.push({ config: c.config, figure: balanceFigure(c.config, best, pushed) });
+      for (const entry of entries) {
+        if (!entry.run?.best) continue;
+        const { pelvis: replay } = replayBest(ammo, entry);
+        const pushed = pushedReplays(ammo, entry, [force, -force], LARGEST_PUSH.time, duration);
+        figures.push({ config: c.config, figure: balanceFigure(`${c.config}-seed${entry.seed}`, replay, pushed) });
+      }
     }
   }
   const ga = configs.find((c) => c.config === 'compare-ga');

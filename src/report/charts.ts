@@ -324,7 +324,7 @@ export function balanceFigure(config: string, replay: PelvisReplay, pushed: read
   return {
     file: `balance-${config}.png`,
     title: `${config}: pelvis pitch over a 30 s replay, and the response to a push`,
-    subtitle: 'The best genome of the best run. Pushes act on the pelvis centre along ±Z.',
+    subtitle: 'The best genome of the run. Pushes act on the pelvis centre along ±Z.',
     columns: 1,
     panelWidth: 1000,
     panelHeight: 360,
