@@ -5,8 +5,10 @@
 import { readFileSync } from 'node:fs';
 import type { BrowserContext, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { START_FUNCTION_DURATION } from '../../src/core/constants.ts';
 import { createWalkerController } from '../../src/core/genome.ts';
 import type { Preset } from '../../src/core/presets.ts';
+import { resolveSettings } from '../../src/core/settings.ts';
 import type { SegmentTorques } from '../../src/core/types.ts';
 import { decodeShareLink, encodeShareLink } from '../../src/app/share.ts';
 import { recordErrors } from './browser.ts';
@@ -74,7 +76,14 @@ describe('the live walker on the page', () => {
     const preset = PRESETS.find((p) => p.type === 3)!;
     const { page, errors } = await openLive(context, `#${encodeShareLink(preset)}`);
     await pause(page);
+    // Past the start function, whose own genes drive the legs until START_FUNCTION_DURATION: the
+    // thigh actuator's genes act only after it (the page may pause before then).
+    const paused = await liveState(page);
+    const dt = resolveSettings(preset.settings).dt;
+    if (paused.time <= START_FUNCTION_DURATION)
+      await stepTimes(page, Math.ceil((START_FUNCTION_DURATION + 0.1 - paused.time) / dt));
     const before = await liveState(page);
+    expect(before.time).toBeGreaterThan(START_FUNCTION_DURATION);
     expect(before.onLink).toBe(true);
     expect(before.text).toMatch(/bit for bit/);
     // The thigh actuator's amplitude, to its maximum, with the keyboard.
