@@ -114,8 +114,9 @@ runMain('report', async () => {
       const { force, duration } = PUSH_TEST;
       for (const entry of entries) {
         if (!entry.run?.best) continue;
-        const { pelvis: replay } = replayBest(ammo, entry);
-        const pushed = pushedReplays(ammo, entry, [force, -force], LARGEST_PUSH.time, duration);
+        // The best run's replay is made above already.
+        const replay = replays?.find((r) => r.entry === entry) ?? replayBest(ammo, entry).pelvis;
+        const pushed = pushedReplays(ammo, entry, replay, [force, -force], LARGEST_PUSH.time, duration);
         figures.push({ config: c.config, figure: balanceFigure(`${c.config}-seed${entry.seed}`, replay, pushed) });
       }
     }

@@ -6,8 +6,8 @@ import { gaitFromTrace } from '../core/diagnostics.ts';
 import { MAX_PUSH_FORCE, type SimulationSettings } from '../core/settings.ts';
 import type { IndividualType } from '../core/types.ts';
 import type { AmmoModule } from './ammo.ts';
-import { REPLAY_SECONDS } from './replay.ts';
-import { simulate, type SimulationResult } from './simulate.ts';
+import { replayWalker } from './replay.ts';
+import type { SimulationResult } from './simulate.ts';
 
 /** The pushes of the issue's test: this many replays, each pushed once, of this force (N) and
  *  duration (s), at times spread evenly over [first, last] s, alternately forward and back. */
@@ -99,9 +99,17 @@ export function walkFigures(result: SimulationResult): WalkFigures {
   };
 }
 
-/** The replays' settings: 30 s, no stop at a fall, no trials, no pushes or slope of its own. */
-function replaySettings(settings: SimulationSettings): SimulationSettings {
-  return { ...settings, seconds: REPLAY_SECONDS, stopAtFall: false, trials: '', pushes: '', slope: 0 };
+/** The walker's 30 s replay (replayWalker: no stop at a fall, no trials) on level ground, with
+ *  `pushes` in place of any of its own. */
+function replay(
+  ammo: AmmoModule,
+  type: IndividualType,
+  genes: readonly number[],
+  settings: SimulationSettings,
+  change: { pushes?: string; slope?: number },
+  trace = false,
+): SimulationResult {
+  return replayWalker(ammo, type, genes, { ...settings, pushes: '', slope: 0, ...change }, { trace }).result;
 }
 
 /** Walks 30 s pushed once with `force` N at `time` s; survived when it never falls. */
@@ -114,7 +122,7 @@ export function pushOutcome(
   force: number,
 ): PushOutcome {
   const pushes = `${time}:${force}:${PUSH_TEST.duration}`;
-  const d = simulate(ammo, type, genes, { ...replaySettings(settings), pushes }).diagnostics;
+  const d = replay(ammo, type, genes, settings, { pushes }).diagnostics;
   return { time, force, survived: d.fallTime === null, distance: d.distance };
 }
 
@@ -148,15 +156,14 @@ export function robustnessReport(
   genes: readonly number[],
   settings: SimulationSettings,
 ): RobustnessReport {
-  const base = replaySettings(settings);
-  const walk = simulate(ammo, type, genes, base, { trace: true });
+  const walk = replay(ammo, type, genes, settings, {}, true);
   const { replays, first, last, force } = PUSH_TEST;
   const pushes = Array.from({ length: replays }, (_, i) => {
     const time = first + ((last - first) * (i + 0.5)) / replays;
     return pushOutcome(ammo, type, genes, settings, time, i % 2 === 0 ? force : -force);
   });
   const slopes = SLOPE_TEST.map((slope) => {
-    const d = simulate(ammo, type, genes, { ...base, slope }).diagnostics;
+    const d = replay(ammo, type, genes, settings, { slope }).diagnostics;
     return { slope, distance: d.distance, fallTime: d.fallTime };
   });
   return {

@@ -37,11 +37,13 @@ export function replayBest(ammo: AmmoModule, entry: RunEntry): { pelvis: PelvisR
   };
 }
 
-/** The run's best walker replayed 30 s unpushed and pushed once with each of `forces` (N) at
- *  `time` s for `duration` s: forward speed and pelvis pitch, for the balance figure. */
+/** The run's best walker replayed 30 s, as replayBest replays it, pushed once with each of `forces` (N) at `time` s for
+ *  `duration` s: forward speed and pelvis pitch, for the balance figure (beside `unpushed`, its
+ *  replay without a push, which replayBest made). */
 export function pushedReplays(
   ammo: AmmoModule,
   entry: RunEntry,
+  unpushed: PelvisReplay,
   forces: readonly number[],
   time: number,
   duration: number,
@@ -49,20 +51,25 @@ export function pushedReplays(
   const run = entry.run!;
   const genes = validateGenes(run.settings.type, run.best!.genes);
   const settings = resolveSettings(run.settings.simulation);
-  return [0, ...forces].map((force) => {
-    const pushes = force === 0 ? '' : `${time}:${force}:${duration}`;
-    const { result } = replayWalker(ammo, run.settings.type, genes, { ...settings, pushes, slope: 0 }, { trace: true });
-    const trace = result.trace!;
-    return {
-      force,
-      time,
-      duration,
-      t: trace.map((s) => s.t),
-      speed: trace.map((s) => s.pelvisVelocity[2]),
-      pitch: trace.map((s) => s.pelvisPitch),
-      fallTime: result.diagnostics.fallTime,
-    };
-  });
+  const { t, speed, pitch, fallTime } = unpushed;
+  const still: PushedReplay = { force: 0, time, duration, t, speed, pitch, fallTime };
+  return [
+    still,
+    ...forces.map((force) => {
+      const pushes = `${time}:${force}:${duration}`;
+      const { result } = replayWalker(ammo, run.settings.type, genes, { ...settings, pushes }, { trace: true });
+      const trace = result.trace!;
+      return {
+        force,
+        time,
+        duration,
+        t: trace.map((s) => s.t),
+        speed: trace.map((s) => s.pelvisVelocity[2]),
+        pitch: trace.map((s) => s.pelvisPitch),
+        fallTime: result.diagnostics.fallTime,
+      };
+    }),
+  ];
 }
 
 /** h0, the pelvis height of the start pose under these settings, m (what classifyGait measures against). */
