@@ -23,7 +23,16 @@ import { loadConfig } from '../report/load.ts';
 import { FigureRenderer } from '../report/render.ts';
 import { REPLAY_SECONDS, pushedReplays, replayBest, startHeight } from '../report/replay.ts';
 import { bestRunPerType, usable, type ConfigRuns, type ReplaySummary } from '../report/runs.ts';
-import { compareTables, configTable, replayLookup, runKey, statusLine } from '../report/tables.ts';
+import {
+  compareTables,
+  configTable,
+  hasSeedSpread,
+  replayLookup,
+  runKey,
+  seedSpreadTable,
+  statusLine,
+  thesisRankingTest,
+} from '../report/tables.ts';
 import { UsageError, parseCommand, runMain } from './cli.ts';
 
 runMain('report', async () => {
@@ -137,9 +146,13 @@ runMain('report', async () => {
   const images = (config: string) =>
     figures.filter((f) => f.config === config).map((f) => `![${f.figure.title}](${f.figure.file})`);
   for (const c of configs) {
+    const ranking = thesisRankingTest(c);
+    const spread = hasSeedSpread(c)
+      ? ['', '**Over seeds** (complete runs):', '', seedSpreadTable(c), ...(ranking ? ['', ranking] : [])]
+      : [];
     const body = c.runs.every((r) => r.status === 'missing')
       ? '_Not run yet._'
-      : `${statusLine(c)}.\n\n${configTable(c, lookup)}`;
+      : [`${statusLine(c)}.`, '', configTable(c, lookup), ...spread].join('\n');
     sections.push(
       [
         `## ${c.config}`,

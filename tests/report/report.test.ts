@@ -22,7 +22,15 @@ import {
   thin,
   whenFinalBestFound,
 } from '../../src/report/series.ts';
-import { compareTables, configTable, replayLookup, runKey } from '../../src/report/tables.ts';
+import {
+  compareTables,
+  configTable,
+  hasSeedSpread,
+  replayLookup,
+  runKey,
+  seedSpreadTable,
+  thesisRankingTest,
+} from '../../src/report/tables.ts';
 
 const MODULES = { H: 1, V: 1, D: 1, S: 1, PA: 1 };
 
@@ -67,6 +75,7 @@ function runFile(
         pushes: '',
         slope: 0,
         targetSpeed: 0.7,
+        slipWeight: 1,
         trials: '',
       },
       workers: 2,
@@ -372,6 +381,52 @@ describe('tables', () => {
     expect(lines[2]).toMatch(/\| walking \|$/);
     expect(lines[3]).toMatch(/\| sliding† \|$/);
     expect(table).toContain('Not started: type 6 seed 3.');
+  });
+
+  it('spreads the best F over seeds per type, and tests types 1–3 above 4–5 by rank', () => {
+    // Final best F per type × seed (each run's history ends at it); one partial run, not counted.
+    const finals: Record<number, number[]> = {
+      1: [0.24, 0.2, 0.23],
+      2: [0.3, 0.26, 0.28],
+      3: [0.25, 0.31, 0.27],
+      4: [0.21, 0.19, 0.22],
+      5: [0.1, 0.15],
+    };
+    const runs = Object.entries(finals).flatMap(([type, fs]) =>
+      fs.map((f, i) => {
+        const run = runFile(Number(type) as IndividualType, i + 1, [f / 2, f]);
+        return classifyRun('thesis-3-seeds', Number(type) as IndividualType, i + 1, run, 20, undefined);
+      }),
+    );
+    const partial = runFile(5, 3, [0.9]);
+    runs.push(classifyRun('thesis-3-seeds', 5, 3, partial, 20, undefined));
+    const config: ConfigRuns = {
+      config: 'thesis-3-seeds',
+      description: '',
+      optimizer: 'ga',
+      budget: 20,
+      runs,
+      hasSummary: false,
+    };
+    expect(hasSeedSpread(config)).toBe(true);
+    const lines = seedSpreadTable(config).split('\n');
+    expect(lines).toHaveLength(2 + 5);
+    // mean 0.2233, sd of (0.24, 0.2, 0.23) = 0.0208; last generation mean F = best / 2.
+    expect(lines[2]).toBe('| 1 | 3 | 0.240 · 0.200 · 0.230 | 0.223 ± 0.021 | 0.200–0.240 | 0.1117 |');
+    expect(lines[6]).toBe('| 5 | 2 | 0.100 · 0.150 | 0.125 ± 0.035 | 0.100–0.150 | 0.0625 |');
+    const test = thesisRankingTest(config)!;
+    // 1–3's nine values against 4–5's five (no ties): U counted pair by pair.
+    const higher = [...finals[1]!, ...finals[2]!, ...finals[3]!];
+    const lower = [...finals[4]!, ...finals[5]!];
+    const u = higher.reduce((s, a) => s + lower.filter((b) => a > b).length, 0);
+    expect(test).toContain(`Mann–Whitney U = ${u} of 45 pairs`);
+    expect(test).toMatch(/one-sided exact p = 0\.00\d+/);
+    // Type 5's two runs are the lowest of the 14: ranks 1 and 2.
+    expect(test).toContain('type 5 1.5');
+    // A config with one seed per type has no spread, and no test without both groups.
+    const single: ConfigRuns = { ...config, runs: runs.filter((r) => r.seed === 1 && r.type <= 3) };
+    expect(hasSeedSpread(single)).toBe(false);
+    expect(thesisRankingTest(single)).toBeNull();
   });
 
   it('tells whether the best walker of each compare run walks', () => {
