@@ -5,7 +5,7 @@
 // sines and by the evaluations' own torques, the cost of reading the contact manifolds, the worst
 // joint-limit overrun, the cost of building and freeing one world, evaluations/s with 1 worker and
 // with all workers with the parallel efficiency, and the wall time of a thesis-sized run.
-import { JOINT_LIMITS } from '../core/constants.ts';
+import { FALL_HEIGHT_FRACTION, JOINT_LIMITS } from '../core/constants.ts';
 import { randomGenes, typeInfo } from '../core/genome.ts';
 import { Random } from '../core/random.ts';
 import { settingsForType, type SimulationSettings } from '../core/settings.ts';
@@ -187,8 +187,11 @@ runMain('bench', async () => {
   }
 
   // Joint limits (docs/MODEL.md §2.1): the worst overrun over whole evaluations of random genomes of every type,
-  // half of them with every amplitude and constant at its range's edge (the largest torques).
+  // half of them with every amplitude and constant at its range's edge (the largest torques); the hips'
+  // also apart for the part of each evaluation after its first fall, where a body lying on the ground
+  // has the ground pressing its legs against their limits as well as its torques.
   let hipOverrun = 0;
+  let hipOverrunFallen = 0;
   let kneeOverrun = 0;
   for (const knee of ['thesis', 'anatomical'] as const) {
     for (const type of INDIVIDUAL_TYPES) {
@@ -202,13 +205,15 @@ runMain('bench', async () => {
               : specs[i]!.max
             : g,
         );
-        for (const s of simulate(ammo, type, genes, limitSettings, { trace: true }).trace!) {
+        const evaluation = simulate(ammo, type, genes, limitSettings, { trace: true });
+        const fallHeight = FALL_HEIGHT_FRACTION * evaluation.reference.pelvisHeight;
+        let fallen = false;
+        for (const s of evaluation.trace!) {
           const j = s.joints;
-          hipOverrun = Math.max(
-            hipOverrun,
-            Math.abs(j.leftHip) - JOINT_LIMITS.hip.high,
-            Math.abs(j.rightHip) - JOINT_LIMITS.hip.high,
-          );
+          fallen ||= s.pelvisHeight < fallHeight;
+          const overrun = Math.max(Math.abs(j.leftHip), Math.abs(j.rightHip)) - JOINT_LIMITS.hip.high;
+          if (fallen) hipOverrunFallen = Math.max(hipOverrunFallen, overrun);
+          else hipOverrun = Math.max(hipOverrun, overrun);
           if (knee === 'anatomical') {
             const flexionLimit = -JOINT_LIMITS.anatomicalKnee.high;
             kneeOverrun = Math.max(kneeOverrun, j.leftKnee, j.rightKnee, flexionLimit - j.leftKnee, flexionLimit - j.rightKnee);
@@ -218,7 +223,8 @@ runMain('bench', async () => {
     }
   }
   log(
-    `joint limits: worst hip overrun ${hipOverrun.toFixed(3)} rad (limit ±π/4), anatomical knee ${kneeOverrun.toFixed(3)} rad; ankles rigid (one body)`,
+    `joint limits: worst hip overrun ${hipOverrun.toFixed(3)} rad (limit ±π/4) before a fall, ${hipOverrunFallen.toFixed(3)} rad after one; ` +
+      `anatomical knee ${kneeOverrun.toFixed(3)} rad; ankles rigid (one body)`,
   );
 
   const worldTimes: number[] = [];
@@ -267,7 +273,7 @@ runMain('bench', async () => {
         repeats,
         single,
         contact,
-        limits: { hipOverrun, kneeOverrun },
+        limits: { hipOverrun, hipOverrunFallen, kneeOverrun },
         worldMicroseconds: worldMs * 1000,
         pool: { type: 3 as IndividualType, dt: settings.dt, oneWorker: one, workers, allWorkers: all, efficiency },
         thesisRun: {

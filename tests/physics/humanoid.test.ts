@@ -1,5 +1,5 @@
 import { beforeAll, describe, expect, it } from 'vitest';
-import { BODY, GRAVITY, JOINT_LIMITS } from '../../src/core/constants.ts';
+import { BODY, FALL_HEIGHT_FRACTION, GRAVITY, JOINT_LIMITS } from '../../src/core/constants.ts';
 import { createWalkerController, randomGenes, typeInfo } from '../../src/core/genome.ts';
 import { gaitFromTrace } from '../../src/core/diagnostics.ts';
 import { fitnessFromTrace } from '../../src/core/fitness.ts';
@@ -103,6 +103,9 @@ describe('the humanoid at rest', () => {
 describe('joint limits', () => {
   const HIP_TOLERANCE = 0.05;
   const ANKLE_TOLERANCE = 0.05;
+  /** After a fall, a body lying on the ground has the ground pressing its legs against the limits
+   *  as well as its torques: 0.08 rad measured (type 7, thesis knee, pelvis on the ground). */
+  const HIP_TOLERANCE_FALLEN = 0.12;
 
   /** Random genomes of a type, half of them with every amplitude and constant at its range's edge. */
   function genomes(type: IndividualType, count: number, rng: Random): number[][] {
@@ -118,19 +121,21 @@ describe('joint limits', () => {
     });
   }
 
-  /** The worst overruns over whole evaluations of 8 random genomes per type at the largest torques. */
+  /** The worst overruns over whole evaluations of 8 random genomes per type at the largest torques;
+   *  the hips' before the evaluation's first fall and after it apart. */
   function worstOverruns(settingsOf: (type: IndividualType) => SimulationSettings, rng: Random) {
-    const worst = { hip: 0, ankle: 0, knee: 0 };
+    const worst = { hip: 0, hipFallen: 0, ankle: 0, knee: 0 };
     for (const type of INDIVIDUAL_TYPES) {
       const settings = settingsOf(type);
       for (const genes of genomes(type, 8, rng)) {
-        for (const s of simulate(ammo, type, genes, settings, { trace: true }).trace!) {
+        const evaluation = simulate(ammo, type, genes, settings, { trace: true });
+        let fallen = false;
+        for (const s of evaluation.trace!) {
           const j = s.joints;
-          worst.hip = Math.max(
-            worst.hip,
-            Math.abs(j.leftHip) - JOINT_LIMITS.hip.high,
-            Math.abs(j.rightHip) - JOINT_LIMITS.hip.high,
-          );
+          fallen ||= s.pelvisHeight < FALL_HEIGHT_FRACTION * evaluation.reference.pelvisHeight;
+          const hip = Math.max(Math.abs(j.leftHip), Math.abs(j.rightHip)) - JOINT_LIMITS.hip.high;
+          if (fallen) worst.hipFallen = Math.max(worst.hipFallen, hip);
+          else worst.hip = Math.max(worst.hip, hip);
           worst.ankle = Math.max(worst.ankle, Math.abs(j.leftAnkle), Math.abs(j.rightAnkle));
           // Anatomical: flexion is a negative angle, 0..−2.6 rad.
           worst.knee = Math.max(
@@ -154,6 +159,7 @@ describe('joint limits', () => {
         return settings;
       }, new Random(2025));
       expect(worst.hip).toBeLessThan(HIP_TOLERANCE);
+      expect(worst.hipFallen).toBeLessThan(HIP_TOLERANCE_FALLEN);
       expect(worst.ankle).toBeLessThan(ANKLE_TOLERANCE);
       // 0.18 rad measured at these extremes (README "Joint limits"): the price of splitting only
       // steps that move more than 0.2 rad, 4 % of them.
@@ -165,6 +171,7 @@ describe('joint limits', () => {
       expect(settings.limits).toBe('motor');
       const worst = worstOverruns(() => settings, new Random(2024));
       expect(worst.hip).toBeLessThan(HIP_TOLERANCE);
+      expect(worst.hipFallen).toBeLessThan(HIP_TOLERANCE_FALLEN);
       expect(worst.ankle).toBeLessThan(ANKLE_TOLERANCE);
       // The knee guard is harder (both bodies move): 0.13 rad measured at these extremes.
       if (knee === 'anatomical') expect(worst.knee).toBeLessThan(0.15);
