@@ -43,6 +43,7 @@ const SHORT_KEYS: Partial<Record<keyof SimulationSettings, string>> = {
   targetSpeed: 'vt',
   trials: 'tr',
   contact: 'ct',
+  slipWeight: 'sw',
 };
 
 /** Settings every v1 link carries; the others were added later and default when absent. */

@@ -35,6 +35,7 @@ const HELP: Partial<Record<SettingName, { help: string; value?: string }>> = {
   pushes: { help: "pushes on the pelvis, 'T:F:D,…' (s, N, s)", value: 'LIST' },
   slope: { help: 'ground slope, degrees', value: 'DEG' },
   targetSpeed: { help: "V's target speed, m/s", value: 'M/S' },
+  slipWeight: { help: "the gait term's weight w on the feet's slip, exp(−w · slip / distance)", value: 'W' },
   trials: { help: "more trials per evaluation (F their mean), 'push=T:F:D+…,slope=DEG;…'", value: 'LIST' },
 };
 

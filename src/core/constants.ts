@@ -69,6 +69,8 @@ export const FITNESS = {
   minDirectionSpeed: 1e-6,
   /** Gait term's target cadence, alternating touch-downs per second (chosen: 0.7 m/s in 0.45 m steps). */
   targetCadence: 1.5,
+  /** Gait term's weight w on the feet's slip, exp(−w · slip / distance) (chosen; the setting slipWeight). */
+  slipWeight: 1,
 } as const;
 
 /** Start function lasts this long, s (thesis §5). */

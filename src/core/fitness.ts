@@ -173,9 +173,9 @@ export function gaitSlip(d: GaitDiagnostics): number {
  * exp(−slip / distance) for feet that slide while down (slip, distance in m; the distance counts at
  * least 1 m; the slip is gaitSlip's: at the contact points with contact "manifold"). In [0, 1].
  */
-export function gaitTerm(diagnostics: GaitDiagnostics, seconds: number): number {
+export function gaitTerm(diagnostics: GaitDiagnostics, seconds: number, slipWeight: number = FITNESS.slipWeight): number {
   const cadence = Math.min(1, diagnostics.alternatingSteps / (FITNESS.targetCadence * seconds));
-  return cadence * Math.exp(-gaitSlip(diagnostics) / Math.max(1, Math.abs(diagnostics.distance)));
+  return cadence * Math.exp((-slipWeight * gaitSlip(diagnostics)) / Math.max(1, Math.abs(diagnostics.distance)));
 }
 
 /**
@@ -187,9 +187,8 @@ export function evaluationFitness(
   thesisFitness: number,
   survived: number,
   diagnostics: GaitDiagnostics,
-  settings: Pick<SimulationSettings, 'seconds' | 'stopAtFall' | 'gaitReward'>,
+  settings: Pick<SimulationSettings, 'seconds' | 'stopAtFall' | 'gaitReward' | 'slipWeight'>,
 ): number {
-  return (
-    thesisFitness * (settings.stopAtFall ? survived : 1) * (settings.gaitReward ? gaitTerm(diagnostics, settings.seconds) : 1)
-  );
+  const gait = settings.gaitReward ? gaitTerm(diagnostics, settings.seconds, settings.slipWeight) : 1;
+  return thesisFitness * (settings.stopAtFall ? survived : 1) * gait;
 }

@@ -46,6 +46,10 @@ export const MAX_TRIALS = 8;
 /** V's target speed may range over this, m/s (chosen: a slow walk to a run). */
 export const TARGET_SPEED_RANGE = { min: 0.1, max: 3 } as const;
 
+/** The gait term's slip weight a run may have (chosen: at 100 a slip of 1 % of the distance costs
+ *  a factor e). */
+export const SLIP_WEIGHT_RANGE = { min: 0, max: 100 } as const;
+
 /** The steepest slope a run may have, degrees (chosen: steeper than any walker here manages). */
 export const MAX_SLOPE_DEGREES = 30;
 /** The largest push force, N (chosen: ten times the body's weight). */
@@ -78,6 +82,9 @@ export interface SimulationSettings {
   slope: number;
   /** V's target speed along +Z, m/s (eq. 17: the thesis's 0.7). */
   targetSpeed: number;
+  /** The gait term's weight w on the feet's slip: it multiplies F by exp(−w · slip / distance)
+   *  (FITNESS.slipWeight's 1 unless the settings say otherwise). */
+  slipWeight: number;
   /** Further trials of each evaluation, ";"-separated, each "push=T:F:D+T:F:D…,slope=DEG" (either
    *  part may be left out); "" for none. F is the mean of the evaluation's F and each trial's; what
    *  else it reports is the evaluation's own (docs/MODEL.md §6). */
@@ -101,6 +108,7 @@ export const DEFAULT_SETTINGS: Readonly<SimulationSettings> = Object.freeze({
   pushes: '',
   slope: 0,
   targetSpeed: FITNESS.targetSpeed,
+  slipWeight: FITNESS.slipWeight,
   trials: '',
 });
 
@@ -162,7 +170,8 @@ export function resolveSettings(partial: Partial<Record<keyof SimulationSettings
     contact: choice(merged.contact, 'contact', CHOICES.contact),
     pushes: pushText(merged.pushes),
     slope: slopeDegrees(merged.slope),
-    targetSpeed: targetSpeedOf(merged.targetSpeed),
+    targetSpeed: numberIn(merged.targetSpeed, 'targetSpeed', TARGET_SPEED_RANGE, 'a number of m/s'),
+    slipWeight: numberIn(merged.slipWeight, 'slipWeight', SLIP_WEIGHT_RANGE, 'a number'),
     trials: trialsText(merged.trials),
   };
 }
@@ -196,11 +205,12 @@ function trialsText(value: unknown): string {
   return value.trim();
 }
 
-function targetSpeedOf(value: unknown): number {
+/** A number (or its text) within `range`; @throws SettingsError saying what `name` must be. */
+function numberIn(value: unknown, name: string, range: { min: number; max: number }, what: string): number {
   const n = typeof value === 'string' && value.trim() !== '' ? Number(value) : value;
-  const { min, max } = TARGET_SPEED_RANGE;
+  const { min, max } = range;
   if (typeof n !== 'number' || !Number.isFinite(n) || n < min || n > max)
-    throw new SettingsError(`targetSpeed must be a number of m/s in ${min}..${max}, got '${String(value)}'`);
+    throw new SettingsError(`${name} must be ${what} in ${min}..${max}, got '${String(value)}'`);
   return n;
 }
 

@@ -154,9 +154,20 @@ describe('F beyond the thesis', () => {
     expect(gaitTerm({ ...diagnostics(15, 0, 8), contactSlip: 2 }, 10)).toBeCloseTo(Math.exp(-0.25), 14);
   });
 
+  it('gait term: the slip weighs slipWeight times as much (0 ignores it)', () => {
+    expect(gaitTerm(diagnostics(15, 2, 8), 10, 10)).toBeCloseTo(Math.exp(-2.5), 14);
+    expect(gaitTerm(diagnostics(15, 2, 8), 10, 0)).toBe(1);
+    expect(gaitTerm(diagnostics(6, 2, 8), 10, 4)).toBeCloseTo(0.4 * Math.exp(-1), 14);
+    const gait = diagnostics(15, 2, 8);
+    const settings = { seconds: 10, stopAtFall: false, gaitReward: true, slipWeight: 10 };
+    expect(evaluationFitness(0.5, 1, gait, settings)).toBeCloseTo(0.5 * Math.exp(-2.5), 14);
+    // Without the gait term the weight does nothing.
+    expect(evaluationFitness(0.5, 1, gait, { ...settings, gaitReward: false })).toBe(0.5);
+  });
+
   it('scales the thesis F by the fraction survived and by the gait term only when asked', () => {
     const gait = diagnostics(6, 0, 8);
-    const settings = { seconds: 10, stopAtFall: false, gaitReward: false };
+    const settings = { seconds: 10, stopAtFall: false, gaitReward: false, slipWeight: 1 };
     expect(evaluationFitness(0.5, 0.25, gait, settings)).toBe(0.5);
     expect(evaluationFitness(0.5, 0.25, gait, { ...settings, stopAtFall: true })).toBe(0.125);
     expect(evaluationFitness(0.5, 0.25, gait, { ...settings, gaitReward: true })).toBeCloseTo(0.2, 14);

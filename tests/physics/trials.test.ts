@@ -35,6 +35,10 @@ describe('trials', () => {
     }
     expect(() => resolveSettings({ targetSpeed: 0 })).toThrow(/targetSpeed must be a number of m\/s in 0\.1\.\.3/);
     expect(() => resolveSettings({ targetSpeed: 'fast' })).toThrow(/targetSpeed/);
+    expect(() => resolveSettings({ slipWeight: -1 })).toThrow(/slipWeight must be a number in 0\.\.100, got '-1'/);
+    expect(() => resolveSettings({ slipWeight: 'grip' })).toThrow(/slipWeight/);
+    expect(resolveSettings({ slipWeight: '12.5' }).slipWeight).toBe(12.5);
+    expect(resolveSettings({}).slipWeight).toBe(1);
   });
 
   it("give F as the mean of the evaluation's F and each trial's, run as evaluations of their own", () => {
