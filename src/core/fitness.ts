@@ -170,8 +170,9 @@ export function gaitSlip(d: GaitDiagnostics): number {
 /**
  * The gait term (beyond the thesis; docs/MODEL.md §6): alternating touch-downs against
  * FITNESS.targetCadence over the whole evaluation of `seconds` s (capped at 1), times
- * exp(−slip / distance) for feet that slide while down (slip, distance in m; the distance counts at
- * least 1 m; the slip is gaitSlip's: at the contact points with contact "manifold"). In [0, 1].
+ * exp(−w · slip / distance) for feet that slide while down (w the settings' slipWeight, 1 unless
+ * set; slip, distance in m; the distance counts at least 1 m; the slip is gaitSlip's: at the contact
+ * points with contact "manifold"). In [0, 1].
  */
 export function gaitTerm(diagnostics: GaitDiagnostics, seconds: number, slipWeight: number = FITNESS.slipWeight): number {
   const cadence = Math.min(1, diagnostics.alternatingSteps / (FITNESS.targetCadence * seconds));
