@@ -93,6 +93,20 @@ describe('share links', () => {
     expect(decodeShareLink(encodeShareLink(manifold), walk).walk).toEqual(manifold);
   });
 
+  it('made before the slip weight replay with weight 1; a new weight goes into the link and back', () => {
+    const walk = walkOf(7);
+    const old = encodeShareLink(walk).replace('/sw=1', '');
+    expect(old).not.toMatch(/sw=/);
+    const decoded = decodeShareLink(old, walkOf(7, 2, resolveSettings({ slipWeight: 10 })));
+    expect(decoded.problems).toEqual([]);
+    expect(decoded.walk.settings.slipWeight).toBe(1);
+    const weighted: Walk = { ...walk, settings: resolveSettings({ slipWeight: 3.5 }) };
+    expect(encodeShareLink(weighted)).toMatch(/\/sw=3\.5\//);
+    expect(decodeShareLink(encodeShareLink(weighted), walk).walk).toEqual(weighted);
+    const bad = decodeShareLink(encodeShareLink(weighted).replace('sw=3.5', 'sw=-2'), walk);
+    expect(bad.problems.join(' ')).toMatch(/slipWeight/);
+  });
+
   it('carry pushes and a slope exactly', () => {
     const walk: Walk = {
       ...walkOf(7),

@@ -62,6 +62,21 @@ describe('trials', () => {
     expect(replay.fitness).toBe(replayWalker(ammo, 7, genes, settings).result.fitness);
   });
 
+  it("weigh the feet's slip in the gait term by slipWeight, and change nothing else", () => {
+    const settings = settingsForType(7, { seconds: 3, gaitReward: true });
+    const genes = randomGenes(7, new Random(4));
+    const plain = simulate(ammo, 7, genes, settings, { trace: true });
+    const weighted = simulate(ammo, 7, genes, { ...settings, slipWeight: 20 }, { trace: true });
+    expect(weighted.trace).toEqual(plain.trace);
+    expect(weighted.diagnostics).toEqual(plain.diagnostics);
+    const d = plain.diagnostics;
+    expect(d.contactSlip).toBeGreaterThan(0);
+    // F = thesis F × survived × cadence × exp(−w · slip / max(1, |distance|)): the weights' ratio.
+    const ratio = Math.exp((-(20 - 1) * d.contactSlip!) / Math.max(1, Math.abs(d.distance)));
+    expect(plain.fitness).toBeGreaterThan(0);
+    expect(weighted.fitness / plain.fitness).toBeCloseTo(ratio, 12);
+  });
+
   it('measure V against the target speed of the settings (the thesis’s 0.7 m/s unless set)', () => {
     const sample = { pelvisVelocity: [0, 0, 1] } as Parameters<typeof speedTerm>[0];
     expect(speedTerm(sample)).toBe(Math.exp(-FITNESS.sharpness * (1 - FITNESS.targetSpeed) ** 2));
