@@ -44,6 +44,7 @@ const SHORT_KEYS: Partial<Record<keyof SimulationSettings, string>> = {
   trials: 'tr',
   contact: 'ct',
   slipWeight: 'sw',
+  actuation: 'ac',
 };
 
 /** Settings every v1 link carries; the others were added later and default when absent. */

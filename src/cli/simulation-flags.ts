@@ -32,6 +32,10 @@ const HELP: Partial<Record<SettingName, { help: string; value?: string }>> = {
     help: "how the gait reads foot contact and slip: height (foot within mm of the ground) or manifold (Bullet's contact points)",
     value: 'MODE',
   },
+  actuation: {
+    help: 'how the torques reach Bullet: impulse (an angular impulse before each step, which contacts and joints see) or force (applyTorque, whose effect Bullet adds after the solve; old walks)',
+    value: 'MODE',
+  },
   pushes: { help: "pushes on the pelvis, 'T:F:D,…' (s, N, s)", value: 'LIST' },
   slope: { help: 'ground slope, degrees', value: 'DEG' },
   targetSpeed: { help: "V's target speed, m/s", value: 'M/S' },

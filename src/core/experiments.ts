@@ -57,7 +57,8 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     optimizer: 'ga',
     optimizerSettings: {},
     // Types 1–5 share one simulation default in the type table, so the first stands for all.
-    simulation: settingsForType(1),
+    // As its runs were made: torques as forces (the actuation setting came after them).
+    simulation: settingsForType(1, { actuation: 'force' }),
     evaluations: 49_001,
   },
   walk: {
@@ -110,7 +111,7 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     optimizer: 'cmaes',
     optimizerSettings: {},
     // Found with contact read by height (before the manifolds): kept so, so that its runs reproduce.
-    simulation: settingsForType(7, { stopAtFall: true, gaitReward: true, seconds: 10, contact: 'height' }),
+    simulation: settingsForType(7, { stopAtFall: true, gaitReward: true, seconds: 10, contact: 'height', actuation: 'force' }),
     evaluations: 6_000,
   },
   'walk-robust': {
@@ -127,8 +128,27 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
       seconds: 10,
       targetSpeed: 0.9,
       trials: 'push=2.5:150:0.2+5:-150:0.2+7.5:150:0.2;push=3.7:-150:0.2+6.2:150:0.2+8.7:-150:0.2;slope=5;slope=-5',
-      // As walk-free-pelvis: the gait term's slip and touch-downs by foot height, as its runs were made.
+      // As walk-free-pelvis: the gait term's slip and touch-downs by foot height, and torques as
+      // forces, as its runs were made.
       contact: 'height',
+      actuation: 'force',
+    }),
+    evaluations: 3_500,
+  },
+  'walk-grip': {
+    name: 'walk-grip',
+    description:
+      'walk-robust with the torques reaching Bullet as impulses its solver sees (actuation "impulse": the feet hold where friction allows) and the gait term reading the feet from the contact manifolds.',
+    types: [7],
+    seeds: [1, 2, 3],
+    optimizer: 'cmaes',
+    optimizerSettings: {},
+    simulation: settingsForType(7, {
+      stopAtFall: true,
+      gaitReward: true,
+      seconds: 10,
+      targetSpeed: 0.9,
+      trials: 'push=2.5:150:0.2+5:-150:0.2+7.5:150:0.2;push=3.7:-150:0.2+6.2:150:0.2+8.7:-150:0.2;slope=5;slope=-5',
     }),
     evaluations: 3_500,
   },

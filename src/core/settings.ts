@@ -26,6 +26,14 @@ export type PelvisMode = 'locked' | 'free';
  *  docs/MODEL.md §6.1). */
 export type ContactMode = 'height' | 'manifold';
 
+/** How the actuators' torques reach Bullet. "force": as torques (applyTorque), which Bullet's
+ *  solver leaves out when it solves the contacts and joints — it adds their change of velocity
+ *  after — so a torqued body slides on its contact at a speed that grows with the torque, whatever
+ *  the friction (docs/MODEL.md §2.3); every run, link and preset made before "impulse" uses it.
+ *  "impulse": each torque × the (sub)step as an angular impulse before it, which the solver sees,
+ *  so a foot holds where friction allows; new runs use it. */
+export type ActuationMode = 'force' | 'impulse';
+
 /** A horizontal push on the pelvis centre: `force` N along +Z (forward; negative pushes back) from
  *  `time` s for `duration` s. */
 export interface Push {
@@ -75,6 +83,7 @@ export interface SimulationSettings {
   limits: LimitMode;
   pelvis: PelvisMode;
   contact: ContactMode;
+  actuation: ActuationMode;
   /** Pushes during the evaluation, written "T:F:D" (s, N, s), comma-separated; "" for none. */
   pushes: string;
   /** The ground's tilt about X, degrees: + is uphill along +Z. Heights are measured from the
@@ -105,6 +114,7 @@ export const DEFAULT_SETTINGS: Readonly<SimulationSettings> = Object.freeze({
   limits: 'motor',
   pelvis: 'locked',
   contact: 'height',
+  actuation: 'force',
   pushes: '',
   slope: 0,
   targetSpeed: FITNESS.targetSpeed,
@@ -116,6 +126,7 @@ export const DEFAULT_SETTINGS: Readonly<SimulationSettings> = Object.freeze({
 export const NEW_RUN_SETTINGS: Readonly<Partial<SimulationSettings>> = Object.freeze({
   limits: 'speculative',
   contact: 'manifold',
+  actuation: 'impulse',
 });
 
 /** Settings for a new run of `type`: speculative limits and contact from the manifolds, the type's
@@ -139,6 +150,7 @@ const CHOICES = {
   limits: ['motor', 'speculative'],
   pelvis: ['locked', 'free'],
   contact: ['height', 'manifold'],
+  actuation: ['force', 'impulse'],
 } as const;
 
 /** Fills defaults and checks every field; throws SettingsError with a one-line message. */
@@ -168,6 +180,7 @@ export function resolveSettings(partial: Partial<Record<keyof SimulationSettings
     limits: choice(merged.limits, 'limits', CHOICES.limits),
     pelvis: choice(merged.pelvis, 'pelvis', CHOICES.pelvis),
     contact: choice(merged.contact, 'contact', CHOICES.contact),
+    actuation: choice(merged.actuation, 'actuation', CHOICES.actuation),
     pushes: pushText(merged.pushes),
     slope: slopeDegrees(merged.slope),
     targetSpeed: numberIn(merged.targetSpeed, 'targetSpeed', TARGET_SPEED_RANGE, 'a number of m/s'),

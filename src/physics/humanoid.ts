@@ -2,7 +2,7 @@
 // Seven segments in five rigid bodies: pelvis, two thighs, and each shin with its foot as one
 // compound body (the ankle is rigid, 0..0, so this is exact and cannot overrun; docs/MODEL.md §2.1).
 import { BODY, CONTACT, GRAVITY, JOINT_LIMITS } from '../core/constants.ts';
-import { parsePushes, type KneeMode, type LimitMode, type PelvisMode, type Push } from '../core/settings.ts';
+import { parsePushes, type ActuationMode, type KneeMode, type LimitMode, type PelvisMode, type Push } from '../core/settings.ts';
 import type { SegmentTorques, TorqueMode, TraceReference, TraceSample, Vec3 } from '../core/types.ts';
 import type { AmmoModule } from './ammo.ts';
 import { AmmoOwner } from './ammo-owner.ts';
@@ -60,6 +60,8 @@ export interface HumanoidOptions {
   torqueMode: TorqueMode;
   limits: LimitMode;
   pelvis: PelvisMode;
+  /** How the torques reach Bullet (SimulationSettings.actuation); "force" when absent. */
+  actuation?: ActuationMode;
   /** "T:F:D" pushes on the pelvis and the ground's tilt in degrees (see SimulationSettings). */
   pushes: string;
   slope: number;
@@ -306,7 +308,7 @@ export class HumanoidWorld {
 
   /** Before substep k (of `subDt` s): the actuator torques, and the limits armed or guarded. */
   beforeSubstep(k: number, subDt: number): void {
-    this.applyActuatorTorques();
+    this.applyActuatorTorques(subDt);
     if (this.options.limits === 'speculative') {
       for (const joint of this.limited) armSpeculativeLimit(joint);
       return;
@@ -326,15 +328,16 @@ export class HumanoidWorld {
       for (const joint of this.limited) this.read(this.ammo.HEAPF32, joint);
   }
 
-  private applyActuatorTorques(): void {
+  /** The actuators' torques for the coming (sub)step of `dt` s. */
+  private applyActuatorTorques(dt: number): void {
     const tq = this.torques;
     const joint = this.options.torqueMode === 'joint';
-    this.torque(this.leftThigh.body, tq.leftThigh - (joint ? tq.leftShin : 0));
-    this.torque(this.rightThigh.body, tq.rightThigh - (joint ? tq.rightShin : 0));
-    this.torque(this.leftShin.body, tq.leftShin);
-    this.torque(this.rightShin.body, tq.rightShin);
+    this.torque(this.leftThigh.body, tq.leftThigh - (joint ? tq.leftShin : 0), dt);
+    this.torque(this.rightThigh.body, tq.rightThigh - (joint ? tq.rightShin : 0), dt);
+    this.torque(this.leftShin.body, tq.leftShin, dt);
+    this.torque(this.rightShin.body, tq.rightShin, dt);
     // The hips' reaction on the pelvis; a locked pelvis cannot turn, so it is left out there.
-    if (joint && this.options.pelvis === 'free') this.torque(this.pelvis.body, -(tq.leftThigh + tq.rightThigh));
+    if (joint && this.options.pelvis === 'free') this.torque(this.pelvis.body, -(tq.leftThigh + tq.rightThigh), dt);
     for (const push of this.pushList) {
       // A (sub)step that starts within the push feels it for its whole length.
       if (this.elapsed >= push.time - 1e-9 && this.elapsed < push.time + push.duration - 1e-9) {
@@ -397,7 +400,7 @@ export class HumanoidWorld {
   /** One step of dt with the torques set and nothing else: no limit guard, no substeps, no reads.
    *  The floor the evaluator is measured against (npm run bench); the hips may overrun their limits. */
   stepUnguarded(): void {
-    this.applyActuatorTorques();
+    this.applyActuatorTorques(this.options.dt);
     this.world.stepSimulation(this.options.dt, 0);
     this.afterSubstep(0, 1, this.options.dt);
   }
@@ -635,7 +638,14 @@ export class HumanoidWorld {
     return hinge;
   }
 
-  private torque(body: RigidBody, torque: number): void {
+  /** `torque` N·m about the pitch axis on `body` over the coming (sub)step of `dt` s: as an
+   *  angular impulse now with actuation "impulse", else as a torque (ActuationMode). */
+  private torque(body: RigidBody, torque: number, dt: number): void {
+    if (this.options.actuation === 'impulse') {
+      this.scratch.setValue(PITCH_AXIS[0] * torque * dt, 0, 0);
+      body.applyTorqueImpulse(this.scratch);
+      return;
+    }
     this.scratch.setValue(PITCH_AXIS[0] * torque, 0, 0);
     body.applyTorque(this.scratch);
   }

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { randomGenes, typeInfo } from '../../src/core/genome.ts';
 import { Random } from '../../src/core/random.ts';
-import { DEFAULT_SETTINGS, resolveSettings } from '../../src/core/settings.ts';
+import { DEFAULT_SETTINGS, resolveSettings, settingsForType } from '../../src/core/settings.ts';
 import { INDIVIDUAL_TYPES } from '../../src/core/types.ts';
 import { decodeShareLink, encodeShareLink, exactDecimal, isShareLink, parseDecimal, type Walk } from '../../src/app/share.ts';
 
@@ -66,7 +66,7 @@ describe('share links', () => {
   it('are compact and readable', () => {
     const link = encodeShareLink(walkOf(1));
     expect(link).toMatch(
-      /^v1\/t=1\/s=4\/dt=0\.008333333333333333\/it=10\/tq=segment\/ph=seed\/kn=thesis\/fall=0\/gr=0\/lim=motor\/pv=locked\/push=\/sl=0\/vt=0\.7\/tr=\/ct=height\/sw=1\/g=/,
+      /^v1\/t=1\/s=4\/dt=0\.008333333333333333\/it=10\/tq=segment\/ph=seed\/kn=thesis\/fall=0\/gr=0\/lim=motor\/pv=locked\/push=\/sl=0\/vt=0\.7\/tr=\/ct=height\/sw=1\/ac=force\/g=/,
     );
     expect(link.length).toBeLessThan(380);
   });
@@ -105,6 +105,18 @@ describe('share links', () => {
     expect(decodeShareLink(encodeShareLink(weighted), walk).walk).toEqual(weighted);
     const bad = decodeShareLink(encodeShareLink(weighted).replace('sw=3.5', 'sw=-2'), walk);
     expect(bad.problems.join(' ')).toMatch(/slipWeight/);
+  });
+
+  it('made before the actuation setting replay with torques as forces; new ones carry impulses', () => {
+    const walk = walkOf(7);
+    const old = encodeShareLink(walk).replace('/ac=force', '');
+    expect(old).not.toMatch(/ac=/);
+    const decoded = decodeShareLink(old, walkOf(7, 2, settingsForType(7)));
+    expect(decoded.problems).toEqual([]);
+    expect(decoded.walk.settings.actuation).toBe('force');
+    const fresh: Walk = { ...walk, settings: settingsForType(7) };
+    expect(encodeShareLink(fresh)).toMatch(/\/ac=impulse\//);
+    expect(decodeShareLink(encodeShareLink(fresh), walk).walk).toEqual(fresh);
   });
 
   it('carry pushes and a slope exactly', () => {

@@ -72,6 +72,7 @@ function runFile(
         limits: 'motor',
         pelvis: 'locked',
         contact: 'height',
+        actuation: 'force',
         pushes: '',
         slope: 0,
         targetSpeed: 0.7,
