@@ -23,6 +23,17 @@ const ALL_TYPES: IndividualType[] = [1, 2, 3, 4, 5, 6];
 
 /** What makes walking emerge (measured in docs/RESULTS.md): feet sensed by type 6's state machine,
  *  an anatomical knee, evaluations that stop at a fall, a gait term in F, 10 s evaluations. */
+/** Type 7's robust training (walk-robust, walk-grip): 10 s evaluations that stop at a fall, the
+ *  gait term, V aiming at 0.9 m/s, and four trials besides — pushed three times forward and back at
+ *  two sets of staggered times, and on ±5°. */
+const ROBUST_TRAINING = {
+  stopAtFall: true,
+  gaitReward: true,
+  seconds: 10,
+  targetSpeed: 0.9,
+  trials: 'push=2.5:150:0.2+5:-150:0.2+7.5:150:0.2;push=3.7:-150:0.2+6.2:150:0.2+8.7:-150:0.2;slope=5;slope=-5',
+};
+
 const WALK_SIMULATION = resolveSettings({ knee: 'anatomical', stopAtFall: true, gaitReward: true, seconds: 10 });
 
 export const EXPERIMENTS: Record<string, ExperimentConfig> = {
@@ -122,17 +133,9 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     seeds: [1, 2, 3],
     optimizer: 'cmaes',
     optimizerSettings: {},
-    simulation: settingsForType(7, {
-      stopAtFall: true,
-      gaitReward: true,
-      seconds: 10,
-      targetSpeed: 0.9,
-      trials: 'push=2.5:150:0.2+5:-150:0.2+7.5:150:0.2;push=3.7:-150:0.2+6.2:150:0.2+8.7:-150:0.2;slope=5;slope=-5',
-      // As walk-free-pelvis: the gait term's slip and touch-downs by foot height, and torques as
-      // forces, as its runs were made.
-      contact: 'height',
-      actuation: 'force',
-    }),
+    // As walk-free-pelvis: the gait term's slip and touch-downs by foot height, and torques as
+    // forces, as its runs were made.
+    simulation: settingsForType(7, { ...ROBUST_TRAINING, contact: 'height', actuation: 'force' }),
     evaluations: 3_500,
   },
   'walk-grip': {
@@ -143,13 +146,7 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     seeds: [1, 2, 3],
     optimizer: 'cmaes',
     optimizerSettings: {},
-    simulation: settingsForType(7, {
-      stopAtFall: true,
-      gaitReward: true,
-      seconds: 10,
-      targetSpeed: 0.9,
-      trials: 'push=2.5:150:0.2+5:-150:0.2+7.5:150:0.2;push=3.7:-150:0.2+6.2:150:0.2+8.7:-150:0.2;slope=5;slope=-5',
-    }),
+    simulation: settingsForType(7, ROBUST_TRAINING),
     evaluations: 3_500,
   },
   'compare-ga': {
