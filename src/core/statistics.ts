@@ -11,8 +11,26 @@ export function median(values: readonly number[]): number {
 /** The sample standard deviation of `values` (n − 1 in the denominator); NaN for fewer than 2. */
 export function standardDeviation(values: readonly number[]): number {
   if (values.length < 2) return Number.NaN;
-  const mean = values.reduce((sum, v) => sum + v, 0) / values.length;
-  return Math.sqrt(values.reduce((sum, v) => sum + (v - mean) ** 2, 0) / (values.length - 1));
+  const m = mean(values);
+  return Math.sqrt(values.reduce((sum, v) => sum + (v - m) ** 2, 0) / (values.length - 1));
+}
+
+/** The arithmetic mean of `values`; NaN for none. */
+export function mean(values: readonly number[]): number {
+  return values.length === 0 ? Number.NaN : values.reduce((sum, v) => sum + v, 0) / values.length;
+}
+
+/** Each value's rank among `values` (1 = lowest), ties sharing the mean of their ranks (midranks). */
+export function midranks(values: readonly number[]): number[] {
+  const order = values.map((v, i) => ({ v, i })).sort((a, b) => a.v - b.v);
+  const ranks = new Array<number>(values.length);
+  for (let i = 0; i < order.length; ) {
+    let j = i;
+    while (j + 1 < order.length && order[j + 1]!.v === order[i]!.v) j++;
+    for (let k = i; k <= j; k++) ranks[order[k]!.i] = (i + j + 2) / 2;
+    i = j + 1;
+  }
+  return ranks;
 }
 
 export interface RankTest {
@@ -36,16 +54,9 @@ export function mannWhitneyGreater(higher: readonly number[], lower: readonly nu
   const m = higher.length;
   const n = lower.length;
   if (m === 0 || n === 0) throw new Error('mannWhitneyGreater needs values in both groups');
-  const pooled = [...higher.map((v) => ({ v, high: true })), ...lower.map((v) => ({ v, high: false }))].sort((a, b) => a.v - b.v);
-  // Twice the midranks, whole numbers.
-  const doubled: number[] = new Array<number>(pooled.length);
-  for (let i = 0; i < pooled.length; ) {
-    let j = i;
-    while (j + 1 < pooled.length && pooled[j + 1]!.v === pooled[i]!.v) j++;
-    for (let k = i; k <= j; k++) doubled[k] = i + j + 2;
-    i = j + 1;
-  }
-  const observed = pooled.reduce((sum, e, i) => sum + (e.high ? doubled[i]! : 0), 0);
+  // Twice the pooled midranks, whole numbers; `higher`'s come first.
+  const doubled = midranks([...higher, ...lower]).map((r) => 2 * r);
+  const observed = doubled.slice(0, m).reduce((sum, r) => sum + r, 0);
   // ways[k][s]: subsets of k of the ranks seen so far whose doubled ranks sum to s.
   const maxSum = doubled.reduce((sum, r) => sum + r, 0);
   let ways: number[][] = Array.from({ length: m + 1 }, () => new Array<number>(maxSum + 1).fill(0));

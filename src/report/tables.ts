@@ -1,7 +1,7 @@
 // The results tables as Markdown. Pure.
-import { finalFitness, type ConfigRuns, type ReplaySummary, type RunEntry } from './runs.ts';
+import { finalFitness, type ConfigRuns, type ReplaySummary, type RunEntry, type RunFile } from './runs.ts';
 import { formatDuration } from '../core/format.ts';
-import { mannWhitneyGreater, median, standardDeviation } from '../core/statistics.ts';
+import { mannWhitneyGreater, mean, median, midranks, standardDeviation } from '../core/statistics.ts';
 import { firstWalkingGait, whenFinalBestFound } from './series.ts';
 
 /** Where a row's 30 s replay comes from: summary.json, or the report's own replay (pelvis figure). */
@@ -223,41 +223,33 @@ export function compareTables(
   ].join('\n');
 }
 
-/** The complete runs' final best F per type, in type order (types with none left out). */
-function completeFitnessByType(config: ConfigRuns): Map<number, number[]> {
+/** `value` of each complete run, per type, in type order (types with none left out). */
+function completeByType(config: ConfigRuns, value: (run: RunFile) => number): Map<number, number[]> {
   const byType = new Map<number, number[]>();
   for (const e of config.runs) {
     if (e.status !== 'complete' || !e.run) continue;
-    byType.set(e.type, [...(byType.get(e.type) ?? []), finalFitness(e.run)]);
+    byType.set(e.type, [...(byType.get(e.type) ?? []), value(e.run)]);
   }
   return new Map([...byType].sort(([a], [b]) => a - b));
 }
 
 /** Whether a config has several seeds of some type: then its spread over seeds is worth a table. */
 export function hasSeedSpread(config: ConfigRuns): boolean {
-  return [...completeFitnessByType(config).values()].some((f) => f.length >= 2);
+  return [...completeByType(config, finalFitness).values()].some((f) => f.length >= 2);
 }
 
 /** Per type over its complete runs: each seed's best F, their mean ± standard deviation and range,
  *  and the mean F of the last generation (the population's, not the best's), mean over seeds. */
 export function seedSpreadTable(config: ConfigRuns): string {
-  const lastMean = new Map<number, number[]>();
-  for (const e of config.runs) {
-    const last = e.status === 'complete' ? e.run?.history.at(-1) : undefined;
-    if (last) lastMean.set(e.type, [...(lastMean.get(e.type) ?? []), last.mean]);
-  }
-  const rows = [...completeFitnessByType(config)].map(([type, fitness]) => {
-    const mean = fitness.reduce((s, f) => s + f, 0) / fitness.length;
-    const means = lastMean.get(type) ?? [];
-    return [
-      String(type),
-      String(fitness.length),
-      fitness.map((f) => f.toFixed(3)).join(' · '),
-      `${mean.toFixed(3)} ± ${num(standardDeviation(fitness), 3)}`,
-      `${Math.min(...fitness).toFixed(3)}–${Math.max(...fitness).toFixed(3)}`,
-      num(means.reduce((s, f) => s + f, 0) / means.length, 4),
-    ];
-  });
+  const lastMean = completeByType(config, (run) => run.history.at(-1)?.mean ?? Number.NaN);
+  const rows = [...completeByType(config, finalFitness)].map(([type, fitness]) => [
+    String(type),
+    String(fitness.length),
+    fitness.map((f) => f.toFixed(3)).join(' · '),
+    `${mean(fitness).toFixed(3)} ± ${num(standardDeviation(fitness), 3)}`,
+    `${Math.min(...fitness).toFixed(3)}–${Math.max(...fitness).toFixed(3)}`,
+    num(mean(lastMean.get(type) ?? []), 4),
+  ]);
   if (rows.length === 0) return '_No complete runs yet._';
   return markdownTable(['type', 'seeds', 'best F per seed', 'mean ± sd', 'range', 'last generation mean F'], rows);
 }
@@ -265,24 +257,23 @@ export function seedSpreadTable(config: ConfigRuns): string {
 /**
  * The thesis's ranking of the types (§7: the generic and double-cosine types 1–3 above the Fourier
  * types 4–5) tested on the seeds' best F: a one-sided exact Mann–Whitney test of 1–3 over 4–5, and
- * each type's mean rank among all runs (1 = lowest F). Null without complete runs on both sides.
+ * each type's mean rank among all runs (1 = lowest F, ties sharing their ranks). Null without
+ * complete runs on both sides.
  */
 export function thesisRankingTest(config: ConfigRuns): string | null {
-  const byType = completeFitnessByType(config);
+  const byType = completeByType(config, finalFitness);
   const group = (types: number[]) => types.flatMap((t) => byType.get(t) ?? []);
   const higher = group([1, 2, 3]);
   const lower = group([4, 5]);
   if (higher.length === 0 || lower.length === 0) return null;
   const test = mannWhitneyGreater(higher, lower);
-  const all = [...byType].flatMap(([type, fitness]) => fitness.map((f) => ({ type, f }))).sort((a, b) => a.f - b.f);
-  const rank = (type: number) => {
-    const ranks = all.flatMap((e, i) => (e.type === type ? [i + 1] : []));
-    return ranks.reduce((s, r) => s + r, 0) / ranks.length;
-  };
-  const ranks = [...byType.keys()].map((t) => `type ${t} ${rank(t).toFixed(1)}`).join(', ');
+  const runs = [...byType].flatMap(([type, fitness]) => fitness.map((f) => ({ type, f })));
+  const ranks = midranks(runs.map((r) => r.f));
+  const meanRank = (type: number) => mean(ranks.filter((_, i) => runs[i]!.type === type));
+  const perType = [...byType.keys()].map((t) => `type ${t} ${meanRank(t).toFixed(1)}`).join(', ');
   return (
     `Types 1–3 (${higher.length} runs) against the Fourier types 4–5 (${lower.length} runs), best F: ` +
     `Mann–Whitney U = ${test.u} of ${test.pairs} pairs, one-sided exact p = ${test.p.toPrecision(2)}. ` +
-    `Mean rank of each type among the ${all.length} runs (1 = lowest F): ${ranks}.`
+    `Mean rank of each type among the ${runs.length} runs (1 = lowest F): ${perType}.`
   );
 }

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { formatDuration } from '../../src/core/format.ts';
-import { mannWhitneyGreater, median, standardDeviation } from '../../src/core/statistics.ts';
+import { mannWhitneyGreater, mean, median, midranks, standardDeviation } from '../../src/core/statistics.ts';
 import { Random } from '../../src/core/random.ts';
 
 describe('median', () => {
@@ -30,6 +30,14 @@ describe('formatDuration', () => {
     expect(formatDuration(undefined)).toBe('–');
     expect(formatDuration(null)).toBe('–');
     expect(formatDuration(Number.POSITIVE_INFINITY)).toBe('–');
+  });
+});
+
+describe('mean and midranks', () => {
+  it('average, and rank with ties sharing the mean of their ranks, in the input order', () => {
+    expect(mean([1, 2, 6])).toBe(3);
+    expect(mean([])).toBeNaN();
+    expect(midranks([30, 10, 20, 10])).toEqual([4, 1.5, 3, 1.5]);
   });
 });
 
