@@ -203,6 +203,8 @@ export class RaceWorld {
 
   /** Reads the dispatcher's manifolds: contact points (distance ≤ 0) between two humanoids' bodies. */
   private countContacts(): void {
+    // Without collisions between humanoids their masks leave no such manifold: nothing to read.
+    if (!this.options.collide) return;
     let touching = 0;
     const manifolds = this.dispatcher.getNumManifolds();
     for (let m = 0; m < manifolds; m++) {

@@ -352,6 +352,8 @@ describe("the humanoid's feet", () => {
       let sample = humanoid.emptySample();
       humanoid.sample(sample, 0);
       let points = 0;
+      // Steps where a foot lies flat and low, so that every point near it is its capsule's.
+      let exactChecks = 0;
       for (let step = 0; step < Math.round(settings.seconds / settings.dt); step++) {
         humanoid.applyTorques(controller.torquesAt(step * settings.dt, sample));
         humanoid.step();
@@ -373,9 +375,17 @@ describe("the humanoid's feet", () => {
         expect(sample.rightContact!.points).toBeLessThanOrEqual(near[1]!);
         expect(sample.leftContact!.inContact).toBe(sample.leftContact!.points > 0);
         points += sample.leftContact!.points + sample.rightContact!.points;
-        if (near[0]! > 0 && sample.leftFoot[1] < 0.06) expect(sample.leftContact!.points).toBe(near[0]);
+        if (near[0]! > 0 && sample.leftFoot[1] < 0.06) {
+          expect(sample.leftContact!.points).toBe(near[0]);
+          exactChecks++;
+        }
+        if (near[1]! > 0 && sample.rightFoot[1] < 0.06) {
+          expect(sample.rightContact!.points).toBe(near[1]);
+          exactChecks++;
+        }
       }
       expect(points).toBeGreaterThan(0);
+      expect(exactChecks).toBeGreaterThan(10);
     } finally {
       humanoid.destroy();
     }

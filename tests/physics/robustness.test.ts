@@ -39,7 +39,9 @@ describe('robustness figures', () => {
     // The right foot rises less: its 4 cm (to the sampling of the sine) is the least lift.
     expect(figures.minLift).toBeGreaterThan(0.039);
     expect(figures.minLift).toBeLessThanOrEqual(0.04);
-    expect(figures.touchdowns).toBe(result.diagnostics.steps);
+    // In 10 s of 1 s strides: the left foot comes down at 0.5, 1.5, …, 9.5 s, the right at 1, …, 9 s
+    // and, within 5 mm of the ground, at the last sample (9.98 s).
+    expect(figures.touchdowns).toBe(20);
     expect(figures.alternatingShare).toBe(1);
     expect(figures.distance).toBeCloseTo(0.5 * 599 * DT, 9);
   });

@@ -31,7 +31,7 @@ describe('trials', () => {
     ] as const) {
       expect(() => parseTrials(bad)).toThrow(SettingsError);
       expect(() => parseTrials(bad)).toThrow(message);
-      expect(() => resolveSettings({ trials: bad })).toThrow(/\S/);
+      expect(() => resolveSettings({ trials: bad })).toThrow(message);
     }
     expect(() => resolveSettings({ targetSpeed: 0 })).toThrow(/targetSpeed must be a number of m\/s in 0\.1\.\.3/);
     expect(() => resolveSettings({ targetSpeed: 'fast' })).toThrow(/targetSpeed/);
