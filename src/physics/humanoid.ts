@@ -719,8 +719,9 @@ export class HumanoidWorld {
   }
 }
 
-/** A world of its own: collision configuration, dispatcher, broadphase, solver, in this order. */
-function createWorld(A: Ammo, owner: AmmoOwner): InstanceType<Ammo['btDiscreteDynamicsWorld']> {
+/** A world of its own: collision configuration, dispatcher, broadphase, solver, in this order
+ *  (a race's world too, src/physics/race.ts). */
+export function createWorld(A: Ammo, owner: AmmoOwner): InstanceType<Ammo['btDiscreteDynamicsWorld']> {
   const config = owner.own(new A.btDefaultCollisionConfiguration());
   const dispatcher = owner.own(new A.btCollisionDispatcher(config));
   const broadphase = owner.own(new A.btDbvtBroadphase());

@@ -10,7 +10,7 @@ import type { IndividualType, TraceSample } from '../core/types.ts';
 import type { AmmoModule } from './ammo.ts';
 import { AmmoOwner } from './ammo-owner.ts';
 import { POSE_BODIES, POSE_STRIDE } from './body-layout.ts';
-import { HumanoidWorld } from './humanoid.ts';
+import { createWorld, HumanoidWorld } from './humanoid.ts';
 import type { Point } from './rotation.ts';
 
 type Ammo = AmmoModule;
@@ -57,7 +57,7 @@ export class RaceWorld {
   readonly notes: string[] = [];
   private readonly owner: AmmoOwner;
   private readonly world: InstanceType<Ammo['btDiscreteDynamicsWorld']>;
-  private readonly dispatcher: InstanceType<Ammo['btCollisionDispatcher']>;
+  private readonly dispatcher: InstanceType<Ammo['btDispatcher']>;
   private readonly runners: Runner[] = [];
   private steps = 0;
   private contactTotal = 0;
@@ -79,15 +79,12 @@ export class RaceWorld {
         this.notes.push(`${e.name} steps at 1/${Math.round(1 / this.dt)} s here (its own: 1/${Math.round(1 / e.settings.dt)} s)`);
       if (e.settings.slope !== 0) this.notes.push(`${e.name} walks on level ground here (its own: ${e.settings.slope}°)`);
     }
-    // The same objects, in the same order, as a humanoid's own world (src/physics/humanoid.ts).
+    // A humanoid's own world, shared.
     const owner = new AmmoOwner(ammo);
     this.owner = owner;
-    const config = owner.own(new A.btDefaultCollisionConfiguration());
-    this.dispatcher = owner.own(new A.btCollisionDispatcher(config));
-    const broadphase = owner.own(new A.btDbvtBroadphase());
-    const solver = owner.own(new A.btSequentialImpulseConstraintSolver());
-    const world = owner.own(new A.btDiscreteDynamicsWorld(this.dispatcher, broadphase, solver, config));
+    const world = createWorld(A, owner);
     this.world = world;
+    this.dispatcher = world.getDispatcher();
     const scratch = owner.own(new A.btVector3(0, -GRAVITY, 0));
     world.setGravity(scratch);
     world.getSolverInfo().set_m_numIterations(this.solverIterations);

@@ -128,16 +128,18 @@ export function pushOutcome(
 
 /** The largest force (N, in `direction`) of a push at LARGEST_PUSH.time that the walker survives,
  *  by bisection between 0 and MAX_PUSH_FORCE (0 when it falls unpushed). Survival need not be
- *  monotonic in the force: this is the bisection's answer. */
+ *  monotonic in the force: this is the bisection's answer. `unpushedSurvives`: whether its walk
+ *  without a push never falls, when the caller has walked it already (else it is walked here). */
 export function largestPush(
   ammo: AmmoModule,
   type: IndividualType,
   genes: readonly number[],
   settings: SimulationSettings,
   direction: 1 | -1,
+  unpushedSurvives?: boolean,
 ): number {
   const survives = (force: number) => pushOutcome(ammo, type, genes, settings, LARGEST_PUSH.time, direction * force).survived;
-  if (!survives(0)) return 0;
+  if (!(unpushedSurvives ?? survives(0))) return 0;
   if (survives(MAX_PUSH_FORCE)) return MAX_PUSH_FORCE;
   let low = 0;
   let high: number = MAX_PUSH_FORCE;
@@ -171,8 +173,8 @@ export function robustnessReport(
     pushes,
     slopes,
     largestPush: {
-      forward: largestPush(ammo, type, genes, settings, 1),
-      back: largestPush(ammo, type, genes, settings, -1),
+      forward: largestPush(ammo, type, genes, settings, 1, walk.diagnostics.fallTime === null),
+      back: largestPush(ammo, type, genes, settings, -1, walk.diagnostics.fallTime === null),
     },
   };
 }
