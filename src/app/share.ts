@@ -45,6 +45,7 @@ const SHORT_KEYS: Partial<Record<keyof SimulationSettings, string>> = {
   contact: 'ct',
   slipWeight: 'sw',
   actuation: 'ac',
+  alternationWeight: 'aw',
 };
 
 /** Settings every v1 link carries; the others were added later and default when absent. */

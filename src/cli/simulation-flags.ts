@@ -40,6 +40,10 @@ const HELP: Partial<Record<SettingName, { help: string; value?: string }>> = {
   slope: { help: 'ground slope, degrees', value: 'DEG' },
   targetSpeed: { help: "V's target speed, m/s", value: 'M/S' },
   slipWeight: { help: "the gait term's weight w on the feet's slip, exp(−w · slip / distance)", value: 'W' },
+  alternationWeight: {
+    help: "the gait term's weight a on alternation, (share of touch-downs on the other foot)^a",
+    value: 'A',
+  },
   trials: { help: "more trials per evaluation (F their mean), 'push=T:F:D+…,slope=DEG;…'", value: 'LIST' },
 };
 

@@ -71,6 +71,9 @@ export const FITNESS = {
   targetCadence: 1.5,
   /** Gait term's weight w on the feet's slip, exp(−w · slip / distance) (chosen; the setting slipWeight). */
   slipWeight: 1,
+  /** Gait term's weight a on alternation, (share of alternating touch-downs)^a (the setting
+   *  alternationWeight; 0, as before it existed, so that old walks replay). */
+  alternationWeight: 0,
 } as const;
 
 /** Start function lasts this long, s (thesis §5). */

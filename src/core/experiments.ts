@@ -149,6 +149,17 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     simulation: settingsForType(7, ROBUST_TRAINING),
     evaluations: 3_500,
   },
+  'walk-alternate': {
+    name: 'walk-alternate',
+    description:
+      'walk-grip with same-foot touch-downs charged: the gait term times (share of touch-downs on the other foot)^4, so a skipping gait no longer scores as a walk.',
+    types: [7],
+    seeds: [1, 2, 3],
+    optimizer: 'cmaes',
+    optimizerSettings: {},
+    simulation: settingsForType(7, { ...ROBUST_TRAINING, alternationWeight: 4 }),
+    evaluations: 3_500,
+  },
   'compare-ga': {
     name: 'compare-ga',
     description: 'GA (thesis settings) on every type under the walk fitness, for the GA / CMA-ES comparison.',

@@ -167,16 +167,30 @@ export function gaitSlip(d: GaitDiagnostics): number {
   return d.contactSlip ?? d.stanceSlip;
 }
 
+/** The share of touch-downs after the first that land on the other foot than the one before, in
+ *  [0, 1]; 1 with fewer than two touch-downs (nothing to alternate yet). */
+export function alternatingShare(d: GaitDiagnostics): number {
+  return d.steps > 1 ? d.alternatingSteps / (d.steps - 1) : 1;
+}
+
 /**
  * The gait term (beyond the thesis; docs/MODEL.md §6): alternating touch-downs against
  * FITNESS.targetCadence over the whole evaluation of `seconds` s (capped at 1), times
  * exp(−w · slip / distance) for feet that slide while down (w the settings' slipWeight, 1 unless
  * set; slip, distance in m; the distance counts at least 1 m; the slip is gaitSlip's: at the contact
- * points with contact "manifold"). In [0, 1].
+ * points with contact "manifold"), times alternatingShare^a (a the settings' alternationWeight, 0
+ * unless set: past the target cadence a same-foot touch-down would otherwise cost nothing). In [0, 1].
  */
-export function gaitTerm(diagnostics: GaitDiagnostics, seconds: number, slipWeight: number = FITNESS.slipWeight): number {
+export function gaitTerm(
+  diagnostics: GaitDiagnostics,
+  seconds: number,
+  slipWeight: number = FITNESS.slipWeight,
+  alternationWeight: number = FITNESS.alternationWeight,
+): number {
   const cadence = Math.min(1, diagnostics.alternatingSteps / (FITNESS.targetCadence * seconds));
-  return cadence * Math.exp((-slipWeight * gaitSlip(diagnostics)) / Math.max(1, Math.abs(diagnostics.distance)));
+  const grip = Math.exp((-slipWeight * gaitSlip(diagnostics)) / Math.max(1, Math.abs(diagnostics.distance)));
+  // Without the weight, nothing is multiplied: old walks keep their last bit.
+  return alternationWeight > 0 ? cadence * grip * alternatingShare(diagnostics) ** alternationWeight : cadence * grip;
 }
 
 /**
@@ -188,8 +202,8 @@ export function evaluationFitness(
   thesisFitness: number,
   survived: number,
   diagnostics: GaitDiagnostics,
-  settings: Pick<SimulationSettings, 'seconds' | 'stopAtFall' | 'gaitReward' | 'slipWeight'>,
+  settings: Pick<SimulationSettings, 'seconds' | 'stopAtFall' | 'gaitReward' | 'slipWeight' | 'alternationWeight'>,
 ): number {
-  const gait = settings.gaitReward ? gaitTerm(diagnostics, settings.seconds, settings.slipWeight) : 1;
+  const gait = settings.gaitReward ? gaitTerm(diagnostics, settings.seconds, settings.slipWeight, settings.alternationWeight) : 1;
   return thesisFitness * (settings.stopAtFall ? survived : 1) * gait;
 }

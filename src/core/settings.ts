@@ -57,6 +57,9 @@ export const TARGET_SPEED_RANGE = { min: 0.1, max: 3 } as const;
 /** The gait term's slip weight a run may have (chosen: at 100 a slip of 1 % of the distance costs
  *  a factor e). */
 export const SLIP_WEIGHT_RANGE = { min: 0, max: 100 } as const;
+/** The gait term's alternation weight a run may have (chosen: at 10 a gait with one same-foot
+ *  touch-down in ten keeps a third of its F). */
+export const ALTERNATION_WEIGHT_RANGE = { min: 0, max: 10 } as const;
 
 /** The steepest slope a run may have, degrees (chosen: steeper than any walker here manages). */
 export const MAX_SLOPE_DEGREES = 30;
@@ -94,6 +97,10 @@ export interface SimulationSettings {
   /** The gait term's weight w on the feet's slip: it multiplies F by exp(−w · slip / distance)
    *  (FITNESS.slipWeight's 1 unless the settings say otherwise). */
   slipWeight: number;
+  /** The gait term's weight a on alternation: it multiplies F by s^a, s the share of touch-downs on
+   *  the other foot than the one before (0, FITNESS.alternationWeight, unless the settings say
+   *  otherwise: a same-foot touch-down then costs nothing). */
+  alternationWeight: number;
   /** Further trials of each evaluation, ";"-separated, each "push=T:F:D+T:F:D…,slope=DEG" (either
    *  part may be left out); "" for none. F is the mean of the evaluation's F and each trial's; what
    *  else it reports is the evaluation's own (docs/MODEL.md §6). */
@@ -119,6 +126,7 @@ export const DEFAULT_SETTINGS: Readonly<SimulationSettings> = Object.freeze({
   slope: 0,
   targetSpeed: FITNESS.targetSpeed,
   slipWeight: FITNESS.slipWeight,
+  alternationWeight: FITNESS.alternationWeight,
   trials: '',
 });
 
@@ -185,6 +193,7 @@ export function resolveSettings(partial: Partial<Record<keyof SimulationSettings
     slope: slopeDegrees(merged.slope),
     targetSpeed: numberIn(merged.targetSpeed, 'targetSpeed', TARGET_SPEED_RANGE, 'a number of m/s'),
     slipWeight: numberIn(merged.slipWeight, 'slipWeight', SLIP_WEIGHT_RANGE, 'a number'),
+    alternationWeight: numberIn(merged.alternationWeight, 'alternationWeight', ALTERNATION_WEIGHT_RANGE, 'a number'),
     trials: trialsText(merged.trials),
   };
 }

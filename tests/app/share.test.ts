@@ -66,7 +66,7 @@ describe('share links', () => {
   it('are compact and readable', () => {
     const link = encodeShareLink(walkOf(1));
     expect(link).toMatch(
-      /^v1\/t=1\/s=4\/dt=0\.008333333333333333\/it=10\/tq=segment\/ph=seed\/kn=thesis\/fall=0\/gr=0\/lim=motor\/pv=locked\/push=\/sl=0\/vt=0\.7\/tr=\/ct=height\/sw=1\/ac=force\/g=/,
+      /^v1\/t=1\/s=4\/dt=0\.008333333333333333\/it=10\/tq=segment\/ph=seed\/kn=thesis\/fall=0\/gr=0\/lim=motor\/pv=locked\/push=\/sl=0\/vt=0\.7\/tr=\/ct=height\/sw=1\/ac=force\/aw=0\/g=/,
     );
     expect(link.length).toBeLessThan(380);
   });
@@ -105,6 +105,20 @@ describe('share links', () => {
     expect(decodeShareLink(encodeShareLink(weighted), walk).walk).toEqual(weighted);
     const bad = decodeShareLink(encodeShareLink(weighted).replace('sw=3.5', 'sw=-2'), walk);
     expect(bad.problems.join(' ')).toMatch(/slipWeight/);
+  });
+
+  it('made before the alternation weight replay with weight 0; a new weight goes into the link and back', () => {
+    const walk = walkOf(7);
+    const old = encodeShareLink(walk).replace('/aw=0', '');
+    expect(old).not.toMatch(/aw=/);
+    const decoded = decodeShareLink(old, walkOf(7, 2, resolveSettings({ alternationWeight: 4 })));
+    expect(decoded.problems).toEqual([]);
+    expect(decoded.walk.settings.alternationWeight).toBe(0);
+    const weighted: Walk = { ...walk, settings: resolveSettings({ alternationWeight: 4 }) };
+    expect(encodeShareLink(weighted)).toMatch(/\/aw=4\//);
+    expect(decodeShareLink(encodeShareLink(weighted), walk).walk).toEqual(weighted);
+    const bad = decodeShareLink(encodeShareLink(weighted).replace('aw=4', 'aw=11'), walk);
+    expect(bad.problems.join(' ')).toMatch(/alternationWeight/);
   });
 
   it('made before the actuation setting replay with torques as forces; new ones carry impulses', () => {

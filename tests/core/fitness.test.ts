@@ -5,6 +5,7 @@ import {
   feetDownTerm,
   FitnessAccumulator,
   fitnessFromTrace,
+  alternatingShare,
   gaitTerm,
   heightTerm,
   speedTerm,
@@ -159,15 +160,32 @@ describe('F beyond the thesis', () => {
     expect(gaitTerm(diagnostics(15, 2, 8), 10, 0)).toBe(1);
     expect(gaitTerm(diagnostics(6, 2, 8), 10, 4)).toBeCloseTo(0.4 * Math.exp(-1), 14);
     const gait = diagnostics(15, 2, 8);
-    const settings = { seconds: 10, stopAtFall: false, gaitReward: true, slipWeight: 10 };
+    const settings = { seconds: 10, stopAtFall: false, gaitReward: true, slipWeight: 10, alternationWeight: 0 };
     expect(evaluationFitness(0.5, 1, gait, settings)).toBeCloseTo(0.5 * Math.exp(-2.5), 14);
     // Without the gait term the weight does nothing.
     expect(evaluationFitness(0.5, 1, gait, { ...settings, gaitReward: false })).toBe(0.5);
   });
 
+  it('gait term: alternationWeight a charges same-foot touch-downs by (alternating share)^a, past the cadence cap too', () => {
+    // 31 touch-downs, 24 of the 30 after the first on the other foot: share 0.8, cadence capped at 1.
+    const skipping: GaitDiagnostics = { ...emptyGaitDiagnostics(), steps: 31, alternatingSteps: 24, distance: 8 };
+    expect(alternatingShare(skipping)).toBe(0.8);
+    expect(gaitTerm(skipping, 10, 1, 0)).toBe(1);
+    expect(gaitTerm(skipping, 10, 1, 2)).toBeCloseTo(0.64, 14);
+    expect(gaitTerm(skipping, 10, 1, 4)).toBeCloseTo(0.4096, 14);
+    // Every touch-down alternating: no charge, whatever the weight.
+    const alternating: GaitDiagnostics = { ...skipping, alternatingSteps: 30 };
+    expect(gaitTerm(alternating, 10, 1, 10)).toBe(1);
+    // Fewer than two touch-downs: nothing to alternate yet; the cadence is what is missing.
+    expect(alternatingShare({ ...emptyGaitDiagnostics(), steps: 1 })).toBe(1);
+    expect(alternatingShare(emptyGaitDiagnostics())).toBe(1);
+    const settings = { seconds: 10, stopAtFall: false, gaitReward: true, slipWeight: 0, alternationWeight: 3 };
+    expect(evaluationFitness(0.5, 1, skipping, settings)).toBeCloseTo(0.5 * 0.512, 14);
+  });
+
   it('scales the thesis F by the fraction survived and by the gait term only when asked', () => {
     const gait = diagnostics(6, 0, 8);
-    const settings = { seconds: 10, stopAtFall: false, gaitReward: false, slipWeight: 1 };
+    const settings = { seconds: 10, stopAtFall: false, gaitReward: false, slipWeight: 1, alternationWeight: 0 };
     expect(evaluationFitness(0.5, 0.25, gait, settings)).toBe(0.5);
     expect(evaluationFitness(0.5, 0.25, gait, { ...settings, stopAtFall: true })).toBe(0.125);
     expect(evaluationFitness(0.5, 0.25, gait, { ...settings, gaitReward: true })).toBeCloseTo(0.2, 14);

@@ -1,6 +1,6 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import { FITNESS } from '../../src/core/constants.ts';
-import { fitnessFromTrace, speedTerm } from '../../src/core/fitness.ts';
+import { alternatingShare, fitnessFromTrace, speedTerm } from '../../src/core/fitness.ts';
 import { randomGenes } from '../../src/core/genome.ts';
 import { Random } from '../../src/core/random.ts';
 import { parseTrials, resolveSettings, SettingsError, settingsForType } from '../../src/core/settings.ts';
@@ -39,6 +39,11 @@ describe('trials', () => {
     expect(() => resolveSettings({ slipWeight: 'grip' })).toThrow(/slipWeight/);
     expect(resolveSettings({ slipWeight: '12.5' }).slipWeight).toBe(12.5);
     expect(resolveSettings({}).slipWeight).toBe(1);
+    expect(() => resolveSettings({ alternationWeight: 10.5 })).toThrow(
+      /alternationWeight must be a number in 0\.\.10, got '10\.5'/,
+    );
+    expect(() => resolveSettings({ alternationWeight: 'often' })).toThrow(/alternationWeight/);
+    expect(resolveSettings({}).alternationWeight).toBe(0);
   });
 
   it("give F as the mean of the evaluation's F and each trial's, run as evaluations of their own", () => {
@@ -75,6 +80,21 @@ describe('trials', () => {
     const ratio = Math.exp((-(20 - 1) * d.contactSlip!) / Math.max(1, Math.abs(d.distance)));
     expect(plain.fitness).toBeGreaterThan(0);
     expect(weighted.fitness / plain.fitness).toBeCloseTo(ratio, 12);
+  });
+
+  it('charge same-foot touch-downs in the gait term by alternationWeight, and change nothing else', () => {
+    const settings = settingsForType(7, { seconds: 3, gaitReward: true });
+    const genes = randomGenes(7, new Random(4));
+    const plain = simulate(ammo, 7, genes, settings, { trace: true });
+    const weighted = simulate(ammo, 7, genes, { ...settings, alternationWeight: 4 }, { trace: true });
+    expect(weighted.trace).toEqual(plain.trace);
+    expect(weighted.diagnostics).toEqual(plain.diagnostics);
+    const share = alternatingShare(plain.diagnostics);
+    // This walker steps twice on one foot at least once, so the weight has something to charge.
+    expect(share).toBeGreaterThan(0);
+    expect(share).toBeLessThan(1);
+    expect(plain.fitness).toBeGreaterThan(0);
+    expect(weighted.fitness / plain.fitness).toBeCloseTo(share ** 4, 12);
   });
 
   it('measure V against the target speed of the settings (the thesis’s 0.7 m/s unless set)', () => {

@@ -77,6 +77,7 @@ function runFile(
         slope: 0,
         targetSpeed: 0.7,
         slipWeight: 1,
+        alternationWeight: 0,
         trials: '',
       },
       workers: 2,
