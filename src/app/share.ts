@@ -46,6 +46,7 @@ const SHORT_KEYS: Partial<Record<keyof SimulationSettings, string>> = {
   slipWeight: 'sw',
   actuation: 'ac',
   alternationWeight: 'aw',
+  pelvisPd: 'pp',
 };
 
 /** Settings every v1 link carries; the others were added later and default when absent. */

@@ -36,6 +36,10 @@ const HELP: Partial<Record<SettingName, { help: string; value?: string }>> = {
     help: 'how the torques reach Bullet: impulse (an angular impulse before each step, which contacts and joints see) or force (applyTorque, whose effect Bullet adds after the solve; old walks)',
     value: 'MODE',
   },
+  pelvisPd: {
+    help: "how type 7 holds its pelvis upright: stable (the PD on the state at the step's end) or explicit (on the state as it begins, which chatters at high damping; old walks)",
+    value: 'MODE',
+  },
   pushes: { help: "pushes on the pelvis, 'T:F:D,…' (s, N, s)", value: 'LIST' },
   slope: { help: 'ground slope, degrees', value: 'DEG' },
   targetSpeed: { help: "V's target speed, m/s", value: 'M/S' },

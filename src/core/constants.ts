@@ -42,6 +42,10 @@ export const BODY = {
   },
 } as const;
 
+/** The pelvis's moment of inertia, kg·m²: a solid sphere's. The hip axis runs through its centre, so
+ *  with a free pelvis only the hips' torques turn it (not gravity, not the joints' forces). */
+export const PELVIS_INERTIA = (2 / 5) * BODY.pelvis.mass * BODY.pelvis.radius ** 2;
+
 /** Joint limits of the relative angle, rad (thesis Fig. 7 / §3; docs/MODEL.md §2). */
 export const JOINT_LIMITS = {
   hip: { low: -Math.PI / 4, high: Math.PI / 4 },

@@ -160,6 +160,17 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     simulation: settingsForType(7, { ...ROBUST_TRAINING, alternationWeight: 4 }),
     evaluations: 3_500,
   },
+  'walk-balance': {
+    name: 'walk-balance',
+    description:
+      'walk-alternate with the pelvis held by a stable PD (pelvisPd "stable"): the explicit PD\'s damping overshoots the pelvis\'s small inertia each step and chatters between the torque caps.',
+    types: [7],
+    seeds: [1, 2, 3],
+    optimizer: 'cmaes',
+    optimizerSettings: {},
+    simulation: settingsForType(7, { ...ROBUST_TRAINING, alternationWeight: 4, pelvisPd: 'stable' }),
+    evaluations: 3_500,
+  },
   'compare-ga': {
     name: 'compare-ga',
     description: 'GA (thesis settings) on every type under the walk fitness, for the GA / CMA-ES comparison.',

@@ -5,10 +5,10 @@
 import { GENE_RANGE_TOLERANCE } from './constants.ts';
 import type { RetunableController } from './controllers/controller.ts';
 import { decodePeriodic, type DecodedGenome } from './controllers/periodic.ts';
-import { INDIVIDUAL_TYPE_TABLE, type IndividualTypeSpec } from './individual-types.ts';
+import { type ControllerSettings, INDIVIDUAL_TYPE_TABLE, type IndividualTypeSpec } from './individual-types.ts';
 import type { Random } from './random.ts';
 import { INDIVIDUAL_TYPES } from './types.ts';
-import type { IndividualType, PhaseMode } from './types.ts';
+import type { IndividualType } from './types.ts';
 
 export type { GeneSpec, RetunableController, Segment, SegmentName, WalkerController } from './controllers/controller.ts';
 export type { DecodedGenome } from './controllers/periodic.ts';
@@ -129,7 +129,7 @@ export function decodeGenome(type: IndividualType, genes: readonly unknown[]): D
 export function createWalkerController(
   type: IndividualType,
   genes: readonly unknown[],
-  phaseMode: PhaseMode,
+  settings: ControllerSettings,
 ): RetunableController {
-  return typeInfo(type).createController(validateGenes(type, genes), phaseMode);
+  return typeInfo(type).createController(validateGenes(type, genes), settings);
 }

@@ -9,7 +9,10 @@ import { createPeriodicController, decodePeriodic, periodicGenes } from './contr
 import { STATE_MACHINE_GENES, createStateMachineController, decodeStateMachine } from './controllers/state-machine.ts';
 import type { OptimizerKind } from './optimizers/optimizer.ts';
 import type { SimulationSettings } from './settings.ts';
-import type { ActuatorKind, ControllerKind, IndividualType, PhaseMode } from './types.ts';
+
+/** The settings a controller reads: the thesis's phase offset (types 1–5), the pelvis's PD (type 7). */
+export type ControllerSettings = Pick<SimulationSettings, 'phaseMode' | 'pelvisPd'>;
+import type { ActuatorKind, ControllerKind, IndividualType } from './types.ts';
 
 export interface IndividualTypeSpec {
   readonly type: IndividualType;
@@ -33,7 +36,7 @@ export interface IndividualTypeSpec {
   readonly simulation: Readonly<Partial<SimulationSettings>>;
   /** The controller for genes already checked against `genes` (see validateGenes); it takes new
    *  genes of the type mid-walk (`retune`) without restarting. */
-  createController(genes: readonly number[], phaseMode: PhaseMode): RetunableController;
+  createController(genes: readonly number[], settings: ControllerSettings): RetunableController;
 }
 
 const ACTUATOR_LABELS: Record<ActuatorKind, string> = {
@@ -60,8 +63,8 @@ function periodicType(type: IndividualType, actuator: ActuatorKind, hasStartFunc
     // Their controllers sense nothing and F reads no contact: the height contact, which costs nothing,
     // where reading Bullet's manifolds each step costs up to 6 % of an evaluation (`npm run bench`).
     simulation: { dt: 1 / 100, contact: 'height' },
-    createController: (genes, phaseMode) => {
-      const controller = createPeriodicController(decodePeriodic(type, actuator, hasStartFunction, genes), phaseMode);
+    createController: (genes, settings) => {
+      const controller = createPeriodicController(decodePeriodic(type, actuator, hasStartFunction, genes), settings.phaseMode);
       return Object.assign(controller, {
         retune: (next: readonly number[]) => controller.setGenome(decodePeriodic(type, actuator, hasStartFunction, next)),
       });
@@ -98,8 +101,8 @@ export const INDIVIDUAL_TYPE_TABLE: Readonly<Record<IndividualType, IndividualTy
     optimizer: 'cmaes',
     // Made for a pelvis that turns, internal torques and knees that bend one way.
     simulation: { dt: 1 / 120, pelvis: 'free', torqueMode: 'joint', knee: 'anatomical' },
-    createController: (genes) => {
-      const controller = createBalanceController(decodeBalance(genes));
+    createController: (genes, settings) => {
+      const controller = createBalanceController(decodeBalance(genes), settings.pelvisPd);
       return Object.assign(controller, { retune: (next: readonly number[]) => controller.setParams(decodeBalance(next)) });
     },
   }),

@@ -34,6 +34,14 @@ export type ContactMode = 'height' | 'manifold';
  *  so a foot holds where friction allows; new runs use it. */
 export type ActuationMode = 'force' | 'impulse';
 
+/** How type 7 computes the torque that holds its pelvis upright (docs/MODEL.md §5.3). "explicit":
+ *  a PD on the pitch and rate as the step begins; the pelvis, a sphere turning about the hip axis
+ *  through its centre, has so little inertia (0.03 kg·m²) that at kd·Δt/I > 2 this overshoots each
+ *  step and chatters between the torque caps; every walk made before "stable" uses it. "stable":
+ *  the stable PD of Tan, Liu & Turk (2011), the gains applied to the state one step ahead, which the
+ *  pelvis's own inertia makes exact here (nothing else turns it); stable for any gains and step. */
+export type PelvisPdMode = 'explicit' | 'stable';
+
 /** A horizontal push on the pelvis centre: `force` N along +Z (forward; negative pushes back) from
  *  `time` s for `duration` s. */
 export interface Push {
@@ -87,6 +95,7 @@ export interface SimulationSettings {
   pelvis: PelvisMode;
   contact: ContactMode;
   actuation: ActuationMode;
+  pelvisPd: PelvisPdMode;
   /** Pushes during the evaluation, written "T:F:D" (s, N, s), comma-separated; "" for none. */
   pushes: string;
   /** The ground's tilt about X, degrees: + is uphill along +Z. Heights are measured from the
@@ -122,6 +131,7 @@ export const DEFAULT_SETTINGS: Readonly<SimulationSettings> = Object.freeze({
   pelvis: 'locked',
   contact: 'height',
   actuation: 'force',
+  pelvisPd: 'explicit',
   pushes: '',
   slope: 0,
   targetSpeed: FITNESS.targetSpeed,
@@ -159,6 +169,7 @@ const CHOICES = {
   pelvis: ['locked', 'free'],
   contact: ['height', 'manifold'],
   actuation: ['force', 'impulse'],
+  pelvisPd: ['explicit', 'stable'],
 } as const;
 
 /** Fills defaults and checks every field; throws SettingsError with a one-line message. */
@@ -189,6 +200,7 @@ export function resolveSettings(partial: Partial<Record<keyof SimulationSettings
     pelvis: choice(merged.pelvis, 'pelvis', CHOICES.pelvis),
     contact: choice(merged.contact, 'contact', CHOICES.contact),
     actuation: choice(merged.actuation, 'actuation', CHOICES.actuation),
+    pelvisPd: choice(merged.pelvisPd, 'pelvisPd', CHOICES.pelvisPd),
     pushes: pushText(merged.pushes),
     slope: slopeDegrees(merged.slope),
     targetSpeed: numberIn(merged.targetSpeed, 'targetSpeed', TARGET_SPEED_RANGE, 'a number of m/s'),

@@ -1,7 +1,7 @@
 // The world and the humanoid of docs/MODEL.md §2 in ammo.js: build, drive, read, free.
 // Seven segments in five rigid bodies: pelvis, two thighs, and each shin with its foot as one
 // compound body (the ankle is rigid, 0..0, so this is exact and cannot overrun; docs/MODEL.md §2.1).
-import { BODY, CONTACT, GRAVITY, JOINT_LIMITS } from '../core/constants.ts';
+import { BODY, CONTACT, GRAVITY, JOINT_LIMITS, PELVIS_INERTIA } from '../core/constants.ts';
 import { parsePushes, type ActuationMode, type KneeMode, type LimitMode, type PelvisMode, type Push } from '../core/settings.ts';
 import type { SegmentTorques, TorqueMode, TraceReference, TraceSample, Vec3 } from '../core/types.ts';
 import type { AmmoModule } from './ammo.ts';
@@ -195,12 +195,11 @@ export class HumanoidWorld {
     const pelvisShape = owner.own(new A.btSphereShape(pelvis.radius));
     // Locked: zero inverse inertia and angular factor, the pelvis cannot rotate (docs/MODEL.md §2).
     // Free: a solid sphere's inertia, turning in pitch like every other body.
-    const pelvisInertia = (2 / 5) * pelvis.mass * pelvis.radius ** 2;
     const locked = options.pelvis === 'locked';
     this.pelvis = this.segment(
       pelvisShape,
       pelvis.mass,
-      [pelvisInertia, pelvisInertia, pelvisInertia],
+      [PELVIS_INERTIA, PELVIS_INERTIA, PELVIS_INERTIA],
       [0, HIP_HEIGHT, 0],
       IDENTITY,
       locked,

@@ -35,7 +35,7 @@ export class LiveWalker {
     genes: readonly number[],
     readonly settings: SimulationSettings,
   ) {
-    this.controller = createWalkerController(type, genes, settings.phaseMode);
+    this.controller = createWalkerController(type, genes, settings);
     this.dt = settings.dt;
     this.slopeDegrees = settings.slope;
     // Contacts read as a traced evaluation reads them (the page shows the feet's slip).

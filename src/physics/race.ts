@@ -111,7 +111,7 @@ export class RaceWorld {
       this.runners.push({
         entrant,
         world: humanoid,
-        controller: createWalkerController(entrant.type, entrant.genes, settings.phaseMode),
+        controller: createWalkerController(entrant.type, entrant.genes, settings),
         sample,
       });
     });

@@ -63,7 +63,7 @@ function simulateOnce(
   settings: SimulationSettings,
   options: SimulationOptions,
 ): SimulationResult {
-  const controller = createWalkerController(type, genes, settings.phaseMode);
+  const controller = createWalkerController(type, genes, settings);
   const { dt } = settings;
   const steps = Math.round(settings.seconds / dt);
   // The manifold contacts cost a pass over Bullet's manifolds per step: read only when the gait or the trace needs them.

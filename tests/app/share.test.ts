@@ -66,9 +66,9 @@ describe('share links', () => {
   it('are compact and readable', () => {
     const link = encodeShareLink(walkOf(1));
     expect(link).toMatch(
-      /^v1\/t=1\/s=4\/dt=0\.008333333333333333\/it=10\/tq=segment\/ph=seed\/kn=thesis\/fall=0\/gr=0\/lim=motor\/pv=locked\/push=\/sl=0\/vt=0\.7\/tr=\/ct=height\/sw=1\/ac=force\/aw=0\/g=/,
+      /^v1\/t=1\/s=4\/dt=0\.008333333333333333\/it=10\/tq=segment\/ph=seed\/kn=thesis\/fall=0\/gr=0\/lim=motor\/pv=locked\/push=\/sl=0\/vt=0\.7\/tr=\/ct=height\/sw=1\/ac=force\/aw=0\/pp=explicit\/g=/,
     );
-    expect(link.length).toBeLessThan(380);
+    expect(link.length).toBeLessThan(400);
   });
 
   it('made before the limit and pelvis modes replay with the motor guard and locked pelvis they were made with', () => {
@@ -119,6 +119,20 @@ describe('share links', () => {
     expect(decodeShareLink(encodeShareLink(weighted), walk).walk).toEqual(weighted);
     const bad = decodeShareLink(encodeShareLink(weighted).replace('aw=4', 'aw=11'), walk);
     expect(bad.problems.join(' ')).toMatch(/alternationWeight/);
+  });
+
+  it("made before the pelvis's PD setting replay with the explicit PD; a stable one goes into the link and back", () => {
+    const walk = walkOf(7);
+    const old = encodeShareLink(walk).replace('/pp=explicit', '');
+    expect(old).not.toMatch(/pp=/);
+    const decoded = decodeShareLink(old, walkOf(7, 2, resolveSettings({ pelvisPd: 'stable' })));
+    expect(decoded.problems).toEqual([]);
+    expect(decoded.walk.settings.pelvisPd).toBe('explicit');
+    const stable: Walk = { ...walk, settings: resolveSettings({ pelvisPd: 'stable' }) };
+    expect(encodeShareLink(stable)).toMatch(/\/pp=stable\//);
+    expect(decodeShareLink(encodeShareLink(stable), walk).walk).toEqual(stable);
+    const bad = decodeShareLink(encodeShareLink(stable).replace('pp=stable', 'pp=wobbly'), walk);
+    expect(bad.problems.join(' ')).toMatch(/pelvisPd/);
   });
 
   it('made before the actuation setting replay with torques as forces; new ones carry impulses', () => {

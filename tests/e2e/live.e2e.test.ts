@@ -98,8 +98,8 @@ describe('the live walker on the page', () => {
     // The step taken at t = before.time used the new genes: its torques are theirs (type 3's
     // torques are a function of t), not the old genes'.
     const t = before.time;
-    const wanted = createWalkerController(3, edited.genes, edited.settings.phaseMode).torquesAt(t);
-    const old = { ...createWalkerController(3, preset.genes, preset.settings.phaseMode).torquesAt(t) };
+    const wanted = createWalkerController(3, edited.genes, edited.settings).torquesAt(t);
+    const old = { ...createWalkerController(3, preset.genes, preset.settings).torquesAt(t) };
     for (const key of Object.keys(wanted) as (keyof SegmentTorques)[]) expect(after.torques[key]).toBeCloseTo(wanted[key], 9);
     expect(after.torques.leftThigh).not.toBeCloseTo(old.leftThigh, 3);
     expect(after.onLink).toBe(false);

@@ -342,7 +342,7 @@ describe("the humanoid's feet", () => {
     const walker = presets[0]!;
     const settings = { ...resolveSettings(walker.settings), seconds: 3 };
     const humanoid = new HumanoidWorld(ammo, { ...settings, readContacts: true });
-    const controller = createWalkerController(walker.type, walker.genes, settings.phaseMode);
+    const controller = createWalkerController(walker.type, walker.genes, settings);
     // The world's dispatcher, through the bindings: the reference the heap reads are checked against.
     const { world } = humanoid as unknown as { world: InstanceType<AmmoModule['btDiscreteDynamicsWorld']> };
     const dispatcher = world.getDispatcher();

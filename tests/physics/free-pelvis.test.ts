@@ -1,5 +1,6 @@
 import { beforeAll, describe, expect, it } from 'vitest';
-import { randomGenes } from '../../src/core/genome.ts';
+import { BALANCE_TORQUE_LIMIT } from '../../src/core/controllers/balance.ts';
+import { randomGenes, typeInfo } from '../../src/core/genome.ts';
 import { createWalkerController } from '../../src/core/genome.ts';
 import { Random } from '../../src/core/random.ts';
 import { resolveSettings, settingsForType } from '../../src/core/settings.ts';
@@ -19,7 +20,7 @@ describe('a free pelvis with internal torques', () => {
    *  second, the final change (kg·m²/s) and the torques' net impulse on the body (N·m·s). */
   function spinInTheAir(type: 3 | 5 | 6, torqueMode: 'joint' | 'segment', dt: number) {
     const settings = settingsForType(type, { pelvis: 'free', torqueMode, knee: 'anatomical', seconds: 2, dt });
-    const controller = createWalkerController(type, randomGenes(type, new Random(11 + type)), settings.phaseMode);
+    const controller = createWalkerController(type, randomGenes(type, new Random(11 + type)), settings);
     const world = new HumanoidWorld(ammo, { ...settings, gravity: 0, ground: false });
     try {
       world.setRigidPitchRate(1.5);
@@ -89,5 +90,69 @@ describe('a free pelvis with internal torques', () => {
       expect(Math.abs(s.leftFoot[0] - start.leftFoot[0])).toBeLessThan(1e-6);
     }
     expect(Math.max(...trace!.map((s) => Math.abs(s.pelvisPitch)))).toBeGreaterThan(0.05);
+  });
+  it("type 7's pelvis in Bullet: the explicit PD chatters between the caps at a damping the genes allow, the stable PD settles it", () => {
+    // In the air without gravity, so that only the hips turn the pelvis, started 0.3 rad off: legs
+    // that hold still in the world (no feedback, every target 0 or a slight bend, far from the
+    // hips' limits) and the pelvis's damping at 60 N·m·s/rad (kd·Δt/I ≈ 17 at 1/120 s).
+    const gene: Record<string, number> = {
+      'bal.earlyDuration': 0.2,
+      'bal.swingThigh.early': 0,
+      'bal.swingThigh.late': 0,
+      'bal.swingKnee.early': -0.2,
+      'bal.swingKnee.late': -0.2,
+      'bal.stanceKnee.early': -0.2,
+      'bal.stanceKnee.late': -0.2,
+      'bal.feedback.distance': 0,
+      'bal.feedback.velocity': 0,
+      'bal.pelvis.target': 0,
+      'bal.pelvis.kp': 300,
+      'bal.pelvis.kd': 60,
+      'bal.hip.kp': 200,
+      'bal.hip.kd': 20,
+      'bal.knee.kp': 100,
+      'bal.knee.kd': 10,
+    };
+    const genes = typeInfo(7).genes.map((g) => gene[g.name]!);
+    const target = 0;
+    const hold = (pelvisPd: 'explicit' | 'stable') => {
+      const settings = settingsForType(7, { seconds: 1, pelvisPd });
+      const controller = createWalkerController(7, genes, settings);
+      const world = new HumanoidWorld(ammo, { ...settings, gravity: 0, ground: false });
+      try {
+        world.setRigidPitchRate(0.3 / settings.dt);
+        world.step();
+        world.setRigidPitchRate(0);
+        const sample = world.emptySample();
+        world.sample(sample, 0);
+        const start = sample.pelvisPitch;
+        let flips = 0;
+        let capped = 0;
+        let last = 0;
+        const steps = Math.round(settings.seconds / settings.dt);
+        for (let k = 0; k < steps; k++) {
+          const torques = controller.torquesAt(k * settings.dt, sample);
+          const onPelvis = -(torques.leftThigh + torques.rightThigh);
+          if (onPelvis * last < 0) flips++;
+          if (Math.abs(onPelvis) >= BALANCE_TORQUE_LIMIT - 1e-9) capped++;
+          last = onPelvis;
+          world.applyTorques(torques);
+          world.step();
+          world.sample(sample, (k + 1) * settings.dt);
+        }
+        return { start, flips, capped, steps, error: Math.abs(sample.pelvisPitch - target) };
+      } finally {
+        world.destroy();
+      }
+    };
+    const explicit = hold('explicit');
+    const stable = hold('stable');
+    expect(Math.abs(explicit.start - target)).toBeGreaterThan(0.2);
+    // Explicit: the torque swings cap to cap, its sign turning every other step.
+    expect(explicit.flips).toBeGreaterThan(0.4 * explicit.steps);
+    expect(explicit.capped).toBeGreaterThan(0.8 * explicit.steps);
+    expect(stable.flips).toBeLessThan(0.1 * stable.steps);
+    expect(stable.capped).toBeLessThan(0.1 * stable.steps);
+    expect(stable.error).toBeLessThan(0.02);
   });
 });

@@ -236,7 +236,7 @@ describe('simulate', () => {
       for (const phaseMode of ['seed', 'half-period'] as const) {
         const settings = resolveSettings({ phaseMode });
         const result = simulate(ammo, type, genes, settings, { trace: true });
-        const controller = createWalkerController(type, genes, phaseMode);
+        const controller = createWalkerController(type, genes, settings);
         result.trace!.forEach((s, step) => {
           expect(s.torques).toEqual(controller.torquesAt(step * settings.dt));
         });

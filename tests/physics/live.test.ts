@@ -61,7 +61,7 @@ describe('the live walker', () => {
       expect(live.departure).toEqual({ time: t, what: 'genes' });
       const next = live.step();
       // A periodic controller's torques are a function of t alone: those of the new genes at t.
-      expect(next.torques).toEqual({ ...createWalkerController(3, edited, settings.phaseMode).torquesAt(t) });
+      expect(next.torques).toEqual({ ...createWalkerController(3, edited, settings).torquesAt(t) });
       expect(next.torques.leftThigh).not.toBe(untouched.step().torques.leftThigh);
       expect(() => live.retune([1, 2, 3])).toThrow(/genes/);
     } finally {

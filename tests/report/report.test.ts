@@ -73,6 +73,7 @@ function runFile(
         pelvis: 'locked',
         contact: 'height',
         actuation: 'force',
+        pelvisPd: 'explicit',
         pushes: '',
         slope: 0,
         targetSpeed: 0.7,

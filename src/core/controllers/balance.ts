@@ -8,6 +8,8 @@
 //  - the swing hip tracks a target angle of the thigh in the world, not relative to the pelvis,
 //    moved by the pelvis's distance from the stance foot and its speed (balance feedback);
 //  - the knees' targets are flexion only (the anatomical knee).
+import { PELVIS_INERTIA } from '../constants.ts';
+import type { PelvisPdMode } from '../settings.ts';
 import type { SegmentTorques, TraceSample } from '../types.ts';
 import type { GeneSpec, WalkerController } from './controller.ts';
 import { createStanceSwitch, type StancePhase } from './stance-switch.ts';
@@ -71,6 +73,21 @@ export function decodeBalance(genes: readonly number[]): BalanceParams {
   };
 }
 
+/**
+ * The torque that turns the pelvis towards `target` (rad), N·m before the cap, from its pitch and
+ * rate as the step of `dt` s begins. "explicit": kp·e − kd·ω. "stable": the same gains on the state
+ * at the step's end, as the torque itself makes it (in the manner of Tan, Liu & Turk 2011's stable
+ * PD): τ = kp·(e − Δt·ω′) − kd·ω′ with ω′ = ω + Δt·τ/I, solved for τ, I the pelvis's own inertia.
+ * Integrated as Bullet does (the rate first, then the pitch), the pelvis then settles for any
+ * kp > 0 and kd ≥ 0 at any step, where the explicit PD diverges once kd·Δt/I > 2.
+ */
+export function pelvisPdTorque(params: BalanceParams, mode: PelvisPdMode, pitch: number, pitchRate: number, dt: number): number {
+  const error = params.pelvisTarget - pitch;
+  if (mode === 'explicit') return params.pelvisKp * error - params.pelvisKd * pitchRate;
+  const damping = params.pelvisKp * dt + params.pelvisKd;
+  return (params.pelvisKp * error - damping * pitchRate) / (1 + (damping * dt) / PELVIS_INERTIA);
+}
+
 const clamp = (torque: number) => Math.max(-BALANCE_TORQUE_LIMIT, Math.min(BALANCE_TORQUE_LIMIT, torque));
 
 /** (now − before)/dt, rad/s; 0 on the first step. */
@@ -91,6 +108,7 @@ function kneeTorque(params: BalanceParams, target: number, angle: number, kneeRa
  */
 export function createBalanceController(
   params: BalanceParams,
+  pelvisPd: PelvisPdMode = 'explicit',
 ): WalkerController & { readonly phase: StancePhase; setParams(next: BalanceParams): void } {
   const torques: SegmentTorques = { leftThigh: 0, rightThigh: 0, leftShin: 0, rightShin: 0 };
   const stanceSwitch = createStanceSwitch(params.earlyDuration);
@@ -134,7 +152,7 @@ export function createBalanceController(
 
       // The torque the pelvis needs comes first: the hips apply −(stance + swing) to it, so the
       // swing hip gets what is left within the stance hip's limit.
-      const pelvisTorque = clamp(params.pelvisKp * (params.pelvisTarget - pelvis) - params.pelvisKd * pelvisRate);
+      const pelvisTorque = clamp(pelvisPdTorque(params, pelvisPd, pelvis, pelvisRate, dt));
       const swingWanted =
         params.hipKp * (swingTarget - (left ? rightThigh : leftThigh)) - params.hipKd * (left ? rightThighRate : leftThighRate);
       const swingTorque = Math.max(
