@@ -1,7 +1,7 @@
 // npm run presets [-- --runs runs --out public/presets.json]
 // The gallery: the best genome of each type from the thesis baseline, and the best walker of each
-// walk configuration, each replayed for 30 s; ordered walking first, then by distance without a
-// fall, so that the page opens on the best walker. Writes a small JSON file that the page and a test read. A configuration with no
+// walk configuration, each replayed for 30 s; the walker that balances on its own first (the page
+// opens on it), then walking first, then by distance without a fall. Writes a small JSON file that the page and a test read. A configuration with no
 // runs here keeps its presets from the file as they were (the runs of every configuration need not
 // be on one machine).
 import { existsSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
@@ -15,8 +15,17 @@ import { simulate } from '../physics/simulate.ts';
 import { parseCommand, runMain } from './cli.ts';
 import { readRun } from './run-file.ts';
 
-/** Configurations whose best walker goes into the gallery, with the name it gets there. */
-const SOURCES: { config: string; name: (type: number) => string; description: string }[] = [
+/** Configurations whose best walker goes into the gallery, with the name it gets there. The page
+ *  opens on the one that `opensThePage` (the walker that balances on its own and grips); the rest
+ *  follow best first. */
+const SOURCES: { config: string; name: (type: number) => string; description: string; opensThePage?: true }[] = [
+  {
+    config: 'walk-balance',
+    name: () => 'Walker that balances on its own (type 7)',
+    description:
+      'Free pelvis held by a stable PD, internal torques, anatomical knees, torques as impulses (feet that grip); a balancing state machine, CMA-ES, trained pushed and on ±5° slopes, same-foot steps charged.',
+    opensThePage: true,
+  },
   {
     config: 'walk-robust',
     name: () => 'Walker on its own, trained pushed (type 7)',
@@ -81,8 +90,9 @@ runMain('presets', async () => {
     }
     presets.push(...[...byType.values()].sort((a, b) => a.type - b.type));
   }
-  // The best walker first: the page opens on it.
-  presets.sort((a, b) => rank(b) - rank(a));
+  // The best walker first, after the one the page opens on.
+  const opening = new Set(SOURCES.filter((source) => source.opensThePage).map((source) => source.name(7)));
+  presets.sort((a, b) => Number(opening.has(b.name)) - Number(opening.has(a.name)) || rank(b) - rank(a));
   writeFileSync(out, `${JSON.stringify(presets, null, 1)}\n`);
   for (const p of presets) {
     process.stdout.write(

@@ -171,6 +171,43 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     simulation: settingsForType(7, { ...ROBUST_TRAINING, alternationWeight: 4, pelvisPd: 'stable' }),
     evaluations: 3_500,
   },
+  'walk-balance-wide': {
+    name: 'walk-balance-wide',
+    description: 'walk-balance with twice the CMA-ES population (24 a generation), against the seeds that settle on a fall.',
+    types: [7],
+    seeds: [1, 2, 3],
+    optimizer: 'cmaes',
+    optimizerSettings: { populationSize: 24 },
+    simulation: settingsForType(7, { ...ROBUST_TRAINING, alternationWeight: 4, pelvisPd: 'stable' }),
+    evaluations: 3_500,
+  },
+  'walk-balance-a2': {
+    name: 'walk-balance-a2',
+    description:
+      'walk-balance with half the charge on same-foot touch-downs (alternation weight 2), against the seeds that settle on a fall.',
+    types: [7],
+    seeds: [1, 2, 3],
+    optimizer: 'cmaes',
+    optimizerSettings: {},
+    simulation: settingsForType(7, { ...ROBUST_TRAINING, alternationWeight: 2, pelvisPd: 'stable' }),
+    evaluations: 3_500,
+  },
+  'walk-balance-pushed': {
+    name: 'walk-balance-pushed',
+    description:
+      'walk-balance-a2 pushed at twice as many phases of the gait: two more trials of three staggered 150 N pushes (six trials and the unpushed walk in each evaluation).',
+    types: [7],
+    seeds: [1, 2, 3],
+    optimizer: 'cmaes',
+    optimizerSettings: {},
+    simulation: settingsForType(7, {
+      ...ROBUST_TRAINING,
+      trials: `${ROBUST_TRAINING.trials};push=3.1:150:0.2+5.6:-150:0.2+8.1:150:0.2;push=4.3:-150:0.2+6.8:150:0.2+9.3:-150:0.2`,
+      alternationWeight: 2,
+      pelvisPd: 'stable',
+    }),
+    evaluations: 3_500,
+  },
   'compare-ga': {
     name: 'compare-ga',
     description: 'GA (thesis settings) on every type under the walk fitness, for the GA / CMA-ES comparison.',

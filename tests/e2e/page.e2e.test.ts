@@ -188,7 +188,7 @@ describe('the walker page', () => {
       await page.locator('#presets button').first().click();
       await page.waitForFunction(() => /^Preset: /.test(document.querySelector('#walker-source')?.textContent ?? ''), null, WAIT);
       expect(await page.inputValue('#type')).toBe(String(preset.type));
-      expect(await page.inputValue('#optimizer')).toBe(preset.type === 6 ? 'cmaes' : 'ga');
+      expect(await page.inputValue('#optimizer')).toBe(presetOptimizer(preset.type));
       expect(await page.textContent('#form-hint')).toMatch(/Start evolves walkers like it/);
       await page.selectOption('#type', '3');
       await page.waitForFunction(

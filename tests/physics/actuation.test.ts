@@ -133,7 +133,8 @@ describe('torques as forces or as impulses', () => {
   });
 
   it("take the walker's feet from sliding a third of the way to a tenth, with the same genome; old walks keep forces", () => {
-    const walker = presets.find((p) => p.type === 7 && p.settings.trials)!;
+    // The robust walker made with torques as forces (walk-robust's).
+    const walker = presets.find((p) => p.type === 7 && p.settings.trials && p.settings.actuation === 'force')!;
     const settings = { ...resolveSettings(walker.settings), seconds: 30, stopAtFall: false, contact: 'manifold' as const };
     expect(settings.actuation).toBe('force');
     const forced = simulate(ammo, 7, walker.genes, settings, {}).diagnostics;

@@ -70,8 +70,8 @@ describe('a race world of one humanoid', () => {
 });
 
 describe('two humanoids in one world', () => {
-  // The gallery's best walker twice: the one behind is pushed forward into the one ahead.
-  const walker = presets[0]!;
+  // The gallery's best type-6 walker twice: the one behind is pushed forward into the one ahead.
+  const walker = presets.find((p) => p.type === 6)!;
   const settings = resolveSettings(walker.settings);
   const front = entrant('front', walker.type, walker.genes, settings);
   const pushed = entrant('behind, pushed', walker.type, walker.genes, { ...settings, pushes: '0.5:500:0.4' });
