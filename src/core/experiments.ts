@@ -208,6 +208,17 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     }),
     evaluations: 3_500,
   },
+  'walk-balance-restarts': {
+    name: 'walk-balance-restarts',
+    description:
+      'walk-balance with CMA-ES restarting (IPOP: a new random mean, twice the population) once 40 generations in a row improve the best F by less than 0.005, against the seeds that settle on standing or falling.',
+    types: [7],
+    seeds: [1, 2, 3],
+    optimizer: 'cmaes',
+    optimizerSettings: { stallGenerations: 40, fitnessTolerance: 0.005 },
+    simulation: settingsForType(7, { ...ROBUST_TRAINING, alternationWeight: 4, pelvisPd: 'stable' }),
+    evaluations: 3_500,
+  },
   'compare-ga': {
     name: 'compare-ga',
     description: 'GA (thesis settings) on every type under the walk fitness, for the GA / CMA-ES comparison.',
