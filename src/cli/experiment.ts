@@ -153,8 +153,9 @@ runMain('experiment', async () => {
         writeRun(path, run, workers);
         current = null;
         const record = run.history.at(-1)!;
+        // The run's best, not its last generation's (after a CMA-ES restart they differ).
         process.stdout.write(
-          `${config.name} type ${r.type} seed ${r.seed}: best F ${record.best.toFixed(4)} after ${run.state.evaluations} evaluations, ` +
+          `${config.name} type ${r.type} seed ${r.seed}: best F ${(run.best?.fitness ?? record.best).toFixed(4)} after ${run.state.evaluations} evaluations, ` +
             `${generationsDone(run)} generations, ${formatDuration(record.elapsed ?? 0)} with ${workers} worker(s)\n`,
         );
       }
