@@ -1,9 +1,9 @@
 // npm run presets [-- --runs runs --out public/presets.json]
 // The gallery: the best genome of each type from the thesis baseline, and the best walker of each
 // walk configuration, each replayed for 30 s; the walker that balances on its own first (the page
-// opens on it), then walking first, then by distance without a fall. Writes a small JSON file that the page and a test read. A configuration with no
-// runs here keeps its presets from the file as they were (the runs of every configuration need not
-// be on one machine).
+// opens on it), then walking first, then by distance without a fall. Writes a small JSON file that
+// the page and a test read. A configuration with no runs here keeps its presets from the file as
+// they were (the runs of every configuration need not be on one machine).
 import { existsSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import type { EvolutionRun } from '../core/evolution.ts';
@@ -69,11 +69,14 @@ runMain('presets', async () => {
   const ammo = await loadAmmoNode();
   const before: Preset[] = existsSync(out) ? (JSON.parse(readFileSync(out, 'utf8')) as Preset[]) : [];
   const presets: Preset[] = [];
+  const opening = new Set<Preset>();
   for (const source of SOURCES) {
+    const from = presets.length;
     const directory = join(runsDirectory, source.config);
     if (!existsSync(directory)) {
       const kept = before.filter((p) => p.name === source.name(p.type));
       presets.push(...kept);
+      if (source.opensThePage) for (const p of kept) opening.add(p);
       if (kept.length > 0)
         process.stdout.write(`${source.config}: no runs in ${runsDirectory}; kept its ${kept.length} preset(s)\n`);
       continue;
@@ -89,10 +92,10 @@ runMain('presets', async () => {
       if (!kept || rank(preset) > rank(kept)) byType.set(run.settings.type, preset);
     }
     presets.push(...[...byType.values()].sort((a, b) => a.type - b.type));
+    if (source.opensThePage) for (const p of presets.slice(from)) opening.add(p);
   }
   // The best walker first, after the one the page opens on.
-  const opening = new Set(SOURCES.filter((source) => source.opensThePage).map((source) => source.name(7)));
-  presets.sort((a, b) => Number(opening.has(b.name)) - Number(opening.has(a.name)) || rank(b) - rank(a));
+  presets.sort((a, b) => Number(opening.has(b)) - Number(opening.has(a)) || rank(b) - rank(a));
   writeFileSync(out, `${JSON.stringify(presets, null, 1)}\n`);
   for (const p of presets) {
     process.stdout.write(

@@ -9,10 +9,10 @@ import { createPeriodicController, decodePeriodic, periodicGenes } from './contr
 import { STATE_MACHINE_GENES, createStateMachineController, decodeStateMachine } from './controllers/state-machine.ts';
 import type { OptimizerKind } from './optimizers/optimizer.ts';
 import type { SimulationSettings } from './settings.ts';
+import type { ActuatorKind, ControllerKind, IndividualType } from './types.ts';
 
 /** The settings a controller reads: the thesis's phase offset (types 1–5), the pelvis's PD (type 7). */
 export type ControllerSettings = Pick<SimulationSettings, 'phaseMode' | 'pelvisPd'>;
-import type { ActuatorKind, ControllerKind, IndividualType } from './types.ts';
 
 export interface IndividualTypeSpec {
   readonly type: IndividualType;

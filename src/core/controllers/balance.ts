@@ -74,8 +74,8 @@ export function decodeBalance(genes: readonly number[]): BalanceParams {
 }
 
 /**
- * The torque that turns the pelvis towards `target` (rad), N·m before the cap, from its pitch and
- * rate as the step of `dt` s begins. "explicit": kp·e − kd·ω. "stable": the same gains on the state
+ * The torque that turns the pelvis towards its target pitch (rad), N·m before the cap, from its
+ * pitch and rate as the step of `dt` s begins. "explicit": kp·e − kd·ω. "stable": the same gains on the state
  * at the step's end, as the torque itself makes it (in the manner of Tan, Liu & Turk 2011's stable
  * PD): τ = kp·(e − Δt·ω′) − kd·ω′ with ω′ = ω + Δt·τ/I, solved for τ, I the pelvis's own inertia.
  * Integrated as Bullet does (the rate first, then the pitch), the pelvis then settles for any
