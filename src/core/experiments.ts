@@ -217,7 +217,17 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     optimizer: 'cmaes',
     optimizerSettings: { stallGenerations: 40, fitnessTolerance: 0.005 },
     simulation: settingsForType(7, { ...ROBUST_TRAINING, alternationWeight: 4, pelvisPd: 'stable' }),
-    evaluations: 3_500,
+    evaluations: 6_000,
+  },
+  'walk-balance-brisk': {
+    name: 'walk-balance-brisk',
+    description: 'walk-balance-restarts with V aiming at 1.0 m/s instead of 0.9 (30 m in 30 s).',
+    types: [7],
+    seeds: [1, 2, 3],
+    optimizer: 'cmaes',
+    optimizerSettings: { stallGenerations: 40, fitnessTolerance: 0.005 },
+    simulation: settingsForType(7, { ...ROBUST_TRAINING, targetSpeed: 1, alternationWeight: 4, pelvisPd: 'stable' }),
+    evaluations: 6_000,
   },
   'compare-ga': {
     name: 'compare-ga',
