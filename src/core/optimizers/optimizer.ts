@@ -1,4 +1,4 @@
-// The ask/tell interface shared by every optimiser (evosax style, STYLE.md): an optimiser is three pure
+// The ask/tell interface shared by every optimiser (in the style of evosax): an optimiser is three pure
 // functions over plain, JSON-safe state; all randomness comes from the state's own generator, so a run
 // depends only on its seed and settings and can be saved and resumed exactly (docs/MODEL.md §7.3).
 
