@@ -5,7 +5,7 @@ import type { Preset } from '../../src/core/presets.ts';
 import { resolveSettings } from '../../src/core/settings.ts';
 import type { TraceSample } from '../../src/core/types.ts';
 import type { AmmoModule } from '../../src/physics/ammo.ts';
-import { LARGEST_PUSH, largestPush, pushOutcome, walkFigures } from '../../src/physics/robustness.ts';
+import { LARGEST_PUSH, largestPush, pushOutcome, robustnessReport, walkFigures } from '../../src/physics/robustness.ts';
 import type { SimulationResult } from '../../src/physics/simulate.ts';
 import { DT, REFERENCE, sample } from '../core/trace-fixtures.ts';
 import { ammoPromise } from './ammo.ts';
@@ -56,4 +56,27 @@ describe('robustness figures', () => {
     // Within the stated resolution above it, a push it does not survive.
     expect(pushOutcome(ammo, type, genes, settings, LARGEST_PUSH.time, -(force + LARGEST_PUSH.resolution)).survived).toBe(false);
   });
+  // The free-pelvis issue's bars, on the walker the page opens on: nothing external holds it up, and
+  // on its 30 s replay, pushed and on slopes, its body does what the issue asks.
+  it('the gallery opens on a walker that balances on its own and meets every bar of its issue', () => {
+    const presets = JSON.parse(readFileSync(new URL('../../public/presets.json', import.meta.url), 'utf8')) as Preset[];
+    const { type, genes, settings: stated } = presets[0]!;
+    const settings = resolveSettings(stated);
+    expect([type, settings.pelvis, settings.torqueMode, settings.knee]).toEqual([7, 'free', 'joint', 'anatomical']);
+    const report = robustnessReport(ammo, type, genes, settings);
+    const walk = report.walk;
+    expect(walk.fallTime).toBeNull();
+    expect(walk.distance).toBeGreaterThanOrEqual(25);
+    expect(walk.minPelvisHeightRatio).toBeGreaterThanOrEqual(0.75);
+    expect(walk.maxPelvisPitch).toBeLessThanOrEqual(0.5);
+    expect(walk.touchdowns).toBeGreaterThanOrEqual(40);
+    expect(walk.alternatingShare).toBeGreaterThanOrEqual(0.95);
+    expect(walk.minLift).toBeGreaterThanOrEqual(0.03);
+    expect(walk.contactSlipShare).toBeLessThanOrEqual(0.05);
+    expect(report.pushes.filter((p) => p.survived).length).toBeGreaterThanOrEqual(8);
+    for (const slope of report.slopes) {
+      expect(slope.fallTime, `slope ${slope.slope}°`).toBeNull();
+      expect(slope.distance, `slope ${slope.slope}°`).toBeGreaterThanOrEqual(15);
+    }
+  }, 120_000);
 });
