@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { randomGenes, typeInfo } from '../../src/core/genome.ts';
 import { Random } from '../../src/core/random.ts';
-import { DEFAULT_SETTINGS, resolveSettings, settingsForType } from '../../src/core/settings.ts';
+import { DEFAULT_SETTINGS, resolveSettings, settingsForType, type SimulationSettings } from '../../src/core/settings.ts';
 import { INDIVIDUAL_TYPES } from '../../src/core/types.ts';
 import { decodeShareLink, encodeShareLink, exactDecimal, isShareLink, parseDecimal, type Walk } from '../../src/app/share.ts';
 
@@ -81,71 +81,86 @@ describe('share links', () => {
     expect(decoded.walk.settings.pelvis).toBe('locked');
   });
 
-  it('made before the contact mode replay with the height contact they were made with; new ones carry manifold', () => {
-    const walk = walkOf(6);
-    const old = encodeShareLink(walk).replace('/ct=height', '');
-    expect(old).not.toMatch(/ct=/);
-    const decoded = decodeShareLink(old, walkOf(6, 2, resolveSettings({ contact: 'manifold' })));
-    expect(decoded.problems).toEqual([]);
-    expect(decoded.walk.settings.contact).toBe('height');
-    const manifold: Walk = { ...walk, settings: resolveSettings({ contact: 'manifold' }) };
-    expect(encodeShareLink(manifold)).toMatch(/\/ct=manifold\//);
-    expect(decodeShareLink(encodeShareLink(manifold), walk).walk).toEqual(manifold);
-  });
-
-  it('made before the slip weight replay with weight 1; a new weight goes into the link and back', () => {
-    const walk = walkOf(7);
-    const old = encodeShareLink(walk).replace('/sw=1', '');
-    expect(old).not.toMatch(/sw=/);
-    const decoded = decodeShareLink(old, walkOf(7, 2, resolveSettings({ slipWeight: 10 })));
-    expect(decoded.problems).toEqual([]);
-    expect(decoded.walk.settings.slipWeight).toBe(1);
-    const weighted: Walk = { ...walk, settings: resolveSettings({ slipWeight: 3.5 }) };
-    expect(encodeShareLink(weighted)).toMatch(/\/sw=3\.5\//);
-    expect(decodeShareLink(encodeShareLink(weighted), walk).walk).toEqual(weighted);
-    const bad = decodeShareLink(encodeShareLink(weighted).replace('sw=3.5', 'sw=-2'), walk);
-    expect(bad.problems.join(' ')).toMatch(/slipWeight/);
-  });
-
-  it('made before the alternation weight replay with weight 0; a new weight goes into the link and back', () => {
-    const walk = walkOf(7);
-    const old = encodeShareLink(walk).replace('/aw=0', '');
-    expect(old).not.toMatch(/aw=/);
-    const decoded = decodeShareLink(old, walkOf(7, 2, resolveSettings({ alternationWeight: 4 })));
-    expect(decoded.problems).toEqual([]);
-    expect(decoded.walk.settings.alternationWeight).toBe(0);
-    const weighted: Walk = { ...walk, settings: resolveSettings({ alternationWeight: 4 }) };
-    expect(encodeShareLink(weighted)).toMatch(/\/aw=4\//);
-    expect(decodeShareLink(encodeShareLink(weighted), walk).walk).toEqual(weighted);
-    const bad = decodeShareLink(encodeShareLink(weighted).replace('aw=4', 'aw=11'), walk);
-    expect(bad.problems.join(' ')).toMatch(/alternationWeight/);
-  });
-
-  it("made before the pelvis's PD setting replay with the explicit PD; a stable one goes into the link and back", () => {
-    const walk = walkOf(7);
-    const old = encodeShareLink(walk).replace('/pp=explicit', '');
-    expect(old).not.toMatch(/pp=/);
-    const decoded = decodeShareLink(old, walkOf(7, 2, resolveSettings({ pelvisPd: 'stable' })));
-    expect(decoded.problems).toEqual([]);
-    expect(decoded.walk.settings.pelvisPd).toBe('explicit');
-    const stable: Walk = { ...walk, settings: resolveSettings({ pelvisPd: 'stable' }) };
-    expect(encodeShareLink(stable)).toMatch(/\/pp=stable\//);
-    expect(decodeShareLink(encodeShareLink(stable), walk).walk).toEqual(stable);
-    const bad = decodeShareLink(encodeShareLink(stable).replace('pp=stable', 'pp=wobbly'), walk);
-    expect(bad.problems.join(' ')).toMatch(/pelvisPd/);
-  });
-
-  it('made before the actuation setting replay with torques as forces; new ones carry impulses', () => {
-    const walk = walkOf(7);
-    const old = encodeShareLink(walk).replace('/ac=force', '');
-    expect(old).not.toMatch(/ac=/);
-    const decoded = decodeShareLink(old, walkOf(7, 2, settingsForType(7)));
-    expect(decoded.problems).toEqual([]);
-    expect(decoded.walk.settings.actuation).toBe('force');
-    const fresh: Walk = { ...walk, settings: settingsForType(7) };
-    expect(encodeShareLink(fresh)).toMatch(/\/ac=impulse\//);
-    expect(decodeShareLink(encodeShareLink(fresh), walk).walk).toEqual(fresh);
-  });
+  // Settings added after v1 links: a link made before one lacks its key and replays with the value
+  // it was made with; a new value goes into the link and back; a bad value is named.
+  const LATER_SETTINGS: {
+    name: string;
+    setting: keyof SimulationSettings;
+    type: 6 | 7;
+    old: string;
+    made: unknown;
+    newer: Partial<SimulationSettings>;
+    written: string;
+    bad?: string;
+  }[] = [
+    {
+      name: 'made before the contact mode replay with the height contact they were made with; new ones carry manifold',
+      setting: 'contact',
+      type: 6,
+      old: 'ct=height',
+      made: 'height',
+      newer: { contact: 'manifold' },
+      written: 'ct=manifold',
+    },
+    {
+      name: 'made before the slip weight replay with weight 1; a new weight goes into the link and back',
+      setting: 'slipWeight',
+      type: 7,
+      old: 'sw=1',
+      made: 1,
+      newer: { slipWeight: 3.5 },
+      written: 'sw=3.5',
+      bad: 'sw=-2',
+    },
+    {
+      name: 'made before the alternation weight replay with weight 0; a new weight goes into the link and back',
+      setting: 'alternationWeight',
+      type: 7,
+      old: 'aw=0',
+      made: 0,
+      newer: { alternationWeight: 4 },
+      written: 'aw=4',
+      bad: 'aw=11',
+    },
+    {
+      name: "made before the pelvis's PD setting replay with the explicit PD; a stable one goes into the link and back",
+      setting: 'pelvisPd',
+      type: 7,
+      old: 'pp=explicit',
+      made: 'explicit',
+      newer: { pelvisPd: 'stable' },
+      written: 'pp=stable',
+      bad: 'pp=wobbly',
+    },
+    {
+      name: 'made before the actuation setting replay with torques as forces; new ones carry impulses',
+      setting: 'actuation',
+      type: 7,
+      old: 'ac=force',
+      made: 'force',
+      newer: settingsForType(7),
+      written: 'ac=impulse',
+    },
+  ];
+  for (const c of LATER_SETTINGS) {
+    it(c.name, () => {
+      const walk = walkOf(c.type);
+      const key = c.old.split('=')[0]!;
+      const old = encodeShareLink(walk).replace(`/${c.old}`, '');
+      expect(old).not.toMatch(new RegExp(`${key}=`));
+      // The fallback walker carries the newer value: the link's absence of the key must win over it.
+      const decoded = decodeShareLink(old, walkOf(c.type, 2, resolveSettings(c.newer)));
+      expect(decoded.problems).toEqual([]);
+      expect(decoded.walk.settings[c.setting]).toBe(c.made);
+      const newer: Walk = { ...walk, settings: resolveSettings(c.newer) };
+      expect(encodeShareLink(newer)).toContain(`/${c.written}/`);
+      expect(decodeShareLink(encodeShareLink(newer), walk).walk).toEqual(newer);
+      if (c.bad) {
+        const bad = decodeShareLink(encodeShareLink(newer).replace(c.written, c.bad), walk);
+        expect(bad.problems.join(' ')).toMatch(new RegExp(c.setting));
+      }
+    });
+  }
 
   it('carry pushes and a slope exactly', () => {
     const walk: Walk = {
