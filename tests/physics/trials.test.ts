@@ -3,7 +3,13 @@ import { FITNESS } from '../../src/core/constants.ts';
 import { alternatingShare, fitnessFromTrace, speedTerm } from '../../src/core/fitness.ts';
 import { randomGenes } from '../../src/core/genome.ts';
 import { Random } from '../../src/core/random.ts';
-import { parseTrials, resolveSettings, SettingsError, settingsForType } from '../../src/core/settings.ts';
+import {
+  parseTrials,
+  resolveSettings,
+  SettingsError,
+  settingsForType,
+  type SimulationSettings,
+} from '../../src/core/settings.ts';
 import type { AmmoModule } from '../../src/physics/ammo.ts';
 import { replayWalker } from '../../src/physics/replay.ts';
 import { simulate } from '../../src/physics/simulate.ts';
@@ -67,13 +73,20 @@ describe('trials', () => {
     expect(replay.fitness).toBe(replayWalker(ammo, 7, genes, settings).result.fitness);
   });
 
-  it("weigh the feet's slip in the gait term by slipWeight, and change nothing else", () => {
+  /** A random type-7 walk of 3 s with the gait term, plainly and with `weights`: the walk itself
+   *  (trace, diagnostics) must not change, only F. */
+  function weighedWalk(weights: Partial<SimulationSettings>) {
     const settings = settingsForType(7, { seconds: 3, gaitReward: true });
     const genes = randomGenes(7, new Random(4));
     const plain = simulate(ammo, 7, genes, settings, { trace: true });
-    const weighted = simulate(ammo, 7, genes, { ...settings, slipWeight: 20 }, { trace: true });
+    const weighted = simulate(ammo, 7, genes, { ...settings, ...weights }, { trace: true });
     expect(weighted.trace).toEqual(plain.trace);
     expect(weighted.diagnostics).toEqual(plain.diagnostics);
+    return { plain, weighted };
+  }
+
+  it("weigh the feet's slip in the gait term by slipWeight, and change nothing else", () => {
+    const { plain, weighted } = weighedWalk({ slipWeight: 20 });
     const d = plain.diagnostics;
     expect(d.contactSlip).toBeGreaterThan(0);
     // F = thesis F × survived × cadence × exp(−w · slip / max(1, |distance|)): the weights' ratio.
@@ -83,12 +96,7 @@ describe('trials', () => {
   });
 
   it('charge same-foot touch-downs in the gait term by alternationWeight, and change nothing else', () => {
-    const settings = settingsForType(7, { seconds: 3, gaitReward: true });
-    const genes = randomGenes(7, new Random(4));
-    const plain = simulate(ammo, 7, genes, settings, { trace: true });
-    const weighted = simulate(ammo, 7, genes, { ...settings, alternationWeight: 4 }, { trace: true });
-    expect(weighted.trace).toEqual(plain.trace);
-    expect(weighted.diagnostics).toEqual(plain.diagnostics);
+    const { plain, weighted } = weighedWalk({ alternationWeight: 4 });
     const share = alternatingShare(plain.diagnostics);
     // This walker steps twice on one foot at least once, so the weight has something to charge.
     expect(share).toBeGreaterThan(0);
