@@ -21,11 +21,9 @@ export interface ExperimentConfig {
 const THESIS_TYPES: IndividualType[] = [1, 2, 3, 4, 5];
 const ALL_TYPES: IndividualType[] = [1, 2, 3, 4, 5, 6];
 
-/** What makes walking emerge (measured in docs/RESULTS.md): feet sensed by type 6's state machine,
- *  an anatomical knee, evaluations that stop at a fall, a gait term in F, 10 s evaluations. */
-/** Type 7's robust training (walk-robust, walk-grip): 10 s evaluations that stop at a fall, the
- *  gait term, V aiming at 0.9 m/s, and four trials besides — pushed three times forward and back at
- *  two sets of staggered times, and on ±5°. */
+/** Type 7's robust training (walk-robust and the searches after it): 10 s evaluations that stop at
+ *  a fall, the gait term, V aiming at 0.9 m/s, and four trials besides — pushed three times forward
+ *  and back at two sets of staggered times, and on ±5°. */
 const ROBUST_TRAINING = {
   stopAtFall: true,
   gaitReward: true,
@@ -34,6 +32,35 @@ const ROBUST_TRAINING = {
   trials: 'push=2.5:150:0.2+5:-150:0.2+7.5:150:0.2;push=3.7:-150:0.2+6.2:150:0.2+8.7:-150:0.2;slope=5;slope=-5',
 };
 
+/** walk-balance's training: the robust one with same-foot touch-downs charged (a = 4) and the pelvis
+ *  held by the stable PD. */
+const BALANCE_TRAINING = { ...ROBUST_TRAINING, alternationWeight: 4, pelvisPd: 'stable' } as const;
+
+/** CMA-ES restarting (IPOP) once 40 generations in a row improve the best F by less than 0.005. */
+const QUICK_RESTARTS = { stallGenerations: 40, fitnessTolerance: 0.005 };
+
+/** A type-7 search of seeds 1–3 with CMA-ES, `simulation` over the type's new-run settings. */
+function balanceSearch(
+  name: string,
+  description: string,
+  simulation: Partial<Record<keyof SimulationSettings, unknown>>,
+  optimizerSettings: ExperimentConfig['optimizerSettings'] = {},
+  evaluations = 3_500,
+): ExperimentConfig {
+  return {
+    name,
+    description,
+    types: [7],
+    seeds: [1, 2, 3],
+    optimizer: 'cmaes',
+    optimizerSettings,
+    simulation: settingsForType(7, simulation),
+    evaluations,
+  };
+}
+
+/** What makes walking emerge (measured in docs/RESULTS.md): feet sensed by type 6's state machine,
+ *  an anatomical knee, evaluations that stop at a fall, a gait term in F, 10 s evaluations. */
 const WALK_SIMULATION = resolveSettings({ knee: 'anatomical', stopAtFall: true, gaitReward: true, seconds: 10 });
 
 export const EXPERIMENTS: Record<string, ExperimentConfig> = {
@@ -125,110 +152,62 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     simulation: settingsForType(7, { stopAtFall: true, gaitReward: true, seconds: 10, contact: 'height', actuation: 'force' }),
     evaluations: 6_000,
   },
-  'walk-robust': {
-    name: 'walk-robust',
-    description:
-      'walk-free-pelvis made robust: each evaluation also walks pushed twice (150 N for 0.2 s, three pushes each, forward and back, at staggered times) and on ±5° slopes, F the mean of the five; V aims at 0.9 m/s.',
-    types: [7],
-    seeds: [1, 2, 3],
-    optimizer: 'cmaes',
-    optimizerSettings: {},
+  'walk-robust': balanceSearch(
+    'walk-robust',
+    'walk-free-pelvis made robust: each evaluation also walks pushed twice (150 N for 0.2 s, three pushes each, forward and back, at staggered times) and on ±5° slopes, F the mean of the five; V aims at 0.9 m/s.',
     // As walk-free-pelvis: the gait term's slip and touch-downs by foot height, and torques as
     // forces, as its runs were made.
-    simulation: settingsForType(7, { ...ROBUST_TRAINING, contact: 'height', actuation: 'force' }),
-    evaluations: 3_500,
-  },
-  'walk-grip': {
-    name: 'walk-grip',
-    description:
-      'walk-robust with the torques reaching Bullet as impulses its solver sees (actuation "impulse": the feet hold where friction allows) and the gait term reading the feet from the contact manifolds.',
-    types: [7],
-    seeds: [1, 2, 3],
-    optimizer: 'cmaes',
-    optimizerSettings: {},
-    simulation: settingsForType(7, ROBUST_TRAINING),
-    evaluations: 3_500,
-  },
-  'walk-alternate': {
-    name: 'walk-alternate',
-    description:
-      'walk-grip with same-foot touch-downs charged: the gait term times (share of touch-downs on the other foot)^4, so a skipping gait no longer scores as a walk.',
-    types: [7],
-    seeds: [1, 2, 3],
-    optimizer: 'cmaes',
-    optimizerSettings: {},
-    simulation: settingsForType(7, { ...ROBUST_TRAINING, alternationWeight: 4 }),
-    evaluations: 3_500,
-  },
-  'walk-balance': {
-    name: 'walk-balance',
-    description:
-      'walk-alternate with the pelvis held by a stable PD (pelvisPd "stable"): the explicit PD\'s damping overshoots the pelvis\'s small inertia each step and chatters between the torque caps.',
-    types: [7],
-    seeds: [1, 2, 3],
-    optimizer: 'cmaes',
-    optimizerSettings: {},
-    simulation: settingsForType(7, { ...ROBUST_TRAINING, alternationWeight: 4, pelvisPd: 'stable' }),
-    evaluations: 3_500,
-  },
-  'walk-balance-wide': {
-    name: 'walk-balance-wide',
-    description: 'walk-balance with twice the CMA-ES population (24 a generation), against the seeds that settle on a fall.',
-    types: [7],
-    seeds: [1, 2, 3],
-    optimizer: 'cmaes',
-    optimizerSettings: { populationSize: 24 },
-    simulation: settingsForType(7, { ...ROBUST_TRAINING, alternationWeight: 4, pelvisPd: 'stable' }),
-    evaluations: 3_500,
-  },
-  'walk-balance-a2': {
-    name: 'walk-balance-a2',
-    description:
-      'walk-balance with half the charge on same-foot touch-downs (alternation weight 2), against the seeds that settle on a fall.',
-    types: [7],
-    seeds: [1, 2, 3],
-    optimizer: 'cmaes',
-    optimizerSettings: {},
-    simulation: settingsForType(7, { ...ROBUST_TRAINING, alternationWeight: 2, pelvisPd: 'stable' }),
-    evaluations: 3_500,
-  },
-  'walk-balance-pushed': {
-    name: 'walk-balance-pushed',
-    description:
-      'walk-balance-a2 pushed at twice as many phases of the gait: two more trials of three staggered 150 N pushes (six trials and the unpushed walk in each evaluation).',
-    types: [7],
-    seeds: [1, 2, 3],
-    optimizer: 'cmaes',
-    optimizerSettings: {},
-    simulation: settingsForType(7, {
-      ...ROBUST_TRAINING,
-      trials: `${ROBUST_TRAINING.trials};push=3.1:150:0.2+5.6:-150:0.2+8.1:150:0.2;push=4.3:-150:0.2+6.8:150:0.2+9.3:-150:0.2`,
+    { ...ROBUST_TRAINING, contact: 'height', actuation: 'force' },
+  ),
+  'walk-grip': balanceSearch(
+    'walk-grip',
+    'walk-robust with the torques reaching Bullet as impulses its solver sees (actuation "impulse": the feet hold where friction allows) and the gait term reading the feet from the contact manifolds.',
+    ROBUST_TRAINING,
+  ),
+  'walk-alternate': balanceSearch(
+    'walk-alternate',
+    'walk-grip with same-foot touch-downs charged: the gait term times (share of touch-downs on the other foot)^4, so a skipping gait no longer scores as a walk.',
+    { ...ROBUST_TRAINING, alternationWeight: 4 },
+  ),
+  'walk-balance': balanceSearch(
+    'walk-balance',
+    'walk-alternate with the pelvis held by a stable PD (pelvisPd "stable"): the explicit PD\'s damping overshoots the pelvis\'s small inertia each step and chatters between the torque caps.',
+    BALANCE_TRAINING,
+  ),
+  'walk-balance-wide': balanceSearch(
+    'walk-balance-wide',
+    'walk-balance with twice the CMA-ES population (24 a generation), against the seeds that settle on a fall.',
+    BALANCE_TRAINING,
+    { populationSize: 24 },
+  ),
+  'walk-balance-a2': balanceSearch(
+    'walk-balance-a2',
+    'walk-balance with half the charge on same-foot touch-downs (alternation weight 2), against the seeds that settle on a fall.',
+    { ...BALANCE_TRAINING, alternationWeight: 2 },
+  ),
+  'walk-balance-pushed': balanceSearch(
+    'walk-balance-pushed',
+    'walk-balance-a2 pushed at twice as many phases of the gait: two more trials of three staggered 150 N pushes (six trials and the unpushed walk in each evaluation).',
+    {
+      ...BALANCE_TRAINING,
       alternationWeight: 2,
-      pelvisPd: 'stable',
-    }),
-    evaluations: 3_500,
-  },
-  'walk-balance-restarts': {
-    name: 'walk-balance-restarts',
-    description:
-      'walk-balance with CMA-ES restarting (IPOP: a new random mean, twice the population) once 40 generations in a row improve the best F by less than 0.005, against the seeds that settle on standing or falling.',
-    types: [7],
-    seeds: [1, 2, 3],
-    optimizer: 'cmaes',
-    optimizerSettings: { stallGenerations: 40, fitnessTolerance: 0.005 },
-    simulation: settingsForType(7, { ...ROBUST_TRAINING, alternationWeight: 4, pelvisPd: 'stable' }),
-    evaluations: 6_000,
-  },
-  'walk-balance-brisk': {
-    name: 'walk-balance-brisk',
-    description: 'walk-balance-restarts with V aiming at 1.0 m/s instead of 0.9 (30 m in 30 s).',
-    types: [7],
-    seeds: [1, 2, 3],
-    optimizer: 'cmaes',
-    optimizerSettings: { stallGenerations: 40, fitnessTolerance: 0.005 },
-    simulation: settingsForType(7, { ...ROBUST_TRAINING, targetSpeed: 1, alternationWeight: 4, pelvisPd: 'stable' }),
-    evaluations: 6_000,
-  },
+      trials: `${ROBUST_TRAINING.trials};push=3.1:150:0.2+5.6:-150:0.2+8.1:150:0.2;push=4.3:-150:0.2+6.8:150:0.2+9.3:-150:0.2`,
+    },
+  ),
+  'walk-balance-restarts': balanceSearch(
+    'walk-balance-restarts',
+    'walk-balance with CMA-ES restarting (IPOP: a new random mean, twice the population) once 40 generations in a row improve the best F by less than 0.005, against the seeds that settle on standing or falling.',
+    BALANCE_TRAINING,
+    QUICK_RESTARTS,
+    6_000,
+  ),
+  'walk-balance-brisk': balanceSearch(
+    'walk-balance-brisk',
+    'walk-balance-restarts with V aiming at 1.0 m/s instead of 0.9 (30 m in 30 s).',
+    { ...BALANCE_TRAINING, targetSpeed: 1 },
+    QUICK_RESTARTS,
+    6_000,
+  ),
   'compare-ga': {
     name: 'compare-ga',
     description: 'GA (thesis settings) on every type under the walk fitness, for the GA / CMA-ES comparison.',

@@ -34,12 +34,13 @@ export type ContactMode = 'height' | 'manifold';
  *  so a foot holds where friction allows; new runs use it. */
 export type ActuationMode = 'force' | 'impulse';
 
-/** How type 7 computes the torque that holds its pelvis upright (docs/MODEL.md §5.3). "explicit":
+/** How type 7 computes the torque that holds its pelvis upright (docs/MODEL.md §8). "explicit":
  *  a PD on the pitch and rate as the step begins; the pelvis, a sphere turning about the hip axis
  *  through its centre, has so little inertia (0.03 kg·m²) that at kd·Δt/I > 2 this overshoots each
  *  step and chatters between the torque caps; every walk made before "stable" uses it. "stable":
- *  the stable PD of Tan, Liu & Turk (2011), the gains applied to the state one step ahead, which the
- *  pelvis's own inertia makes exact here (nothing else turns it); stable for any gains and step. */
+ *  the gains applied to the state at the step's end, solved with the pelvis's own inertia (nothing
+ *  else turns it; after Tan, Liu & Turk's stable PD, 2011); stable for any gains and step
+ *  (pelvisPdTorque). */
 export type PelvisPdMode = 'explicit' | 'stable';
 
 /** A horizontal push on the pelvis centre: `force` N along +Z (forward; negative pushes back) from
