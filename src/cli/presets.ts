@@ -68,18 +68,14 @@ runMain('presets', async () => {
   const out = args.out ?? 'public/presets.json';
   const ammo = await loadAmmoNode();
   const before: Preset[] = existsSync(out) ? (JSON.parse(readFileSync(out, 'utf8')) as Preset[]) : [];
-  const presets: Preset[] = [];
-  const opening = new Set<Preset>();
-  for (const source of SOURCES) {
-    const from = presets.length;
+  /** A source's presets: the best walker of each type of its runs here, else those it has in the file. */
+  const presetsOf = (source: (typeof SOURCES)[number]): Preset[] => {
     const directory = join(runsDirectory, source.config);
     if (!existsSync(directory)) {
       const kept = before.filter((p) => p.name === source.name(p.type));
-      presets.push(...kept);
-      if (source.opensThePage) for (const p of kept) opening.add(p);
       if (kept.length > 0)
         process.stdout.write(`${source.config}: no runs in ${runsDirectory}; kept its ${kept.length} preset(s)\n`);
-      continue;
+      return kept;
     }
     const runs = readdirSync(directory)
       .filter((f) => /^type\d+-seed\d+\.json$/.test(f))
@@ -91,8 +87,14 @@ runMain('presets', async () => {
       const kept = byType.get(run.settings.type);
       if (!kept || rank(preset) > rank(kept)) byType.set(run.settings.type, preset);
     }
-    presets.push(...[...byType.values()].sort((a, b) => a.type - b.type));
-    if (source.opensThePage) for (const p of presets.slice(from)) opening.add(p);
+    return [...byType.values()].sort((a, b) => a.type - b.type);
+  };
+  const presets: Preset[] = [];
+  const opening = new Set<Preset>();
+  for (const source of SOURCES) {
+    const found = presetsOf(source);
+    presets.push(...found);
+    if (source.opensThePage) for (const p of found) opening.add(p);
   }
   // The best walker first, after the one the page opens on.
   presets.sort((a, b) => Number(opening.has(b)) - Number(opening.has(a)) || rank(b) - rank(a));
