@@ -47,6 +47,7 @@ const SHORT_KEYS: Partial<Record<keyof SimulationSettings, string>> = {
   actuation: 'ac',
   alternationWeight: 'aw',
   pelvisPd: 'pp',
+  trialScore: 'ts',
 };
 
 /** Settings every v1 link carries; the others were added later and default when absent. */

@@ -26,7 +26,10 @@ const HELP: Partial<Record<SettingName, { help: string; value?: string }>> = {
   knee: { help: 'thesis (free, −π..π) or anatomical (flexion only)', value: 'MODE' },
   stopAtFall: { help: 'end an evaluation at the first fall' },
   gaitReward: { help: 'multiply F by the gait term' },
-  limits: { help: 'how the joint limits are held: motor or speculative', value: 'MODE' },
+  limits: {
+    help: 'how the joint limits are held: motor, speculative (armed every step) or near (armed near them)',
+    value: 'MODE',
+  },
   pelvis: { help: "locked (the thesis's) or free (turns in pitch)", value: 'MODE' },
   contact: {
     help: "how the gait reads foot contact and slip: height (foot within mm of the ground) or manifold (Bullet's contact points)",
@@ -48,7 +51,11 @@ const HELP: Partial<Record<SettingName, { help: string; value?: string }>> = {
     help: "the gait term's weight a on alternation, (share of touch-downs on the other foot)^a",
     value: 'A',
   },
-  trials: { help: "more trials per evaluation (F their mean), 'push=T:F:D+…,slope=DEG;…'", value: 'LIST' },
+  trials: { help: "more trials per evaluation, 'push=T:F:D+…,slope=DEG;…'", value: 'LIST' },
+  trialScore: {
+    help: "how F combines the evaluation's and its trials': mean, worst (the least), or mean-worst (the mean of the two)",
+    value: 'MODE',
+  },
 };
 
 /** Settings that a type's entry may set for its new walks and runs. */

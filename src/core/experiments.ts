@@ -23,8 +23,11 @@ const ALL_TYPES: IndividualType[] = [1, 2, 3, 4, 5, 6];
 
 /** Type 7's robust training (walk-robust and the searches after it): 10 s evaluations that stop at
  *  a fall, the gait term, V aiming at 0.9 m/s, and four trials besides — pushed three times forward
- *  and back at two sets of staggered times, and on ±5°. */
+ *  and back at two sets of staggered times, and on ±5°. Speculative limits armed every step and the
+ *  explicit pelvis PD, as their runs were made (before "near" and the stable PD were new runs'). */
 const ROBUST_TRAINING = {
+  limits: 'speculative',
+  pelvisPd: 'explicit',
   stopAtFall: true,
   gaitReward: true,
   seconds: 10,
@@ -95,8 +98,8 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     optimizer: 'ga',
     optimizerSettings: {},
     // Types 1–5 share one simulation default in the type table, so the first stands for all.
-    // As its runs were made: torques as forces (the actuation setting came after them).
-    simulation: settingsForType(1, { actuation: 'force' }),
+    // As its runs were made: torques as forces, limits armed every step (the settings came after them).
+    simulation: settingsForType(1, { actuation: 'force', limits: 'speculative' }),
     evaluations: 49_001,
   },
   walk: {
@@ -149,7 +152,15 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     optimizer: 'cmaes',
     optimizerSettings: {},
     // Found with contact read by height (before the manifolds): kept so, so that its runs reproduce.
-    simulation: settingsForType(7, { stopAtFall: true, gaitReward: true, seconds: 10, contact: 'height', actuation: 'force' }),
+    simulation: settingsForType(7, {
+      stopAtFall: true,
+      gaitReward: true,
+      seconds: 10,
+      contact: 'height',
+      actuation: 'force',
+      limits: 'speculative',
+      pelvisPd: 'explicit',
+    }),
     evaluations: 6_000,
   },
   'walk-robust': balanceSearch(
@@ -205,6 +216,20 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     'walk-balance-brisk',
     'walk-balance-restarts with V aiming at 1.0 m/s instead of 0.9 (30 m in 30 s).',
     { ...BALANCE_TRAINING, targetSpeed: 1 },
+    QUICK_RESTARTS,
+    6_000,
+  ),
+  'walk-balance-worst': balanceSearch(
+    'walk-balance-worst',
+    'walk-balance-restarts with F the worst of the evaluation\'s and its trials\' (trialScore "worst") instead of their mean, which let a genome give up the +5° trial (fall at once) and keep four fifths of its F.',
+    { ...BALANCE_TRAINING, trialScore: 'worst' },
+    QUICK_RESTARTS,
+    6_000,
+  ),
+  'walk-balance-mean-worst': balanceSearch(
+    'walk-balance-mean-worst',
+    'walk-balance-worst with F the mean of the trials\' mean and their worst (trialScore "mean-worst"): giving up a trial still costs more than half of F, but genomes that all fall early are told apart by the mean, where the worst alone left them at F ≈ 0.003 and restarted them.',
+    { ...BALANCE_TRAINING, trialScore: 'mean-worst' },
     QUICK_RESTARTS,
     6_000,
   ),

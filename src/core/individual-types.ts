@@ -99,8 +99,9 @@ export const INDIVIDUAL_TYPE_TABLE: Readonly<Record<IndividualType, IndividualTy
     hasStartFunction: false,
     genes: BALANCE_GENES,
     optimizer: 'cmaes',
-    // Made for a pelvis that turns, internal torques and knees that bend one way.
-    simulation: { dt: 1 / 120, pelvis: 'free', torqueMode: 'joint', knee: 'anatomical' },
+    // Made for a pelvis that turns, internal torques and knees that bend one way; the pelvis held by
+    // the stable PD, which does not chatter at the dampings the genes allow (docs/MODEL.md §8).
+    simulation: { dt: 1 / 120, pelvis: 'free', torqueMode: 'joint', knee: 'anatomical', pelvisPd: 'stable' },
     createController: (genes, settings) => {
       const controller = createBalanceController(decodeBalance(genes), settings.pelvisPd);
       return Object.assign(controller, { retune: (next: readonly number[]) => controller.setParams(decodeBalance(next)) });

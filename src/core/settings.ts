@@ -9,8 +9,11 @@ export type KneeMode = 'thesis' | 'anatomical';
  *  predicted to pass its limit, and a step that may reach a limit is split in three (the first
  *  method; every run, link and preset made before "speculative" uses it). "speculative": each step,
  *  each limited joint's nearer limit is armed ahead of time as a one-sided bound on its rate, so it
- *  lands on the limit and never pulls towards it; only steps where a joint moves fast are split. */
-export type LimitMode = 'motor' | 'speculative';
+ *  lands on the limit and never pulls towards it; only steps where a joint moves fast are split
+ *  (every run, link and preset made before "near"). "near": the same bound, armed only in a step
+ *  in which the joint may reach its limit, and a step split only when such a joint moves fast; new
+ *  runs use it (the solver then carries no limit rows far from the limits). */
+export type LimitMode = 'motor' | 'speculative' | 'near';
 
 /** "locked": the thesis's pelvis, which cannot rotate (an external torque holds it upright).
  *  "free": the pelvis turns freely in pitch and the whole humanoid moves in its sagittal plane
@@ -42,6 +45,13 @@ export type ActuationMode = 'force' | 'impulse';
  *  else turns it; after Tan, Liu & Turk's stable PD, 2011); stable for any gains and step
  *  (pelvisPdTorque). */
 export type PelvisPdMode = 'explicit' | 'stable';
+
+/** How an evaluation's F is made from its own and its trials' (docs/MODEL.md §6). "mean": their
+ *  mean, so a genome may give up one trial (fall at once on a slope) and keep most of its F; every
+ *  run, link and preset made before the setting uses it. "worst": the least of them, so the walker
+ *  must do well in every trial. "mean-worst": the mean of those two, so a walker giving up one trial
+ *  loses more than half its F, while genomes that all fall early are still told apart by the mean. */
+export type TrialScoreMode = 'mean' | 'worst' | 'mean-worst';
 
 /** A horizontal push on the pelvis centre: `force` N along +Z (forward; negative pushes back) from
  *  `time` s for `duration` s. */
@@ -112,9 +122,11 @@ export interface SimulationSettings {
    *  otherwise: a same-foot touch-down then costs nothing). */
   alternationWeight: number;
   /** Further trials of each evaluation, ";"-separated, each "push=T:F:D+T:F:D…,slope=DEG" (either
-   *  part may be left out); "" for none. F is the mean of the evaluation's F and each trial's; what
+   *  part may be left out); "" for none. F combines the evaluation's F and each trial's (trialScore); what
    *  else it reports is the evaluation's own (docs/MODEL.md §6). */
   trials: string;
+  /** How F combines the evaluation's own and its trials': their mean, their worst, or the mean of those two. */
+  trialScore: TrialScoreMode;
 }
 
 /** The thesis's configuration, and what any setting missing from a link, file or saved run means:
@@ -139,16 +151,17 @@ export const DEFAULT_SETTINGS: Readonly<SimulationSettings> = Object.freeze({
   slipWeight: FITNESS.slipWeight,
   alternationWeight: FITNESS.alternationWeight,
   trials: '',
+  trialScore: 'mean',
 });
 
 /** What every new walk and run takes over DEFAULT_SETTINGS, whatever its type. */
 export const NEW_RUN_SETTINGS: Readonly<Partial<SimulationSettings>> = Object.freeze({
-  limits: 'speculative',
+  limits: 'near',
   contact: 'manifold',
   actuation: 'impulse',
 });
 
-/** Settings for a new run of `type`: speculative limits and contact from the manifolds, the type's
+/** Settings for a new run of `type`: limits armed near them, contact from the manifolds, the type's
  *  own defaults (its step; for types 1–5 the height contact, for type 7 a free pelvis with internal
  *  torques and anatomical knees), the thesis's values for the rest, then `partial`. */
 export function settingsForType(
@@ -166,11 +179,12 @@ const CHOICES = {
   torqueMode: ['segment', 'joint'],
   phaseMode: ['seed', 'half-period'],
   knee: ['thesis', 'anatomical'],
-  limits: ['motor', 'speculative'],
+  limits: ['motor', 'speculative', 'near'],
   pelvis: ['locked', 'free'],
   contact: ['height', 'manifold'],
   actuation: ['force', 'impulse'],
   pelvisPd: ['explicit', 'stable'],
+  trialScore: ['mean', 'worst', 'mean-worst'],
 } as const;
 
 /** Fills defaults and checks every field; throws SettingsError with a one-line message. */
@@ -208,6 +222,7 @@ export function resolveSettings(partial: Partial<Record<keyof SimulationSettings
     slipWeight: numberIn(merged.slipWeight, 'slipWeight', SLIP_WEIGHT_RANGE, 'a number'),
     alternationWeight: numberIn(merged.alternationWeight, 'alternationWeight', ALTERNATION_WEIGHT_RANGE, 'a number'),
     trials: trialsText(merged.trials),
+    trialScore: choice(merged.trialScore, 'trialScore', CHOICES.trialScore),
   };
 }
 

@@ -104,6 +104,8 @@ interface LimitedJoint {
   velocity: number;
   acceleration: number;
   time: number;
+  /** With limits "near": whether its limit is armed for the coming (sub)step. */
+  armed: boolean;
 }
 
 interface Segment {
@@ -288,19 +290,20 @@ export class HumanoidWorld {
   // Motor guard: every limited joint is read as the step begins, the step is split in LIMIT_SUBSTEPS
   // when one may reach a limit, and before each substep the guard predicts and brakes. Speculative:
   // the step is split when a joint moves fast, and before each substep each limited joint's nearer
-  // limit is armed as a bound on its rate (see armSpeculativeLimit).
+  // limit is armed as a bound on its rate (see armSpeculativeLimit). Near: as speculative, for the
+  // joints that may reach a limit within the step only; the others keep Bullet's plain limit, which
+  // adds no row to the solver while the joint is inside it.
 
   /** Reads the limited joints, as a step begins; returns the substeps this humanoid wants. */
   substepsWanted(): number {
     const dt = this.options.dt;
     const heap = this.ammo.HEAPF32;
-    const speculative = this.options.limits === 'speculative';
+    const mode = this.options.limits;
     let split = false;
     for (const joint of this.limited) {
       this.read(heap, joint);
-      split ||= speculative
-        ? Math.abs(joint.velocity) * dt + Math.abs(joint.acceleration) * dt * dt > FAST_STEP
-        : nearLimit(joint, dt);
+      if (mode === 'motor') split ||= nearLimit(joint, dt);
+      else if (mode === 'speculative' || this.mayReachLimit(joint, dt)) split ||= fastStep(joint, dt);
     }
     return split ? LIMIT_SUBSTEPS : 1;
   }
@@ -310,6 +313,15 @@ export class HumanoidWorld {
     this.applyActuatorTorques(subDt);
     if (this.options.limits === 'speculative') {
       for (const joint of this.limited) armSpeculativeLimit(joint);
+      return;
+    }
+    if (this.options.limits === 'near') {
+      for (const joint of this.limited) {
+        const near = this.mayReachLimit(joint, subDt);
+        if (near) armSpeculativeLimit(joint);
+        else if (joint.armed) joint.hinge.setLimit(joint.low, joint.high, LIMIT_SOFTNESS, LIMIT_BIAS, LIMIT_RELAXATION);
+        joint.armed = near;
+      }
       return;
     }
     for (const joint of this.limited) {
@@ -323,20 +335,19 @@ export class HumanoidWorld {
   afterSubstep(k: number, substeps: number, subDt: number): void {
     this.stateVersion++;
     this.elapsed += subDt;
-    if (this.options.limits === 'speculative' && k + 1 < substeps)
+    if (this.options.limits !== 'motor' && k + 1 < substeps)
       for (const joint of this.limited) this.read(this.ammo.HEAPF32, joint);
   }
 
   /** The actuators' torques for the coming (sub)step of `dt` s. */
   private applyActuatorTorques(dt: number): void {
-    const tq = this.torques;
-    const joint = this.options.torqueMode === 'joint';
-    this.torque(this.leftThigh.body, tq.leftThigh - (joint ? tq.leftShin : 0), dt);
-    this.torque(this.rightThigh.body, tq.rightThigh - (joint ? tq.rightShin : 0), dt);
-    this.torque(this.leftShin.body, tq.leftShin, dt);
-    this.torque(this.rightShin.body, tq.rightShin, dt);
+    this.torque(this.leftThigh.body, this.actuatorTorqueOn(this.leftThigh), dt);
+    this.torque(this.rightThigh.body, this.actuatorTorqueOn(this.rightThigh), dt);
+    this.torque(this.leftShin.body, this.actuatorTorqueOn(this.leftShin), dt);
+    this.torque(this.rightShin.body, this.actuatorTorqueOn(this.rightShin), dt);
     // The hips' reaction on the pelvis; a locked pelvis cannot turn, so it is left out there.
-    if (joint && this.options.pelvis === 'free') this.torque(this.pelvis.body, -(tq.leftThigh + tq.rightThigh), dt);
+    if (this.options.torqueMode === 'joint' && this.options.pelvis === 'free')
+      this.torque(this.pelvis.body, this.actuatorTorqueOn(this.pelvis), dt);
     for (const push of this.pushList) {
       // A (sub)step that starts within the push feels it for its whole length.
       if (this.elapsed >= push.time - 1e-9 && this.elapsed < push.time + push.duration - 1e-9) {
@@ -344,6 +355,31 @@ export class HumanoidWorld {
         this.pelvis.body.applyCentralForce(this.scratch);
       }
     }
+  }
+
+  /** The actuators' net torque on a segment, N·m about the pitch axis: its own actuator's, less
+   *  (in joint mode) the reaction of its child's; the pelvis only feels the hips' reaction. */
+  private actuatorTorqueOn(segment: Segment): number {
+    const tq = this.torques;
+    const joint = this.options.torqueMode === 'joint';
+    if (segment === this.leftThigh) return tq.leftThigh - (joint ? tq.leftShin : 0);
+    if (segment === this.rightThigh) return tq.rightThigh - (joint ? tq.rightShin : 0);
+    if (segment === this.leftShin) return tq.leftShin;
+    if (segment === this.rightShin) return tq.rightShin;
+    return joint ? -(tq.leftThigh + tq.rightThigh) : 0;
+  }
+
+  /** Could the joint reach a limit within this step, with a margin? Its rate, and the larger of its
+   *  observed acceleration and the one the actuators' torques give it: the child's about the joint
+   *  and the parent's about its own centre (a free pelvis has so little inertia that its turn
+   *  dominates the hips'; a locked one cannot turn). */
+  private mayReachLimit(joint: LimitedJoint, dt: number): boolean {
+    const { parent, child } = joint;
+    const driven =
+      Math.abs(this.actuatorTorqueOn(child)) / joint.inertia +
+      (parent.pitchInertia > 0 ? Math.abs(this.actuatorTorqueOn(parent)) / parent.pitchInertia : 0);
+    const reach = Math.abs(joint.velocity) * dt + Math.max(Math.abs(joint.acceleration), driven) * dt * dt + LIMIT_SUBSTEP_MARGIN;
+    return joint.angle + reach > joint.high || joint.angle - reach < joint.low;
   }
 
   /** Simulated time, s (the substeps' sum). */
@@ -657,7 +693,19 @@ export class HumanoidWorld {
     inertia: number,
     torque: keyof SegmentTorques,
   ): void {
-    this.limited.push({ hinge, parent, child, ...limits, inertia, torque, angle: 0, velocity: 0, acceleration: 0, time: 0 });
+    this.limited.push({
+      hinge,
+      parent,
+      child,
+      ...limits,
+      inertia,
+      torque,
+      angle: 0,
+      velocity: 0,
+      acceleration: 0,
+      time: 0,
+      armed: false,
+    });
   }
 
   /** Reads a limited joint's angle and rate, and its acceleration since the last reading. */
@@ -732,6 +780,11 @@ export function createWorld(A: Ammo, owner: AmmoOwner): InstanceType<Ammo['btDis
 function nearLimit(joint: LimitedJoint, dt: number): boolean {
   const reach = Math.abs(joint.velocity) * dt + Math.abs(joint.acceleration) * dt * dt + LIMIT_SUBSTEP_MARGIN;
   return joint.angle + reach > joint.high || joint.angle - reach < joint.low;
+}
+
+/** Could the joint move more than FAST_STEP within this step? Then speculative limits split it. */
+function fastStep(joint: LimitedJoint, dt: number): boolean {
+  return Math.abs(joint.velocity) * dt + Math.abs(joint.acceleration) * dt * dt > FAST_STEP;
 }
 
 /** Bullet turns a limit on only once the joint is past it, so a fast joint overshoots by about one

@@ -32,12 +32,13 @@ export interface SimulationResult {
   trace?: TraceSample[];
   /** Frames of POSE_BODIES × POSE_STRIDE floats; frame k is at time k·posesEvery·dt. */
   poses?: Float32Array;
-  /** With `trials`: each trial's F, in order (the evaluation's own F is the first term of the mean). */
+  /** With `trials`: each trial's F, in order (the evaluation's own F is combined with them). */
   trialFitness?: number[];
 }
 
-/** Runs one evaluation, and its trials if the settings have any (F is then the mean of the
- *  evaluation's F and theirs; the rest is the evaluation's own). Genes and settings must be valid
+/** Runs one evaluation, and its trials if the settings have any (F is then the mean, the least, or
+ *  the mean of those two, of the evaluation's F and theirs, as `trialScore` says; the rest is the
+ *  evaluation's own). Genes and settings must be valid
  *  (see validateGenes, resolveSettings). */
 export function simulate(
   ammo: AmmoModule,
@@ -52,7 +53,9 @@ export function simulate(
     (trial) => simulateOnce(ammo, type, genes, { ...settings, ...trial, trials: '' }, {}).fitness,
   );
   result.trialFitness = trialFitness;
-  result.fitness = trialFitness.reduce((sum, f) => sum + f, result.fitness) / (trialFitness.length + 1);
+  const mean = trialFitness.reduce((sum, f) => sum + f, result.fitness) / (trialFitness.length + 1);
+  const worst = Math.min(result.fitness, ...trialFitness);
+  result.fitness = settings.trialScore === 'mean' ? mean : settings.trialScore === 'worst' ? worst : (mean + worst) / 2;
   return result;
 }
 

@@ -66,7 +66,7 @@ describe('share links', () => {
   it('are compact and readable', () => {
     const link = encodeShareLink(walkOf(1));
     expect(link).toMatch(
-      /^v1\/t=1\/s=4\/dt=0\.008333333333333333\/it=10\/tq=segment\/ph=seed\/kn=thesis\/fall=0\/gr=0\/lim=motor\/pv=locked\/push=\/sl=0\/vt=0\.7\/tr=\/ct=height\/sw=1\/ac=force\/aw=0\/pp=explicit\/g=/,
+      /^v1\/t=1\/s=4\/dt=0\.008333333333333333\/it=10\/tq=segment\/ph=seed\/kn=thesis\/fall=0\/gr=0\/lim=motor\/pv=locked\/push=\/sl=0\/vt=0\.7\/tr=\/ct=height\/sw=1\/ac=force\/aw=0\/pp=explicit\/ts=mean\/g=/,
     );
     expect(link.length).toBeLessThan(400);
   });
@@ -131,6 +131,16 @@ describe('share links', () => {
       newer: { pelvisPd: 'stable' },
       written: 'pp=stable',
       bad: 'pp=wobbly',
+    },
+    {
+      name: 'made before the trial score replay with the mean of the trials; the worst goes into the link and back',
+      setting: 'trialScore',
+      type: 7,
+      old: 'ts=mean',
+      made: 'mean',
+      newer: { trialScore: 'worst' },
+      written: 'ts=worst',
+      bad: 'ts=best',
     },
     {
       name: 'made before the actuation setting replay with torques as forces; new ones carry impulses',

@@ -12,11 +12,11 @@ describe('settings', () => {
     expect(DEFAULT_SETTINGS.dt).toBe(1 / 120);
   });
 
-  it("give a new run its type's default step and speculative limits, unless told otherwise", () => {
+  it("give a new run its type's default step and limits armed near them, unless told otherwise", () => {
     for (const type of INDIVIDUAL_TYPES) {
       const settings = settingsForType(type);
       expect(settings.dt).toBe(typeInfo(type).simulation.dt);
-      expect(settings.limits).toBe('speculative');
+      expect(settings.limits).toBe('near');
       // The thesis's types keep the height contact: nothing of theirs reads the manifolds.
       expect(settings.contact).toBe(type <= 5 ? 'height' : 'manifold');
     }
@@ -26,7 +26,7 @@ describe('settings', () => {
 
   it('reject an unknown limit mode with a one-line message', () => {
     expect(() => resolveSettings({ limits: 'soft' })).toThrow(SettingsError);
-    expect(() => resolveSettings({ limits: 'soft' })).toThrow("limits must be one of motor, speculative, got 'soft'");
+    expect(() => resolveSettings({ limits: 'soft' })).toThrow("limits must be one of motor, speculative, near, got 'soft'");
   });
 
   it('reject an unknown contact mode with a one-line message', () => {

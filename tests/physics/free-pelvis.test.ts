@@ -3,7 +3,7 @@ import { BALANCE_TORQUE_LIMIT } from '../../src/core/controllers/balance.ts';
 import { randomGenes, typeInfo } from '../../src/core/genome.ts';
 import { createWalkerController } from '../../src/core/genome.ts';
 import { Random } from '../../src/core/random.ts';
-import { resolveSettings, settingsForType } from '../../src/core/settings.ts';
+import { resolveSettings, settingsForType, type LimitMode } from '../../src/core/settings.ts';
 import type { AmmoModule } from '../../src/physics/ammo.ts';
 import { HumanoidWorld } from '../../src/physics/humanoid.ts';
 import { simulate } from '../../src/physics/simulate.ts';
@@ -18,8 +18,8 @@ describe('a free pelvis with internal torques', () => {
   /** Runs `type`'s controller on a random genome in the air without gravity, the humanoid set
    *  turning at 1.5 rad/s; returns the worst relative change of its angular momentum in pitch per
    *  second, the final change (kg·m²/s) and the torques' net impulse on the body (N·m·s). */
-  function spinInTheAir(type: 3 | 5 | 6, torqueMode: 'joint' | 'segment', dt: number) {
-    const settings = settingsForType(type, { pelvis: 'free', torqueMode, knee: 'anatomical', seconds: 2, dt });
+  function spinInTheAir(type: 3 | 5 | 6, torqueMode: 'joint' | 'segment', dt: number, limits: LimitMode = 'near') {
+    const settings = settingsForType(type, { pelvis: 'free', torqueMode, knee: 'anatomical', seconds: 2, dt, limits });
     const controller = createWalkerController(type, randomGenes(type, new Random(11 + type)), settings);
     const world = new HumanoidWorld(ammo, { ...settings, gravity: 0, ground: false });
     try {
@@ -50,18 +50,25 @@ describe('a free pelvis with internal torques', () => {
   // Without gravity and ground only the actuators and the joints act. Internal torques cannot
   // change the total angular momentum; what changes is Bullet's integration error (its joints
   // drift apart by O(dt²) a step, and impulses at pivots that no longer coincide make a small net
-  // torque): measured 2e-3–1e-2 per second at the default step and 1e-4–4e-3 at 1/1000 s (README "Free
-  // pelvis"; the issue's 1e-6 is not reached in Bullet's float32 joints).
-  it('conserves the angular momentum in pitch under internal torques, to the integrator error, which shrinks with dt', () => {
-    for (const type of [3, 5, 6] as const) {
-      const coarse = spinInTheAir(type, 'joint', settingsForType(type).dt);
-      const fine = spinInTheAir(type, 'joint', 1 / 1000);
-      expect(coarse.swing).toBeGreaterThan(0.1);
-      expect(coarse.perSecond).toBeLessThan(3e-2);
-      expect(fine.perSecond).toBeLessThan(1e-2);
-      expect(fine.perSecond).toBeLessThan(coarse.perSecond);
-    }
-  });
+  // torque): measured 1.4e-2–2.0e-2 per second at the default step with speculative limits, whose
+  // split fast steps integrate those finer, 2.0e-2–7.3e-2 with limits armed near them, which split
+  // only near a limit, and 1e-4–4e-3 at 1/1000 s (README "Free pelvis"; the issue's 1e-6 is not
+  // reached in Bullet's float32 joints).
+  for (const [limits, bound] of [
+    ['speculative', 3e-2],
+    ['near', 1e-1],
+  ] as const) {
+    it(`conserves the angular momentum in pitch under internal torques, to the integrator error, which shrinks with dt (${limits} limits)`, () => {
+      for (const type of [3, 5, 6] as const) {
+        const coarse = spinInTheAir(type, 'joint', settingsForType(type).dt, limits);
+        const fine = spinInTheAir(type, 'joint', 1 / 1000, limits);
+        expect(coarse.swing).toBeGreaterThan(0.1);
+        expect(coarse.perSecond).toBeLessThan(bound);
+        expect(fine.perSecond).toBeLessThan(1e-2);
+        expect(fine.perSecond).toBeLessThan(coarse.perSecond);
+      }
+    });
+  }
 
   it('changes it by exactly the net torque impulse when the torques are external (segment mode)', () => {
     for (const type of [3, 6] as const) {

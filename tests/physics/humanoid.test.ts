@@ -4,7 +4,13 @@ import { createWalkerController, randomGenes, typeInfo } from '../../src/core/ge
 import { gaitFromTrace } from '../../src/core/diagnostics.ts';
 import { fitnessFromTrace } from '../../src/core/fitness.ts';
 import { Random } from '../../src/core/random.ts';
-import { DEFAULT_SETTINGS, resolveSettings, settingsForType, type SimulationSettings } from '../../src/core/settings.ts';
+import {
+  DEFAULT_SETTINGS,
+  resolveSettings,
+  settingsForType,
+  type LimitMode,
+  type SimulationSettings,
+} from '../../src/core/settings.ts';
 import { INDIVIDUAL_TYPES, THESIS_TYPES, type IndividualType, type SegmentTorques } from '../../src/core/types.ts';
 import type { AmmoModule } from '../../src/physics/ammo.ts';
 import { HumanoidWorld } from '../../src/physics/humanoid.ts';
@@ -151,20 +157,21 @@ describe('joint limits', () => {
   }
 
   for (const knee of ['thesis', 'anatomical'] as const) {
-    it(`hold with speculative limits at each type's default step, random genomes at the largest torques (${knee} knee)`, () => {
-      const worst = worstOverruns((type) => {
-        const settings = settingsForType(type, { knee });
-        expect(settings.limits).toBe('speculative');
-        expect(settings.dt).toBe(typeInfo(type).simulation.dt);
-        return settings;
-      }, new Random(2025));
-      expect(worst.hip).toBeLessThan(HIP_TOLERANCE);
-      expect(worst.hipFallen).toBeLessThan(HIP_TOLERANCE_FALLEN);
-      expect(worst.ankle).toBeLessThan(ANKLE_TOLERANCE);
-      // 0.18 rad measured at these extremes (README "Joint limits"): the price of splitting only
-      // steps that move more than 0.2 rad, 4 % of them.
-      if (knee === 'anatomical') expect(worst.knee).toBeLessThan(0.25);
-    });
+    for (const limits of ['speculative', 'near'] as const) {
+      it(`hold with ${limits} limits at each type's default step, random genomes at the largest torques (${knee} knee)`, () => {
+        const worst = worstOverruns((type) => {
+          const settings = settingsForType(type, { knee, limits });
+          expect(settings.dt).toBe(typeInfo(type).simulation.dt);
+          return settings;
+        }, new Random(2025));
+        expect(worst.hip).toBeLessThan(HIP_TOLERANCE);
+        expect(worst.hipFallen).toBeLessThan(HIP_TOLERANCE_FALLEN);
+        expect(worst.ankle).toBeLessThan(ANKLE_TOLERANCE);
+        // 0.18 rad measured at these extremes (README "Joint limits"): the price of splitting only
+        // steps that move more than 0.2 rad, 4 % of them.
+        if (knee === 'anatomical') expect(worst.knee).toBeLessThan(0.25);
+      });
+    }
 
     it(`hold with the motor guard at 1/120 s over whole evaluations of random genomes of every type at the largest torques (${knee} knee)`, () => {
       const settings = resolveSettings({ knee });
@@ -204,12 +211,35 @@ describe('speculative limits', () => {
     // Far from the limits an armed limit is a bound that does not bind: gentle torques give the
     // same motion as with the motor guard (which is off there) to within float32 solver noise.
     const gentle = { leftThigh: 5, rightThigh: -5, leftShin: 0, rightShin: 0 };
-    const hipsWith = (limits: 'motor' | 'speculative') =>
-      run(gentle, 0.2, resolveSettings({ limits })).samples.map((s) => s.joints.leftHip);
+    const hipsWith = (limits: LimitMode) => run(gentle, 0.2, resolveSettings({ limits })).samples.map((s) => s.joints.leftHip);
     const motor = hipsWith('motor');
     const speculative = hipsWith('speculative');
     expect(Math.max(...motor.map(Math.abs))).toBeLessThan(0.5);
     motor.forEach((h, i) => expect(Math.abs(speculative[i]! - h)).toBeLessThan(1e-4));
+    // Armed only near the limits, there is nothing armed here: the motion is the motor guard's
+    // (which is off here too), bit for bit.
+    expect(hipsWith('near')).toEqual(motor);
+  });
+
+  it('armed near the limits only, land a joint driven hard into its limit on the limit, from either side', () => {
+    for (const torque of [200, -200]) {
+      const world = new HumanoidWorld(ammo, settingsForType(3, { seconds: 1, limits: 'near' }));
+      try {
+        const sample = world.emptySample();
+        const hips: number[] = [];
+        for (let k = 0; k < 60; k++) {
+          world.applyTorques({ ...ZERO, leftThigh: torque });
+          world.step();
+          world.sample(sample, 0);
+          hips.push(sample.joints.leftHip);
+        }
+        const limit = Math.sign(torque) * JOINT_LIMITS.hip.high;
+        expect(Math.max(...hips.map((h) => Math.sign(torque) * (h - limit)))).toBeLessThan(1e-3);
+        expect(Math.abs(hips.at(-1)! - limit)).toBeLessThan(1e-3);
+      } finally {
+        world.destroy();
+      }
+    }
   });
 });
 

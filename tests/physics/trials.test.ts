@@ -50,9 +50,11 @@ describe('trials', () => {
     );
     expect(() => resolveSettings({ alternationWeight: 'often' })).toThrow(/alternationWeight/);
     expect(resolveSettings({}).alternationWeight).toBe(0);
+    expect(resolveSettings({}).trialScore).toBe('mean');
+    expect(() => resolveSettings({ trialScore: 'best' })).toThrow(/trialScore/);
   });
 
-  it("give F as the mean of the evaluation's F and each trial's, run as evaluations of their own", () => {
+  it("give F as the mean (or the least) of the evaluation's F and each trial's, run as evaluations of their own", () => {
     const settings = settingsForType(7, { seconds: 3 });
     const genes = randomGenes(7, new Random(4));
     const trials = 'push=1:300:0.2;slope=-5,push=1.5:-200:0.3';
@@ -62,6 +64,13 @@ describe('trials', () => {
     const downhill = simulate(ammo, 7, genes, { ...settings, slope: -5, pushes: '1.5:-200:0.3' });
     expect(withTrials.trialFitness).toEqual([pushed.fitness, downhill.fitness]);
     expect(withTrials.fitness).toBe((alone.fitness + pushed.fitness + downhill.fitness) / 3);
+    // With trialScore "worst", F is the least of the three, and nothing else changes.
+    const worst = simulate(ammo, 7, genes, { ...settings, trials, trialScore: 'worst' });
+    expect(worst.fitness).toBe(Math.min(alone.fitness, pushed.fitness, downhill.fitness));
+    expect(worst.trialFitness).toEqual(withTrials.trialFitness);
+    expect(worst.diagnostics).toEqual(alone.diagnostics);
+    const blend = simulate(ammo, 7, genes, { ...settings, trials, trialScore: 'mean-worst' });
+    expect(blend.fitness).toBe((withTrials.fitness + worst.fitness) / 2);
     // Everything else is the evaluation's own.
     expect(withTrials.diagnostics).toEqual(alone.diagnostics);
     expect(withTrials.modules).toEqual(alone.modules);

@@ -80,6 +80,7 @@ function runFile(
         slipWeight: 1,
         alternationWeight: 0,
         trials: '',
+        trialScore: 'mean',
       },
       workers: 2,
     },
