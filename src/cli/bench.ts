@@ -2,9 +2,10 @@
 // Speed figures (medians of several repeats; the machine is shared and noisy, so read ratios):
 // single-thread evaluations/s and µs per physics step per type at its default step, in CPU time,
 // beside a bare ammo.js loop of the same world (bare · project · bare in each repeat), driven by
-// sines and by the evaluations' own torques, the cost of reading the contact manifolds, the worst
-// joint-limit overrun, the cost of building and freeing one world, evaluations/s with 1 worker and
-// with all workers with the parallel efficiency, and the wall time of a thesis-sized run.
+// sines and by the evaluations' own torques, the cost of reading the contact manifolds, the saving
+// of arming the limits only near them, the worst joint-limit overrun, the cost of building and
+// freeing one world, evaluations/s with 1 worker and with all workers with the parallel efficiency,
+// and the wall time of a thesis-sized run.
 import { FALL_HEIGHT_FRACTION, JOINT_LIMITS } from '../core/constants.ts';
 import { randomGenes, typeInfo } from '../core/genome.ts';
 import { Random } from '../core/random.ts';
@@ -148,41 +149,58 @@ runMain('bench', async () => {
     );
   }
 
-  // Contact from the manifolds (docs/MODEL.md §6.1): each genome with contact "height" and then
-  // "manifold" (the other order in every other repeat), so that the machine's load falls on both alike,
-  // timed in this process's CPU time (other processes' load moves it less than the wall clock); the
-  // cost is the median over repeats of the ratio of their sums.
-  const contact: Record<string, { heightMs: number; manifoldMs: number; cost: number }> = {};
-  for (const type of INDIVIDUAL_TYPES) {
+  /** The CPU cost of settings `b` over settings `a` for one type: each genome in both (the other
+   *  order in every other repeat), so that the machine's load falls on both alike, timed in this
+   *  process's CPU time; the cost is the median over repeats of the ratio of their sums. */
+  const abCost = (type: IndividualType, a: SimulationSettings, b: SimulationSettings) => {
     const genomes = Array.from({ length: perRepeat }, () => randomGenes(type, rng));
-    const modeSettings = {
-      height: settingsForType(type, { contact: 'height' }),
-      manifold: settingsForType(type, { contact: 'manifold' }),
-    };
-    const times = { height: [] as number[], manifold: [] as number[] };
+    const times = { a: [] as number[], b: [] as number[] };
     const ratios: number[] = [];
     for (let r = 0; r < repeats; r++) {
-      const sums = { height: 0, manifold: 0 };
-      const order = r % 2 === 0 ? (['height', 'manifold'] as const) : (['manifold', 'height'] as const);
+      const sums = { a: 0, b: 0 };
+      const order = r % 2 === 0 ? (['a', 'b'] as const) : (['b', 'a'] as const);
       for (const genes of genomes) {
-        for (const mode of order) {
+        for (const which of order) {
           const start = process.cpuUsage();
-          simulate(ammo, type, genes, modeSettings[mode]);
+          simulate(ammo, type, genes, which === 'a' ? a : b);
           const used = process.cpuUsage(start);
-          sums[mode] += (used.user + used.system) / 1000;
+          sums[which] += (used.user + used.system) / 1000;
         }
       }
-      times.height.push(sums.height / perRepeat);
-      times.manifold.push(sums.manifold / perRepeat);
-      ratios.push(sums.manifold / sums.height);
+      times.a.push(sums.a / perRepeat);
+      times.b.push(sums.b / perRepeat);
+      ratios.push(sums.b / sums.a);
     }
-    const heightMs = median(times.height);
-    const manifoldMs = median(times.manifold);
-    const cost = median(ratios) - 1;
-    contact[type] = { heightMs, manifoldMs, cost };
+    return { aMs: median(times.a), bMs: median(times.b), cost: median(ratios) - 1 };
+  };
+
+  // Contact from the manifolds (docs/MODEL.md §6.1) against the height contact.
+  const contact: Record<string, { heightMs: number; manifoldMs: number; cost: number }> = {};
+  for (const type of INDIVIDUAL_TYPES) {
+    const { aMs, bMs, cost } = abCost(
+      type,
+      settingsForType(type, { contact: 'height' }),
+      settingsForType(type, { contact: 'manifold' }),
+    );
+    contact[type] = { heightMs: aMs, manifoldMs: bMs, cost };
     log(
-      `type ${type}, contact height ${heightMs.toFixed(2)} ms, manifold ${manifoldMs.toFixed(2)} ms CPU per evaluation: ` +
+      `type ${type}, contact height ${aMs.toFixed(2)} ms, manifold ${bMs.toFixed(2)} ms CPU per evaluation: ` +
         `reading the manifolds costs ${(100 * cost).toFixed(1)} %`,
+    );
+  }
+
+  // Limits armed every step (speculative, the runs before "near") against armed near them only.
+  const limitModes: Record<string, { speculativeMs: number; nearMs: number; saving: number }> = {};
+  for (const type of INDIVIDUAL_TYPES) {
+    const { aMs, bMs, cost } = abCost(
+      type,
+      settingsForType(type, { limits: 'speculative' }),
+      settingsForType(type, { limits: 'near' }),
+    );
+    limitModes[type] = { speculativeMs: aMs, nearMs: bMs, saving: -cost };
+    log(
+      `type ${type}, limits speculative ${aMs.toFixed(2)} ms, near ${bMs.toFixed(2)} ms CPU per evaluation: ` +
+        `arming them only near the limits saves ${(-100 * cost).toFixed(1)} %`,
     );
   }
 
@@ -273,6 +291,7 @@ runMain('bench', async () => {
         repeats,
         single,
         contact,
+        limitModes,
         limits: { hipOverrun, hipOverrunFallen, kneeOverrun },
         worldMicroseconds: worldMs * 1000,
         pool: { type: 3 as IndividualType, dt: settings.dt, oneWorker: one, workers, allWorkers: all, efficiency },

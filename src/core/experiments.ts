@@ -219,6 +219,20 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     QUICK_RESTARTS,
     6_000,
   ),
+  'walk-balance-brisk-grip': balanceSearch(
+    'walk-balance-brisk-grip',
+    "walk-balance-brisk with the feet's slip weighed five times as much (slip weight 5: a slip of 8 % of the distance costs a third of F), against the brisk walkers' 6–9.5 % slip.",
+    { ...BALANCE_TRAINING, targetSpeed: 1, slipWeight: 5 },
+    QUICK_RESTARTS,
+    6_000,
+  ),
+  'walk-balance-steady': balanceSearch(
+    'walk-balance-steady',
+    "walk-balance-restarts with V aiming at 0.95 m/s, between its 0.9 (walkers 0.7 m short of 25 m in 30 s) and walk-balance-brisk's 1.0 (slip and pushes lost).",
+    { ...BALANCE_TRAINING, targetSpeed: 0.95 },
+    QUICK_RESTARTS,
+    6_000,
+  ),
   'walk-balance-worst': balanceSearch(
     'walk-balance-worst',
     'walk-balance-restarts with F the worst of the evaluation\'s and its trials\' (trialScore "worst") instead of their mean, which let a genome give up the +5° trial (fall at once) and keep four fifths of its F.',
