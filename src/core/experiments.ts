@@ -39,6 +39,9 @@ const ROBUST_TRAINING = {
  *  held by the stable PD. */
 const BALANCE_TRAINING = { ...ROBUST_TRAINING, alternationWeight: 4, pelvisPd: 'stable' } as const;
 
+/** The robust training's trials and two more pushed ones, at other phases of the gait. */
+const PUSHED_TRIALS = `${ROBUST_TRAINING.trials};push=3.1:150:0.2+5.6:-150:0.2+8.1:150:0.2;push=4.3:-150:0.2+6.8:150:0.2+9.3:-150:0.2`;
+
 /** CMA-ES restarting (IPOP) once 40 generations in a row improve the best F by less than 0.005. */
 const QUICK_RESTARTS = { stallGenerations: 40, fitnessTolerance: 0.005 };
 
@@ -202,7 +205,7 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     {
       ...BALANCE_TRAINING,
       alternationWeight: 2,
-      trials: `${ROBUST_TRAINING.trials};push=3.1:150:0.2+5.6:-150:0.2+8.1:150:0.2;push=4.3:-150:0.2+6.8:150:0.2+9.3:-150:0.2`,
+      trials: PUSHED_TRIALS,
     },
   ),
   'walk-balance-restarts': balanceSearch(
@@ -230,6 +233,20 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     'walk-balance-steady',
     "walk-balance-restarts with V aiming at 0.95 m/s, between its 0.9 (walkers 0.7 m short of 25 m in 30 s) and walk-balance-brisk's 1.0 (slip and pushes lost).",
     { ...BALANCE_TRAINING, targetSpeed: 0.95 },
+    QUICK_RESTARTS,
+    6_000,
+  ),
+  'walk-balance-steady-mean-worst': balanceSearch(
+    'walk-balance-steady-mean-worst',
+    'walk-balance-steady with F the mean of the trials\' mean and their worst (trialScore "mean-worst"), against the steady walkers\' forward pushes lost (4 and 6 of 10 survived).',
+    { ...BALANCE_TRAINING, targetSpeed: 0.95, trialScore: 'mean-worst' },
+    QUICK_RESTARTS,
+    6_000,
+  ),
+  'walk-balance-steady-pushed': balanceSearch(
+    'walk-balance-steady-pushed',
+    'walk-balance-steady pushed at twice as many phases of the gait: the two more trials of walk-balance-pushed (six trials and the unpushed walk in each evaluation).',
+    { ...BALANCE_TRAINING, targetSpeed: 0.95, trials: PUSHED_TRIALS },
     QUICK_RESTARTS,
     6_000,
   ),

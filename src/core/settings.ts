@@ -43,7 +43,7 @@ export type ActuationMode = 'force' | 'impulse';
  *  step and chatters between the torque caps; every walk made before "stable" uses it. "stable":
  *  the gains applied to the state at the step's end, solved with the pelvis's own inertia (nothing
  *  else turns it; after Tan, Liu & Turk's stable PD, 2011); stable for any gains and step
- *  (pelvisPdTorque). */
+ *  (pelvisPdTorque); new type-7 runs use it. */
 export type PelvisPdMode = 'explicit' | 'stable';
 
 /** How an evaluation's F is made from its own and its trials' (docs/MODEL.md §6). "mean": their
