@@ -215,6 +215,13 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     QUICK_RESTARTS,
     6_000,
   ),
+  'walk-balance-long': balanceSearch(
+    'walk-balance-long',
+    'walk-balance-restarts with twice the evaluations (12,000): its runs to the last bit up to 6,000, then further restarts.',
+    BALANCE_TRAINING,
+    QUICK_RESTARTS,
+    12_000,
+  ),
   'walk-balance-brisk': balanceSearch(
     'walk-balance-brisk',
     'walk-balance-restarts with V aiming at 1.0 m/s instead of 0.9 (30 m in 30 s).',
@@ -243,12 +250,26 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     QUICK_RESTARTS,
     6_000,
   ),
+  'walk-balance-uphill': balanceSearch(
+    'walk-balance-uphill',
+    'walk-balance-steady-mean-worst with one more trial on +2.5°, a step towards the +5° that its walkers gave up (they fall within 1.5 s of starting uphill).',
+    { ...BALANCE_TRAINING, targetSpeed: 0.95, trialScore: 'mean-worst', trials: `${ROBUST_TRAINING.trials};slope=2.5` },
+    QUICK_RESTARTS,
+    6_000,
+  ),
   'walk-balance-steady-pushed': balanceSearch(
     'walk-balance-steady-pushed',
     'walk-balance-steady pushed at twice as many phases of the gait: the two more trials of walk-balance-pushed (six trials and the unpushed walk in each evaluation).',
     { ...BALANCE_TRAINING, targetSpeed: 0.95, trials: PUSHED_TRIALS },
     QUICK_RESTARTS,
     6_000,
+  ),
+  'walk-balance-steady-pushed-long': balanceSearch(
+    'walk-balance-steady-pushed-long',
+    'walk-balance-steady-pushed with twice the evaluations (12,000): its runs to the last bit up to 6,000, then further restarts.',
+    { ...BALANCE_TRAINING, targetSpeed: 0.95, trials: PUSHED_TRIALS },
+    QUICK_RESTARTS,
+    12_000,
   ),
   'walk-balance-worst': balanceSearch(
     'walk-balance-worst',
