@@ -264,6 +264,13 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     QUICK_RESTARTS,
     6_000,
   ),
+  'walk-balance-steady-forward': balanceSearch(
+    'walk-balance-steady-forward',
+    'walk-balance-steady-pushed with one more trial of three pushes forward (at 2.8, 5.3 and 7.8 s), against the forward pushes its walkers lose.',
+    { ...BALANCE_TRAINING, targetSpeed: 0.95, trials: `${PUSHED_TRIALS};push=2.8:150:0.2+5.3:150:0.2+7.8:150:0.2` },
+    QUICK_RESTARTS,
+    6_000,
+  ),
   'walk-balance-steady-pushed-long': balanceSearch(
     'walk-balance-steady-pushed-long',
     'walk-balance-steady-pushed with twice the evaluations (12,000): its runs to the last bit up to 6,000, then further restarts.',
