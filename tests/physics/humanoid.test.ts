@@ -187,29 +187,35 @@ describe('joint limits', () => {
 });
 
 describe('speculative limits', () => {
-  it('land a joint driven hard into its limit on the limit, from either side, without pulling it there', () => {
-    for (const torque of [200, -200]) {
-      const settings = settingsForType(3, { seconds: 1 });
-      const world = new HumanoidWorld(ammo, settings);
-      try {
-        const sample = world.emptySample();
-        const hips: number[] = [];
-        for (let k = 0; k < 60; k++) {
-          world.applyTorques({ ...ZERO, leftThigh: torque });
-          world.step();
-          world.sample(sample, 0);
-          hips.push(sample.joints.leftHip);
+  // Armed every step ("speculative") or only near the limit ("near", new runs' default), each mode
+  // named, so that the test keeps its subject whatever new runs use.
+  for (const limits of ['speculative', 'near'] as const) {
+    it(`land a joint driven hard into its limit on the limit, from either side, without pulling it there (${limits})`, () => {
+      for (const torque of [200, -200]) {
+        const world = new HumanoidWorld(ammo, settingsForType(3, { seconds: 1, limits }));
+        try {
+          const sample = world.emptySample();
+          const hips: number[] = [];
+          for (let k = 0; k < 60; k++) {
+            world.applyTorques({ ...ZERO, leftThigh: torque });
+            world.step();
+            world.sample(sample, 0);
+            hips.push(sample.joints.leftHip);
+          }
+          const limit = Math.sign(torque) * JOINT_LIMITS.hip.high;
+          // Within 1 mrad of the limit once there, and never past it by more than that.
+          expect(Math.max(...hips.map((h) => Math.sign(torque) * (h - limit)))).toBeLessThan(1e-3);
+          expect(Math.abs(hips.at(-1)! - limit)).toBeLessThan(1e-3);
+        } finally {
+          world.destroy();
         }
-        const limit = Math.sign(torque) * JOINT_LIMITS.hip.high;
-        // Within 1 mrad of the limit once there, and never past it by more than that.
-        expect(Math.max(...hips.map((h) => Math.sign(torque) * (h - limit)))).toBeLessThan(1e-3);
-        expect(Math.abs(hips.at(-1)! - limit)).toBeLessThan(1e-3);
-      } finally {
-        world.destroy();
       }
-    }
-    // Far from the limits an armed limit is a bound that does not bind: gentle torques give the
-    // same motion as with the motor guard (which is off there) to within float32 solver noise.
+    });
+  }
+
+  it('far from the limits, move a joint as the motor guard does', () => {
+    // An armed limit is a bound that does not bind: gentle torques give the same motion as with the
+    // motor guard (which is off there) to within float32 solver noise.
     const gentle = { leftThigh: 5, rightThigh: -5, leftShin: 0, rightShin: 0 };
     const hipsWith = (limits: LimitMode) => run(gentle, 0.2, resolveSettings({ limits })).samples.map((s) => s.joints.leftHip);
     const motor = hipsWith('motor');
@@ -219,27 +225,6 @@ describe('speculative limits', () => {
     // Armed only near the limits, there is nothing armed here: the motion is the motor guard's
     // (which is off here too), bit for bit.
     expect(hipsWith('near')).toEqual(motor);
-  });
-
-  it('armed near the limits only, land a joint driven hard into its limit on the limit, from either side', () => {
-    for (const torque of [200, -200]) {
-      const world = new HumanoidWorld(ammo, settingsForType(3, { seconds: 1, limits: 'near' }));
-      try {
-        const sample = world.emptySample();
-        const hips: number[] = [];
-        for (let k = 0; k < 60; k++) {
-          world.applyTorques({ ...ZERO, leftThigh: torque });
-          world.step();
-          world.sample(sample, 0);
-          hips.push(sample.joints.leftHip);
-        }
-        const limit = Math.sign(torque) * JOINT_LIMITS.hip.high;
-        expect(Math.max(...hips.map((h) => Math.sign(torque) * (h - limit)))).toBeLessThan(1e-3);
-        expect(Math.abs(hips.at(-1)! - limit)).toBeLessThan(1e-3);
-      } finally {
-        world.destroy();
-      }
-    }
   });
 });
 

@@ -52,7 +52,11 @@ function race(entrants: RaceEntrant[], options: RaceOptions, seconds: number) {
 describe('a race world of one humanoid', () => {
   const cases: [string, IndividualType, () => SimulationSettings][] = [
     ['type 3, motor limits, locked pelvis (the thesis gallery)', 3, () => resolveSettings({ seconds: 3 })],
-    ['type 6, speculative limits, anatomical knee', 6, () => settingsForType(6, { seconds: 3, knee: 'anatomical' })],
+    [
+      'type 6, speculative limits, anatomical knee',
+      6,
+      () => settingsForType(6, { seconds: 3, knee: 'anatomical', limits: 'speculative' }),
+    ],
     ['type 7, free pelvis, internal torques', 7, () => settingsForType(7, { seconds: 3 })],
   ];
   for (const [name, type, settingsOf] of cases) {
