@@ -1,6 +1,6 @@
 // The evolution panel: one run per individual type (kept in the page's storage), the form that sets
 // a run up, Start/Pause, Reset, the history charts and the CSV. The loop drives the active run.
-import { createRun, type EvolutionRun } from '../core/evolution.ts';
+import { createRun, generationSimulation, type EvolutionRun } from '../core/evolution.ts';
 import type { Evaluation, IndividualType } from '../core/types.ts';
 import type { EvaluatorPool } from '../../workers/pool.ts';
 import type { PageCharts } from './charts.ts';
@@ -67,7 +67,8 @@ export class EvolutionPanel {
 
   /** A generation's evaluations; with the poses too while the population view wants them. */
   private async evaluate(run: EvolutionRun, genomes: number[][]): Promise<Evaluation[]> {
-    const { type, simulation } = run.settings;
+    const { type } = run.settings;
+    const simulation = generationSimulation(run);
     const population = this.parts.population;
     const posesEvery = population?.posesEvery(simulation) ?? null;
     if (!population || posesEvery === null) return this.parts.pool.evaluate(type, simulation, genomes);

@@ -129,6 +129,7 @@ runMain('experiment', async () => {
               optimizer: config.optimizer,
               optimizerSettings: config.optimizerSettings,
               simulation: config.simulation,
+              ...(config.drawnPushes ? { drawnPushes: config.drawnPushes } : {}),
             })
           : found.run;
       if (found.status === 'done') {

@@ -4,6 +4,7 @@ import { existsSync, readFileSync, renameSync, writeFileSync } from 'node:fs';
 import {
   RUN_FORMAT_VERSION,
   evolveGeneration,
+  generationSimulation,
   generationsDone,
   type EvolutionRun,
   type EvolutionSettings,
@@ -108,13 +109,13 @@ export async function evolveTo(
   const offset = run.history.at(-1)?.elapsed ?? 0;
   const startGeneration = generationsDone(run);
   const startEvaluations = run.state.evaluations;
-  const { type, simulation } = run.settings;
+  const { type } = run.settings;
   let current = run;
   while (generationsDone(current) < target && !shouldStop()) {
     const before = current.state.evaluations;
     current = await evolveGeneration(
       current,
-      (genomes) => pool.evaluate(type, simulation, genomes),
+      (genomes) => pool.evaluate(type, generationSimulation(current), genomes),
       () => offset + (performance.now() - started) / 1000,
     );
     const seconds = (performance.now() - started) / 1000;

@@ -4,7 +4,8 @@
 import { typeInfo } from './genome.ts';
 import type { Bounds, OptimizerKind } from './optimizers/optimizer.ts';
 import { anyOptimizer, initOptimizer, type AnyOptimizerState, type SettingsOf } from './optimizers/registry.ts';
-import type { SimulationSettings } from './settings.ts';
+import { Random } from './random.ts';
+import { MAX_TRIALS, parseTrials, type SimulationSettings } from './settings.ts';
 import type { Evaluation, FitnessModules, GaitDiagnostics, IndividualType } from './types.ts';
 
 export const RUN_FORMAT_VERSION = 1;
@@ -35,12 +36,28 @@ export interface BestWalker {
   diagnostics: GaitDiagnostics;
 }
 
+/** Pushed trials drawn afresh for every generation (a robust walker's training, beyond the thesis):
+ *  `trials` more trials of `pushes` pushes each, of `force` N for `duration` s, forward or back at
+ *  random, each at a time drawn uniformly within its own equal share of [first, last] s. Drawn from
+ *  the run's seed and the generation's number, so a run is the same for any worker count and when
+ *  resumed; every genome of a generation meets the same pushes, so the ranking is fair. */
+export interface DrawnPushes {
+  trials: number;
+  pushes: number;
+  force: number;
+  duration: number;
+  first: number;
+  last: number;
+}
+
 export interface EvolutionSettings {
   type: IndividualType;
   optimizer: OptimizerKind;
   optimizerSettings: Partial<SettingsOf[OptimizerKind]>;
   simulation: SimulationSettings;
   seed: number;
+  /** Absent in every run made before it: the simulation's own trials only. */
+  drawnPushes?: DrawnPushes;
 }
 
 export interface EvolutionRun {
@@ -59,6 +76,42 @@ export function geneBounds(type: IndividualType): Bounds {
 export function createRun(settings: EvolutionSettings): EvolutionRun {
   const state = initOptimizer(settings.optimizer, geneBounds(settings.type), settings.optimizerSettings as never, settings.seed);
   return { version: RUN_FORMAT_VERSION, settings, state, history: [], best: null };
+}
+
+/** The trials `drawn` adds for generation `generation` of a run of seed `seed`, in the trials
+ *  syntax (push=T:F:D+T:F:D…, trials joined by ';'). */
+export function drawnPushTrials(drawn: DrawnPushes, seed: number, generation: number): string {
+  // A stream of its own, apart from the optimiser's: the seed's and the generation's bits mixed.
+  const random = new Random(Math.imul(seed, 0x9e3779b1) ^ Math.imul(generation + 1, 0x85ebca6b));
+  const slot = (drawn.last - drawn.first) / drawn.pushes;
+  return Array.from({ length: drawn.trials }, () => {
+    const pushes = Array.from({ length: drawn.pushes }, (_, k) => {
+      const time = drawn.first + slot * (k + random.next());
+      const force = random.next() < 0.5 ? drawn.force : -drawn.force;
+      return `${time.toFixed(3)}:${force}:${drawn.duration}`;
+    });
+    return `push=${pushes.join('+')}`;
+  }).join(';');
+}
+
+/** The simulation settings the run's current generation is evaluated with: its own, and with
+ *  `drawnPushes` that generation's drawn trials after its own trials. */
+export function generationSimulation(run: EvolutionRun): SimulationSettings {
+  const { simulation, drawnPushes, seed } = run.settings;
+  if (!drawnPushes) return simulation;
+  const drawn = drawnPushTrials(drawnPushes, seed, generationsDone(run));
+  return { ...simulation, trials: simulation.trials === '' ? drawn : `${simulation.trials};${drawn}` };
+}
+
+/** What is wrong with `drawn` for a run of `simulation`, in one line; null when nothing is. */
+export function drawnPushesProblem(drawn: DrawnPushes, simulation: SimulationSettings): string | null {
+  const own = parseTrials(simulation.trials).length;
+  if (own + drawn.trials > MAX_TRIALS)
+    return `drawnPushes.trials: ${drawn.trials} drawn and ${own} of the simulation's own make more than ${MAX_TRIALS} trials`;
+  if (drawn.last > simulation.seconds) return `drawnPushes.last: ${drawn.last} s is past the ${simulation.seconds} s evaluation`;
+  if ((drawn.last - drawn.first) / drawn.pushes < drawn.duration)
+    return `drawnPushes: ${drawn.pushes} pushes of ${drawn.duration} s do not fit apart in ${drawn.first}–${drawn.last} s`;
+  return null;
 }
 
 /** The genomes the current generation still needs evaluated (asking twice gives the same). */

@@ -1,6 +1,6 @@
 // Named experiment configurations (issue "make it walk"): each is one measured change from another,
 // the thesis's values the default. Plain data, so the runner and the report read the same thing.
-import type { EvolutionSettings } from './evolution.ts';
+import type { DrawnPushes, EvolutionSettings } from './evolution.ts';
 import { resolveSettings, settingsForType, type SimulationSettings } from './settings.ts';
 import type { IndividualType } from './types.ts';
 
@@ -16,6 +16,8 @@ export interface ExperimentConfig {
   evaluations: number;
   /** A config for the tests only: the report leaves it out unless it is named with --configs. */
   forTests?: boolean;
+  /** Pushed trials drawn afresh for each generation (EvolutionSettings.drawnPushes). */
+  drawnPushes?: DrawnPushes;
 }
 
 const THESIS_TYPES: IndividualType[] = [1, 2, 3, 4, 5];
@@ -257,6 +259,16 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     QUICK_RESTARTS,
     6_000,
   ),
+  'walk-balance-drawn': {
+    ...balanceSearch(
+      'walk-balance-drawn',
+      "walk-balance-between-pushed with its two more pushed trials drawn afresh each generation (three pushes of 150 N for 0.2 s each, forward or back, at times drawn in 2–9.5 s) instead of fixed, against walkers that learn the trials' push times.",
+      { ...BALANCE_TRAINING, targetSpeed: 0.925 },
+      QUICK_RESTARTS,
+      6_000,
+    ),
+    drawnPushes: { trials: 2, pushes: 3, force: 150, duration: 0.2, first: 2, last: 9.5 },
+  },
   'walk-balance-steady-mean-worst': balanceSearch(
     'walk-balance-steady-mean-worst',
     'walk-balance-steady with F the mean of the trials\' mean and their worst (trialScore "mean-worst"), against the steady walkers\' forward pushes lost (4 and 6 of 10 survived).',

@@ -4,10 +4,10 @@
 // was expected. Simulation settings are checked by resolveSettings alone (so that a new setting is
 // checked in one place), genes by validateGenes, a run's optimiser state by asking it once.
 import * as v from 'valibot';
-import { RUN_FORMAT_VERSION, type EvolutionRun, type EvolutionSettings } from './evolution.ts';
+import { drawnPushesProblem, RUN_FORMAT_VERSION, type EvolutionRun, type EvolutionSettings } from './evolution.ts';
 import { typeInfo, validateGenes } from './genome.ts';
 import { anyOptimizer, OPTIMIZER_KINDS, OPTIMIZERS } from './optimizers/registry.ts';
-import { resolveSettings, type SimulationSettings } from './settings.ts';
+import { MAX_PUSH_FORCE, MAX_TRIALS, resolveSettings, type SimulationSettings } from './settings.ts';
 import { INDIVIDUAL_TYPES, type IndividualType } from './types.ts';
 
 /** Input from outside that does not have the expected shape; the message is one line. */
@@ -270,12 +270,22 @@ const stateSchema = v.variant('kind', [
   }),
 ]);
 
+const drawnPushesSchema = v.strictObject({
+  trials: v.pipe(v.number(), v.integer(), v.minValue(1), v.maxValue(MAX_TRIALS)),
+  pushes: v.pipe(v.number(), v.integer(), v.minValue(1)),
+  force: v.pipe(v.number(), v.finite(), v.gtValue(0), v.maxValue(MAX_PUSH_FORCE)),
+  duration: v.pipe(v.number(), v.finite(), v.gtValue(0)),
+  first: v.pipe(v.number(), v.finite(), v.minValue(0)),
+  last: v.pipe(v.number(), v.finite()),
+});
+
 const evolutionSettingsEntries = {
   type: individualTypeSchema,
   optimizer: v.picklist(OPTIMIZER_KINDS),
   optimizerSettings: v.record(v.string(), v.unknown()),
   simulation: simulationSettingsSchema,
   seed: v.pipe(v.number(), v.integer()),
+  drawnPushes: v.optional(drawnPushesSchema),
 };
 
 /** What makes the parts of a run agree with each other; null when they do. */
@@ -293,6 +303,8 @@ function runProblem(run: EvolutionRun): string | null {
   if (best && best.type !== settings.type) return `best.type: a type-${best.type} walker in a type-${settings.type} run`;
   if (best && best.genes.length !== genes)
     return `best.genes: type ${settings.type} has ${genes} genes, the best walker ${best.genes.length}`;
+  const drawn = settings.drawnPushes ? drawnPushesProblem(settings.drawnPushes, settings.simulation) : null;
+  if (drawn) return `settings.${drawn}`;
   if (history.length !== state.generation)
     return `history: ${history.length} generations recorded, the optimiser has told ${state.generation}`;
   const gap = history.findIndex((record, i) => record.generation !== i);

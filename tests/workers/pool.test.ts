@@ -2,10 +2,12 @@ import { afterEach, describe, expect, it } from 'vitest';
 import {
   createRun,
   evolveGeneration,
+  generationSimulation,
   pendingGenomes,
   type EvolutionRun,
   type EvolutionSettings,
 } from '../../src/core/evolution.ts';
+import { evolveTo } from '../../src/cli/run-file.ts';
 import { resolveSettings } from '../../src/core/settings.ts';
 import { POSE_BODIES, POSE_STRIDE } from '../../src/physics/body-layout.ts';
 import { EvaluatorPool, type WorkerHandle } from '../../workers/pool.ts';
@@ -55,6 +57,33 @@ describe('the evaluator pool', () => {
     expect(two.history).toEqual(one.history);
     expect(two.best).toEqual(one.best);
     expect(two.state).toEqual(one.state);
+  });
+
+  it('with drawn pushes: each generation meets its own, the same with 1 worker and 2, and resumed', async () => {
+    const drawn = settings({
+      simulation: resolveSettings({ seconds: 1, stopAtFall: true }),
+      drawnPushes: { trials: 2, pushes: 2, force: 400, duration: 0.2, first: 0.1, last: 0.9 },
+    });
+    const noop = () => {};
+    // The history less its wall times.
+    const timeless = (run: EvolutionRun) => run.history.map(({ elapsed: _, ...record }) => record);
+    const single = pool(1);
+    const one = await evolveTo(createRun(drawn), single, 4, noop);
+    const two = await evolveTo(createRun(drawn), pool(2, spawnNodeWorker, { chunkSize: 1 }), 4, noop);
+    expect(timeless(two)).toEqual(timeless(one));
+    expect(two.best).toEqual(one.best);
+    const halfway = await evolveTo(createRun(drawn), pool(1), 2, noop);
+    const resumed = await evolveTo(halfway, pool(2), 4, noop);
+    expect(timeless(resumed)).toEqual(timeless(one));
+    expect(resumed.state).toEqual(one.state);
+    // The pushes count: without them (or with each generation's drawn pushes in every generation),
+    // the run is another.
+    const undrawn = await evolveTo(createRun({ ...drawn, drawnPushes: undefined }), pool(1), 4, noop);
+    expect(undrawn.history.map((r) => r.best)).not.toEqual(one.history.map((r) => r.best));
+    let fixed = createRun(drawn);
+    const firstDraw = generationSimulation(fixed);
+    for (let g = 0; g < 4; g++) fixed = await evolveGeneration(fixed, (genomes) => single.evaluate(3, firstDraw, genomes));
+    expect(fixed.history.map((r) => r.best)).not.toEqual(one.history.map((r) => r.best));
   });
 
   it('a worker killed in the middle of a generation does not change the run', async () => {
