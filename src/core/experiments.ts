@@ -44,6 +44,10 @@ const BALANCE_TRAINING = { ...ROBUST_TRAINING, alternationWeight: 4, pelvisPd: '
 /** The robust training's trials and two more pushed ones, at other phases of the gait. */
 const PUSHED_TRIALS = `${ROBUST_TRAINING.trials};push=3.1:150:0.2+5.6:-150:0.2+8.1:150:0.2;push=4.3:-150:0.2+6.8:150:0.2+9.3:-150:0.2`;
 
+/** Two pushed trials drawn afresh each generation, as the robust training's: three pushes of 150 N
+ *  for 0.2 s each, forward or back, at times drawn in 2–9.5 s. */
+const DRAWN_PUSHED_TRIALS: DrawnPushes = { trials: 2, pushes: 3, force: 150, duration: 0.2, first: 2, last: 9.5 };
+
 /** CMA-ES restarting (IPOP) once 40 generations in a row improve the best F by less than 0.005. */
 const QUICK_RESTARTS = { stallGenerations: 40, fitnessTolerance: 0.005 };
 
@@ -262,12 +266,32 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
   'walk-balance-drawn': {
     ...balanceSearch(
       'walk-balance-drawn',
-      "walk-balance-between-pushed with its two more pushed trials drawn afresh each generation (three pushes of 150 N for 0.2 s each, forward or back, at times drawn in 2–9.5 s) instead of fixed, against walkers that learn the trials' push times.",
+      "walk-balance-between-pushed with its two more pushed trials drawn afresh each generation (three pushes of 150 N for 0.2 s each, forward or back, at times drawn in 2–9.5 s) instead of at fixed times, against walkers that learn the trials' push times.",
       { ...BALANCE_TRAINING, targetSpeed: 0.925 },
       QUICK_RESTARTS,
       6_000,
     ),
-    drawnPushes: { trials: 2, pushes: 3, force: 150, duration: 0.2, first: 2, last: 9.5 },
+    drawnPushes: DRAWN_PUSHED_TRIALS,
+  },
+  'walk-balance-drawn-grip': {
+    ...balanceSearch(
+      'walk-balance-drawn-grip',
+      "walk-balance-drawn with the feet's slip weighed twice (slip weight 2), against its walkers' 5.4–8.5 % slip.",
+      { ...BALANCE_TRAINING, targetSpeed: 0.925, slipWeight: 2 },
+      QUICK_RESTARTS,
+      6_000,
+    ),
+    drawnPushes: DRAWN_PUSHED_TRIALS,
+  },
+  'walk-balance-drawn-grip4': {
+    ...balanceSearch(
+      'walk-balance-drawn-grip4',
+      'walk-balance-drawn-grip with the slip weighed four times (slip weight 4: a slip of 6 % of the distance costs a fifth of F).',
+      { ...BALANCE_TRAINING, targetSpeed: 0.925, slipWeight: 4 },
+      QUICK_RESTARTS,
+      6_000,
+    ),
+    drawnPushes: DRAWN_PUSHED_TRIALS,
   },
   'walk-balance-steady-mean-worst': balanceSearch(
     'walk-balance-steady-mean-worst',
