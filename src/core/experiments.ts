@@ -44,6 +44,9 @@ const BALANCE_TRAINING = { ...ROBUST_TRAINING, alternationWeight: 4, pelvisPd: '
 /** The robust training's trials and two more pushed ones, at other phases of the gait. */
 const PUSHED_TRIALS = `${ROBUST_TRAINING.trials};push=3.1:150:0.2+5.6:-150:0.2+8.1:150:0.2;push=4.3:-150:0.2+6.8:150:0.2+9.3:-150:0.2`;
 
+/** walk-balance's training with V aiming at 0.925 m/s, between 0.9 and walk-balance-steady's 0.95. */
+const BETWEEN_TRAINING = { ...BALANCE_TRAINING, targetSpeed: 0.925 } as const;
+
 /** Two pushed trials drawn afresh each generation, as the robust training's: three pushes of 150 N
  *  for 0.2 s each, forward or back, at times drawn in 2–9.5 s. */
 const DRAWN_PUSHED_TRIALS: DrawnPushes = { trials: 2, pushes: 3, force: 150, duration: 0.2, first: 2, last: 9.5 };
@@ -68,6 +71,19 @@ function balanceSearch(
     optimizerSettings,
     simulation: settingsForType(7, simulation),
     evaluations,
+  };
+}
+
+/** A search as walk-balance-between's (CMA-ES with quick restarts, 6,000 evaluations) with its two
+ *  more pushed trials drawn afresh each generation, `simulation` over its training. */
+function drawnSearch(
+  name: string,
+  description: string,
+  simulation: Partial<Record<keyof SimulationSettings, unknown>>,
+): ExperimentConfig {
+  return {
+    ...balanceSearch(name, description, { ...BETWEEN_TRAINING, ...simulation }, QUICK_RESTARTS, 6_000),
+    drawnPushes: DRAWN_PUSHED_TRIALS,
   };
 }
 
@@ -252,47 +268,32 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
   'walk-balance-between': balanceSearch(
     'walk-balance-between',
     "walk-balance-restarts with V aiming at 0.925 m/s, between its 0.9 (walkers that survive 9–10 pushes but walk 24.3–24.9 m in 30 s) and walk-balance-steady's 0.95 (25.5–30.8 m, but 4–7 pushes).",
-    { ...BALANCE_TRAINING, targetSpeed: 0.925 },
+    BETWEEN_TRAINING,
     QUICK_RESTARTS,
     6_000,
   ),
   'walk-balance-between-pushed': balanceSearch(
     'walk-balance-between-pushed',
     "walk-balance-between pushed at twice as many phases of the gait: walk-balance-steady-pushed's six trials at V 0.925 m/s instead of 0.95.",
-    { ...BALANCE_TRAINING, targetSpeed: 0.925, trials: PUSHED_TRIALS },
+    { ...BETWEEN_TRAINING, trials: PUSHED_TRIALS },
     QUICK_RESTARTS,
     6_000,
   ),
-  'walk-balance-drawn': {
-    ...balanceSearch(
-      'walk-balance-drawn',
-      "walk-balance-between-pushed with its two more pushed trials drawn afresh each generation (three pushes of 150 N for 0.2 s each, forward or back, at times drawn in 2–9.5 s) instead of at fixed times, against walkers that learn the trials' push times.",
-      { ...BALANCE_TRAINING, targetSpeed: 0.925 },
-      QUICK_RESTARTS,
-      6_000,
-    ),
-    drawnPushes: DRAWN_PUSHED_TRIALS,
-  },
-  'walk-balance-drawn-grip': {
-    ...balanceSearch(
-      'walk-balance-drawn-grip',
-      "walk-balance-drawn with the feet's slip weighed twice (slip weight 2), against its walkers' 5.4–8.5 % slip.",
-      { ...BALANCE_TRAINING, targetSpeed: 0.925, slipWeight: 2 },
-      QUICK_RESTARTS,
-      6_000,
-    ),
-    drawnPushes: DRAWN_PUSHED_TRIALS,
-  },
-  'walk-balance-drawn-grip4': {
-    ...balanceSearch(
-      'walk-balance-drawn-grip4',
-      'walk-balance-drawn-grip with the slip weighed four times (slip weight 4: a slip of 6 % of the distance costs a fifth of F).',
-      { ...BALANCE_TRAINING, targetSpeed: 0.925, slipWeight: 4 },
-      QUICK_RESTARTS,
-      6_000,
-    ),
-    drawnPushes: DRAWN_PUSHED_TRIALS,
-  },
+  'walk-balance-drawn': drawnSearch(
+    'walk-balance-drawn',
+    "walk-balance-between-pushed with its two more pushed trials drawn afresh each generation (three pushes of 150 N for 0.2 s each, forward or back, at times drawn in 2–9.5 s) instead of at fixed times, against walkers that learn the trials' push times.",
+    {},
+  ),
+  'walk-balance-drawn-grip': drawnSearch(
+    'walk-balance-drawn-grip',
+    "walk-balance-drawn with the feet's slip weighed twice (slip weight 2), against its walkers' 5.4–8.5 % slip.",
+    { slipWeight: 2 },
+  ),
+  'walk-balance-drawn-grip4': drawnSearch(
+    'walk-balance-drawn-grip4',
+    'walk-balance-drawn-grip with the slip weighed four times (slip weight 4: a slip of 6 % of the distance costs a fifth of F).',
+    { slipWeight: 4 },
+  ),
   'walk-balance-steady-mean-worst': balanceSearch(
     'walk-balance-steady-mean-worst',
     'walk-balance-steady with F the mean of the trials\' mean and their worst (trialScore "mean-worst"), against the steady walkers\' forward pushes lost (4 and 6 of 10 survived).',

@@ -94,7 +94,9 @@ describe('drawnPushesProblem', () => {
   });
 
   it('holds for every experiment configuration that draws pushes', () => {
-    for (const config of Object.values(EXPERIMENTS))
-      if (config.drawnPushes) expect(drawnPushesProblem(config.drawnPushes, config.simulation)).toBeNull();
+    const drawing = Object.values(EXPERIMENTS).filter((config) => config.drawnPushes);
+    // Some do (walk-balance-drawn and the searches after it), so the check has a subject.
+    expect(drawing.length).toBeGreaterThan(0);
+    for (const config of drawing) expect(drawnPushesProblem(config.drawnPushes!, config.simulation)).toBeNull();
   });
 });

@@ -76,8 +76,8 @@ describe('the evaluator pool', () => {
     const resumed = await evolveTo(halfway, pool(2), 4, noop);
     expect(timeless(resumed)).toEqual(timeless(one));
     expect(resumed.state).toEqual(one.state);
-    // The pushes count: without them (or with each generation's drawn pushes in every generation),
-    // the run is another.
+    // The pushes count, and so does drawing them afresh: without them, or with generation 0's
+    // pushes in every generation, the run is another.
     const undrawn = await evolveTo(createRun({ ...drawn, drawnPushes: undefined }), pool(1), 4, noop);
     expect(undrawn.history.map((r) => r.best)).not.toEqual(one.history.map((r) => r.best));
     let fixed = createRun(drawn);
