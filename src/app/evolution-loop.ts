@@ -1,6 +1,6 @@
 // Drives an evolution run one generation at a time on the worker pool, with pause, resume and reset.
 // The run stays plain data (src/core/evolution.ts): the loop only swaps it for the next one.
-import { evolveGeneration, type EvolutionRun } from '../core/evolution.ts';
+import { evolveGeneration, type EvolutionRun, type GenerationEvaluator } from '../core/evolution.ts';
 import type { Evaluation } from '../core/types.ts';
 
 export type LoopState = 'idle' | 'running' | 'pausing' | 'paused';
@@ -26,7 +26,7 @@ export class EvolutionLoop {
   private elapsedBefore = 0;
 
   constructor(
-    private readonly evaluate: (run: EvolutionRun, genomes: number[][]) => Promise<Evaluation[]>,
+    private readonly evaluate: (run: EvolutionRun, ...batch: Parameters<GenerationEvaluator>) => Promise<Evaluation[]>,
     private readonly events: LoopEvents,
   ) {}
 
@@ -71,7 +71,7 @@ export class EvolutionLoop {
         const elapsedAtStart = this.elapsedBefore;
         const next = await evolveGeneration(
           run,
-          (genomes) => this.evaluate(run, genomes),
+          (...batch) => this.evaluate(run, ...batch),
           () => elapsedAtStart + (performance.now() - this.started) / 1000,
         );
         if (epoch !== this.epoch) return;

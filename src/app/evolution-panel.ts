@@ -1,6 +1,6 @@
 // The evolution panel: one run per individual type (kept in the page's storage), the form that sets
 // a run up, Start/Pause, Reset, the history charts and the CSV. The loop drives the active run.
-import { createRun, generationSimulation, type EvolutionRun } from '../core/evolution.ts';
+import { createRun, type EvolutionRun, type GenerationEvaluator } from '../core/evolution.ts';
 import type { Evaluation, IndividualType } from '../core/types.ts';
 import type { EvaluatorPool } from '../../workers/pool.ts';
 import type { PageCharts } from './charts.ts';
@@ -52,7 +52,7 @@ export class EvolutionPanel {
     private readonly events: EvolutionPanelEvents,
   ) {
     this.storedRuns = parts.storage.loadAllRuns();
-    this.loop = new EvolutionLoop((run, genomes) => this.evaluate(run, genomes), {
+    this.loop = new EvolutionLoop((run, ...batch) => this.evaluate(run, ...batch), {
       generation: (run, seconds) => this.onGeneration(run, seconds),
       state: (state) => this.onLoopState(state),
       trouble: (message) => parts.notices.show(`Evolution: ${message}.`, 'warning', 'evolution'),
@@ -65,11 +65,14 @@ export class EvolutionPanel {
     byId('download-csv').addEventListener('click', () => this.downloadCsv());
   }
 
-  /** A generation's evaluations; with the poses too while the population view wants them. */
-  private async evaluate(run: EvolutionRun, genomes: number[][]): Promise<Evaluation[]> {
+  /** A generation's evaluations; with the poses too while the population view wants them (the
+   *  generation's own genomes, not its leader remeasured). */
+  private async evaluate(
+    run: EvolutionRun,
+    ...[genomes, simulation, part]: Parameters<GenerationEvaluator>
+  ): Promise<Evaluation[]> {
     const { type } = run.settings;
-    const simulation = generationSimulation(run);
-    const population = this.parts.population;
+    const population = part === 'generation' ? this.parts.population : undefined;
     const posesEvery = population?.posesEvery(simulation) ?? null;
     if (!population || posesEvery === null) return this.parts.pool.evaluate(type, simulation, genomes);
     const { evaluations, poses } = await this.parts.pool.evaluateWithPoses(type, simulation, genomes, posesEvery);

@@ -4,7 +4,6 @@ import { existsSync, readFileSync, renameSync, writeFileSync } from 'node:fs';
 import {
   RUN_FORMAT_VERSION,
   evolveGeneration,
-  generationSimulation,
   generationsDone,
   type EvolutionRun,
   type EvolutionSettings,
@@ -115,7 +114,7 @@ export async function evolveTo(
     const before = current.state.evaluations;
     current = await evolveGeneration(
       current,
-      (genomes) => pool.evaluate(type, generationSimulation(current), genomes),
+      (genomes, simulation) => pool.evaluate(type, simulation, genomes),
       () => offset + (performance.now() - started) / 1000,
     );
     const seconds = (performance.now() - started) / 1000;

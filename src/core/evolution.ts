@@ -48,6 +48,10 @@ export interface DrawnPushes {
   duration: number;
   first: number;
   last: number;
+  /** Keep as the run's best the genome that scores highest when each generation's best is
+   *  measured again on one draw fixed for the whole run, rather than on its own generation's draw
+   *  (where an easy draw can keep a lesser walker). One more evaluation a generation. */
+  remeasureBest?: boolean;
 }
 
 export interface EvolutionSettings {
@@ -99,8 +103,28 @@ export function drawnPushTrials(drawn: DrawnPushes, seed: number, generation: nu
 export function generationSimulation(run: EvolutionRun): SimulationSettings {
   const { simulation, drawnPushes, seed } = run.settings;
   if (!drawnPushes) return simulation;
-  const drawn = drawnPushTrials(drawnPushes, seed, generationsDone(run));
-  return { ...simulation, trials: simulation.trials === '' ? drawn : `${simulation.trials};${drawn}` };
+  return withTrials(simulation, drawnPushTrials(drawnPushes, seed, generationsDone(run)));
+}
+
+/** With `drawnPushes.remeasureBest`, what each generation's best is measured again on: the run's
+ *  own trials and the draw of generation −1, which no generation meets; otherwise null. */
+export function remeasureSimulation(run: EvolutionRun): SimulationSettings | null {
+  const { simulation, drawnPushes, seed } = run.settings;
+  if (!drawnPushes?.remeasureBest) return null;
+  return withTrials(simulation, drawnPushTrials(drawnPushes, seed, -1));
+}
+
+function withTrials(simulation: SimulationSettings, trials: string): SimulationSettings {
+  return { ...simulation, trials: simulation.trials === '' ? trials : `${simulation.trials};${trials}` };
+}
+
+/** The index of a generation's best evaluation (the first of equals); −1 when none is finite. */
+export function generationLeader(evaluations: readonly Evaluation[]): number {
+  let leader = -1;
+  evaluations.forEach((e, i) => {
+    if (Number.isFinite(e.fitness) && (leader < 0 || e.fitness > evaluations[leader]!.fitness)) leader = i;
+  });
+  return leader;
 }
 
 /** What is wrong with `drawn` for a run of `simulation`, in one line; null when nothing is. */
@@ -119,8 +143,15 @@ export function pendingGenomes(run: EvolutionRun): number[][] {
   return anyOptimizer.ask(run.state).genomes;
 }
 
-/** Advances the run by one generation given the evaluations of pendingGenomes(run), in order. */
-export function completeGeneration(run: EvolutionRun, evaluations: readonly Evaluation[], elapsed?: number): EvolutionRun {
+/** Advances the run by one generation given the evaluations of pendingGenomes(run), in order, and
+ *  for a run that remeasures its best (remeasureSimulation), the generation leader's evaluation on
+ *  that simulation. */
+export function completeGeneration(
+  run: EvolutionRun,
+  evaluations: readonly Evaluation[],
+  elapsed?: number,
+  remeasured?: Evaluation,
+): EvolutionRun {
   const asked = anyOptimizer.ask(run.state);
   if (evaluations.length !== asked.genomes.length) {
     throw new RangeError(`generation needs ${asked.genomes.length} evaluations, got ${evaluations.length}`);
@@ -130,17 +161,18 @@ export function completeGeneration(run: EvolutionRun, evaluations: readonly Eval
     evaluations.map((e) => e.fitness),
   );
   let best = run.best;
-  evaluations.forEach((e, i) => {
+  const consider = (e: Evaluation, genes: readonly number[]) => {
     if (Number.isFinite(e.fitness) && (best === null || e.fitness > best.fitness)) {
-      best = {
-        type: run.settings.type,
-        genes: [...asked.genomes[i]!],
-        fitness: e.fitness,
-        modules: e.modules,
-        diagnostics: e.diagnostics,
-      };
+      best = { type: run.settings.type, genes: [...genes], fitness: e.fitness, modules: e.modules, diagnostics: e.diagnostics };
     }
-  });
+  };
+  if (run.settings.drawnPushes?.remeasureBest) {
+    const leader = generationLeader(evaluations);
+    if (leader >= 0 && !remeasured) throw new RangeError("this run remeasures its best: the leader's evaluation is missing");
+    if (leader >= 0 && remeasured) consider(remeasured, asked.genomes[leader]!);
+  } else {
+    evaluations.forEach((e, i) => consider(e, asked.genomes[i]!));
+  }
   const record = state.history[state.history.length - 1]!;
   const entry: EvolutionRecord = {
     generation: record.generation,
@@ -155,14 +187,27 @@ export function completeGeneration(run: EvolutionRun, evaluations: readonly Eval
   return { ...run, state, best, history: [...run.history, entry] };
 }
 
-/** Runs one generation with a host's batch evaluator. */
+/** A host's batch evaluator: `genomes` on `simulation`; `part` says whether they are the
+ *  generation's own or its leader remeasured (a page shows only the former). */
+export type GenerationEvaluator = (
+  genomes: number[][],
+  simulation: SimulationSettings,
+  part: 'generation' | 'remeasure',
+) => Promise<Evaluation[]>;
+
+/** Runs one generation with a host's batch evaluator: its genomes on generationSimulation(run),
+ *  and for a run that remeasures its best, the leader on remeasureSimulation(run). */
 export async function evolveGeneration(
   run: EvolutionRun,
-  evaluate: (genomes: number[][]) => Promise<Evaluation[]>,
+  evaluate: GenerationEvaluator,
   elapsed?: () => number,
 ): Promise<EvolutionRun> {
-  const evaluations = await evaluate(pendingGenomes(run));
-  return completeGeneration(run, evaluations, elapsed?.());
+  const genomes = pendingGenomes(run);
+  const evaluations = await evaluate(genomes, generationSimulation(run), 'generation');
+  const remeasure = remeasureSimulation(run);
+  const leader = remeasure ? generationLeader(evaluations) : -1;
+  const remeasured = remeasure && leader >= 0 ? (await evaluate([genomes[leader]!], remeasure, 'remeasure'))[0] : undefined;
+  return completeGeneration(run, evaluations, elapsed?.(), remeasured);
 }
 
 /** The generation count of a run (history length). */

@@ -51,6 +51,12 @@ const BETWEEN_TRAINING = { ...BALANCE_TRAINING, targetSpeed: 0.925 } as const;
  *  for 0.2 s each, forward or back, at times drawn in 2–9.5 s. */
 const DRAWN_PUSHED_TRIALS: DrawnPushes = { trials: 2, pushes: 3, force: 150, duration: 0.2, first: 2, last: 9.5 };
 
+/** The robust training's slope trials alone, for searches whose pushed trials are all drawn. */
+const SLOPE_TRIALS = 'slope=5;slope=-5';
+
+/** As many drawn pushed trials as the robust training and walk-balance-drawn have pushed ones. */
+const ALL_DRAWN_PUSHED_TRIALS: DrawnPushes = { ...DRAWN_PUSHED_TRIALS, trials: 4 };
+
 /** CMA-ES restarting (IPOP) once 40 generations in a row improve the best F by less than 0.005. */
 const QUICK_RESTARTS = { stallGenerations: 40, fitnessTolerance: 0.005 };
 
@@ -80,10 +86,11 @@ function drawnSearch(
   name: string,
   description: string,
   simulation: Partial<Record<keyof SimulationSettings, unknown>>,
+  drawnPushes: DrawnPushes = DRAWN_PUSHED_TRIALS,
 ): ExperimentConfig {
   return {
     ...balanceSearch(name, description, { ...BETWEEN_TRAINING, ...simulation }, QUICK_RESTARTS, 6_000),
-    drawnPushes: DRAWN_PUSHED_TRIALS,
+    drawnPushes,
   };
 }
 
@@ -293,6 +300,24 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     'walk-balance-drawn-grip4',
     'walk-balance-drawn-grip with the slip weighed four times (slip weight 4: a slip of 6 % of the distance costs a fifth of F).',
     { slipWeight: 4 },
+  ),
+  'walk-balance-drawn-all': drawnSearch(
+    'walk-balance-drawn-all',
+    "walk-balance-drawn with every pushed trial drawn: four trials of three drawn pushes and the two slopes, where it kept the robust training's two pushed trials at fixed times.",
+    { trials: SLOPE_TRIALS },
+    ALL_DRAWN_PUSHED_TRIALS,
+  ),
+  'walk-balance-drawn-all-grip': drawnSearch(
+    'walk-balance-drawn-all-grip',
+    "walk-balance-drawn-all with the feet's slip weighed twice (slip weight 2).",
+    { trials: SLOPE_TRIALS, slipWeight: 2 },
+    ALL_DRAWN_PUSHED_TRIALS,
+  ),
+  'walk-balance-drawn-remeasured': drawnSearch(
+    'walk-balance-drawn-remeasured',
+    "walk-balance-drawn keeping as its best the walker that scores highest when each generation's best is measured again on one draw fixed for the run (remeasureBest), not on its own generation's draw.",
+    {},
+    { ...DRAWN_PUSHED_TRIALS, remeasureBest: true },
   ),
   'walk-balance-steady-mean-worst': balanceSearch(
     'walk-balance-steady-mean-worst',

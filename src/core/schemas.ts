@@ -277,6 +277,7 @@ const drawnPushesSchema = v.strictObject({
   duration: v.pipe(v.number(), v.finite(), v.gtValue(0)),
   first: v.pipe(v.number(), v.finite(), v.minValue(0)),
   last: v.pipe(v.number(), v.finite()),
+  remeasureBest: v.optional(v.boolean()),
 });
 
 const evolutionSettingsEntries = {

@@ -1,10 +1,14 @@
 // Pushed trials drawn afresh each generation: what is drawn, from what, and what a run gets.
 import { describe, expect, it } from 'vitest';
 import {
+  completeGeneration,
   createRun,
   drawnPushesProblem,
   drawnPushTrials,
+  generationLeader,
   generationSimulation,
+  pendingGenomes,
+  remeasureSimulation,
   type DrawnPushes,
   type EvolutionRun,
 } from '../../src/core/evolution.ts';
@@ -75,6 +79,57 @@ describe('generationSimulation', () => {
     expect(first.trials).toBe(`slope=5;${drawnPushTrials(DRAWN, 3, 0)}`);
     expect({ ...first, trials: '' }).toEqual({ ...run.settings.simulation, trials: '' });
     expect(generationSimulation(at(2)).trials).toBe(`slope=5;${drawnPushTrials(DRAWN, 3, 2)}`);
+  });
+});
+
+describe('remeasuring the best', () => {
+  const settings = {
+    type: 7 as const,
+    optimizer: 'cmaes' as const,
+    optimizerSettings: {},
+    simulation: resolveSettings({ seconds: 10, trials: 'slope=5' }),
+    seed: 3,
+  };
+  const remeasuring = createRun({ ...settings, drawnPushes: { ...DRAWN, remeasureBest: true } });
+  const at = (run: EvolutionRun, generation: number): EvolutionRun => ({ ...run, history: new Array(generation) });
+  const modules = { H: 0, V: 0, D: 0, S: 0, PA: 0 };
+  const diagnostics = {} as never;
+  const scored = (run: EvolutionRun, scores: number[]) =>
+    pendingGenomes(run).map((_, i) => ({ fitness: scores[i % scores.length]!, modules, diagnostics }));
+
+  it('is off for runs that draw nothing or do not ask for it (every run made before)', () => {
+    expect(remeasureSimulation(createRun(settings))).toBeNull();
+    expect(remeasureSimulation(createRun({ ...settings, drawnPushes: DRAWN }))).toBeNull();
+  });
+
+  it('measures on the run’s own trials and one draw, the same for every generation and none of theirs', () => {
+    const fixed = remeasureSimulation(remeasuring)!;
+    expect(fixed.trials).toBe(`slope=5;${drawnPushTrials(DRAWN, 3, -1)}`);
+    expect({ ...fixed, trials: '' }).toEqual({ ...settings.simulation, trials: '' });
+    for (let generation = 0; generation < 100; generation++) {
+      expect(remeasureSimulation(at(remeasuring, generation))).toEqual(fixed);
+      expect(generationSimulation(at(remeasuring, generation)).trials).not.toBe(fixed.trials);
+    }
+  });
+
+  it('keeps the leader by its remeasured F, and an earlier best the leader remeasures below', () => {
+    const first = scored(remeasuring, [0.2, 0.6, 0.4]);
+    expect(generationLeader(first)).toBe(1);
+    const leaderGenes = pendingGenomes(remeasuring)[1]!;
+    const one = completeGeneration(remeasuring, first, undefined, { fitness: 0.3, modules, diagnostics });
+    expect(one.best?.genes).toEqual(leaderGenes);
+    expect(one.best?.fitness).toBe(0.3);
+    // The generation's own F is still what the history and the optimiser see.
+    expect(one.history[0]!.best).toBe(0.6);
+    const two = completeGeneration(one, scored(one, [0.9]), undefined, { fitness: 0.25, modules, diagnostics });
+    expect(two.best).toEqual(one.best);
+    expect(two.history[1]!.best).toBe(0.9);
+  });
+
+  it('refuses a generation without its leader remeasured; a run without the option takes the generation’s best', () => {
+    expect(() => completeGeneration(remeasuring, scored(remeasuring, [0.5]))).toThrow(RangeError);
+    const plain = createRun({ ...settings, drawnPushes: DRAWN });
+    expect(completeGeneration(plain, scored(plain, [0.2, 0.6])).best?.fitness).toBe(0.6);
   });
 });
 

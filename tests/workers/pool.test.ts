@@ -4,6 +4,7 @@ import {
   evolveGeneration,
   generationSimulation,
   pendingGenomes,
+  remeasureSimulation,
   type EvolutionRun,
   type EvolutionSettings,
 } from '../../src/core/evolution.ts';
@@ -84,6 +85,28 @@ describe('the evaluator pool', () => {
     const firstDraw = generationSimulation(fixed);
     for (let g = 0; g < 4; g++) fixed = await evolveGeneration(fixed, (genomes) => single.evaluate(3, firstDraw, genomes));
     expect(fixed.history.map((r) => r.best)).not.toEqual(one.history.map((r) => r.best));
+  });
+
+  it('remeasuring the best: the same search, the best the leader with the highest F on the fixed draw', async () => {
+    const drawnPushes = { trials: 2, pushes: 2, force: 400, duration: 0.2, first: 0.1, last: 0.9 };
+    const base = settings({ simulation: resolveSettings({ seconds: 1, stopAtFall: true }), drawnPushes });
+    const remeasuring = { ...base, drawnPushes: { ...drawnPushes, remeasureBest: true } };
+    const noop = () => {};
+    const timeless = (run: EvolutionRun) => run.history.map(({ elapsed: _, bestModules: __, bestDiagnostics: ___, ...r }) => r);
+    const single = pool(1);
+    const one = await evolveTo(createRun(remeasuring), single, 5, noop);
+    const two = await evolveTo(createRun(remeasuring), pool(2, spawnNodeWorker, { chunkSize: 1 }), 5, noop);
+    expect(two.best).toEqual(one.best);
+    const resumed = await evolveTo(await evolveTo(createRun(remeasuring), pool(1), 2, noop), pool(2), 5, noop);
+    expect(resumed.best).toEqual(one.best);
+    expect(resumed.state).toEqual(one.state);
+    // Only which walker is kept changes: the optimiser's path is the drawn run's own.
+    const drawn = await evolveTo(createRun(base), single, 5, noop);
+    expect(one.state).toEqual(drawn.state);
+    expect(timeless(one)).toEqual(timeless(drawn));
+    // And the best's F is its F on the fixed draw, measured again from its genes.
+    const [again] = await single.evaluate(3, remeasureSimulation(one)!, [one.best!.genes]);
+    expect(again!.fitness).toBe(one.best!.fitness);
   });
 
   it('a worker killed in the middle of a generation does not change the run', async () => {
