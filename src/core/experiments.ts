@@ -319,6 +319,11 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     {},
     { ...DRAWN_PUSHED_TRIALS, remeasureBest: true },
   ),
+  'walk-balance-drawn-mean-worst': drawnSearch(
+    'walk-balance-drawn-mean-worst',
+    'walk-balance-drawn with F the mean of the trials\' mean and their worst (trialScore "mean-worst"), so that a push lost costs more than a seventh of F.',
+    { trialScore: 'mean-worst' },
+  ),
   'walk-balance-steady-mean-worst': balanceSearch(
     'walk-balance-steady-mean-worst',
     'walk-balance-steady with F the mean of the trials\' mean and their worst (trialScore "mean-worst"), against the steady walkers\' forward pushes lost (4 and 6 of 10 survived).',
