@@ -324,6 +324,12 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     'walk-balance-drawn with F the mean of the trials\' mean and their worst (trialScore "mean-worst"), so that a push lost costs more than a seventh of F.',
     { trialScore: 'mean-worst' },
   ),
+  'walk-balance-drawn-all-mean-worst': drawnSearch(
+    'walk-balance-drawn-all-mean-worst',
+    'walk-balance-drawn-all with the mean-worst trial score, as walk-balance-drawn-mean-worst.',
+    { trials: SLOPE_TRIALS, trialScore: 'mean-worst' },
+    ALL_DRAWN_PUSHED_TRIALS,
+  ),
   'walk-balance-steady-mean-worst': balanceSearch(
     'walk-balance-steady-mean-worst',
     'walk-balance-steady with F the mean of the trials\' mean and their worst (trialScore "mean-worst"), against the steady walkers\' forward pushes lost (4 and 6 of 10 survived).',
