@@ -11,6 +11,7 @@ import type { Preset } from '../core/presets.ts';
 import { loadAmmoNode } from '../physics/ammo-node.ts';
 import type { AmmoModule } from '../physics/ammo.ts';
 import { REPLAY_SECONDS, replayWalker } from '../physics/replay.ts';
+import { missedBars, robustnessReport } from '../physics/robustness.ts';
 import { simulate } from '../physics/simulate.ts';
 import { parseCommand, runMain } from './cli.ts';
 import { readRun } from './run-file.ts';
@@ -82,10 +83,16 @@ runMain('presets', async () => {
       .map((f) => readRun(join(directory, f)))
       .filter((r): r is EvolutionRun & { best: NonNullable<EvolutionRun['best']> } => r.best !== null);
     const byType = new Map<number, Preset>();
+    // The walker the page opens on is first judged by the free-pelvis issue's bars it meets.
+    const misses = new Map<Preset, number>();
+    const better = (a: Preset, b: Preset) =>
+      source.opensThePage && misses.get(a) !== misses.get(b) ? misses.get(a)! < misses.get(b)! : rank(a) > rank(b);
     for (const run of runs) {
       const preset = toPreset(ammo, run, source.name(run.settings.type), `${source.description} Seed ${run.settings.seed}.`);
+      if (source.opensThePage)
+        misses.set(preset, missedBars(robustnessReport(ammo, preset.type, preset.genes, preset.settings)).length);
       const kept = byType.get(run.settings.type);
-      if (!kept || rank(preset) > rank(kept)) byType.set(run.settings.type, preset);
+      if (!kept || better(preset, kept)) byType.set(run.settings.type, preset);
     }
     return [...byType.values()].sort((a, b) => a.type - b.type);
   };

@@ -3,7 +3,7 @@
 // pitch, touch-downs, lift, slip), ten pushed replays, the slopes, and the largest push it survives.
 import { resolveSettings } from '../core/settings.ts';
 import { loadAmmoNode } from '../physics/ammo-node.ts';
-import { LARGEST_PUSH, PUSH_TEST, robustnessReport } from '../physics/robustness.ts';
+import { LARGEST_PUSH, missedBars, PUSH_TEST, robustnessReport } from '../physics/robustness.ts';
 import { UsageError, parseCommand, runMain } from './cli.ts';
 import { readWalkFile } from './run-file.ts';
 
@@ -45,6 +45,8 @@ runMain('robustness', async () => {
     out(
       `slope ${s.slope > 0 ? '+' : ''}${s.slope}°: ${s.distance.toFixed(1)} m, ${s.fallTime === null ? 'no fall' : `falls at ${s.fallTime.toFixed(2)} s`}`,
     );
+  const missed = missedBars(report);
+  out(`the free-pelvis issue's bars: ${missed.length === 0 ? 'every one met' : `missed: ${missed.join(', ')}`}`);
   out(
     `largest push survived at ${LARGEST_PUSH.time} s (bisection, ±${LARGEST_PUSH.resolution} N): forward ${report.largestPush.forward.toFixed(0)} N, back ${report.largestPush.back.toFixed(0)} N`,
   );

@@ -178,3 +178,38 @@ export function robustnessReport(
     },
   };
 }
+
+/** The free-pelvis issue's bars on a walker's report: the least each figure may be, or the most. */
+export const WALK_BARS = {
+  distance: 25,
+  minPelvisHeightRatio: 0.75,
+  maxPelvisPitch: 0.5,
+  touchdowns: 40,
+  alternatingShare: 0.95,
+  minLift: 0.03,
+  contactSlipShare: 0.05,
+  pushesSurvived: 8,
+  slopeDistance: 15,
+} as const;
+
+/** The bars a walker's report misses, by name (distance, height, pitch, steps, slip, pushes,
+ *  slopes, fall); none for a walker that meets every one. */
+export function missedBars(report: RobustnessReport): string[] {
+  const w = report.walk;
+  const missed: string[] = [];
+  if (w.distance < WALK_BARS.distance) missed.push('distance');
+  if (w.minPelvisHeightRatio < WALK_BARS.minPelvisHeightRatio) missed.push('height');
+  if (w.maxPelvisPitch > WALK_BARS.maxPelvisPitch) missed.push('pitch');
+  if (
+    w.touchdowns < WALK_BARS.touchdowns ||
+    w.alternatingShare < WALK_BARS.alternatingShare ||
+    w.minLift === null ||
+    w.minLift < WALK_BARS.minLift
+  )
+    missed.push('steps');
+  if (w.contactSlipShare === null || w.contactSlipShare > WALK_BARS.contactSlipShare) missed.push('slip');
+  if (report.pushes.filter((p) => p.survived).length < WALK_BARS.pushesSurvived) missed.push('pushes');
+  if (report.slopes.some((s) => s.fallTime !== null || s.distance < WALK_BARS.slopeDistance)) missed.push('slopes');
+  if (w.fallTime !== null) missed.push('fall');
+  return missed;
+}

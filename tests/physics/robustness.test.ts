@@ -5,7 +5,15 @@ import type { Preset } from '../../src/core/presets.ts';
 import { resolveSettings } from '../../src/core/settings.ts';
 import type { TraceSample } from '../../src/core/types.ts';
 import type { AmmoModule } from '../../src/physics/ammo.ts';
-import { LARGEST_PUSH, largestPush, pushOutcome, robustnessReport, walkFigures } from '../../src/physics/robustness.ts';
+import {
+  LARGEST_PUSH,
+  largestPush,
+  missedBars,
+  pushOutcome,
+  robustnessReport,
+  walkFigures,
+  type RobustnessReport,
+} from '../../src/physics/robustness.ts';
 import type { SimulationResult } from '../../src/physics/simulate.ts';
 import { DT, REFERENCE, sample } from '../core/trace-fixtures.ts';
 import { ammoPromise } from './ammo.ts';
@@ -30,6 +38,53 @@ function madeUpWalk(): SimulationResult {
   }
   return { trace, reference: REFERENCE, diagnostics: gaitFromTrace(trace, REFERENCE) } as unknown as SimulationResult;
 }
+
+describe("the issue's bars", () => {
+  // A report on every bar's right side by a little; each case moves one figure just past its bar.
+  const passing = (): RobustnessReport => ({
+    walk: {
+      distance: 25.01,
+      minPelvisHeightRatio: 0.76,
+      maxPelvisPitch: 0.49,
+      touchdowns: 40,
+      alternatingShare: 0.96,
+      minLift: 0.031,
+      fallTime: null,
+      stanceSlipShare: 0.2,
+      contactSlipShare: 0.049,
+    },
+    pushes: Array.from({ length: 10 }, (_, i) => ({ time: 6 + 2 * i, force: 150, survived: i >= 2, distance: 25 })),
+    slopes: [
+      { slope: 5, distance: 15.1, fallTime: null },
+      { slope: -5, distance: 30, fallTime: null },
+    ],
+    largestPush: { forward: 160, back: 160 },
+  });
+
+  it('are all met by a walker just inside each', () => {
+    expect(missedBars(passing())).toEqual([]);
+  });
+
+  it.each([
+    ['distance', (r: RobustnessReport) => (r.walk.distance = 24.99)],
+    ['height', (r: RobustnessReport) => (r.walk.minPelvisHeightRatio = 0.749)],
+    ['pitch', (r: RobustnessReport) => (r.walk.maxPelvisPitch = 0.51)],
+    ['steps', (r: RobustnessReport) => (r.walk.touchdowns = 39)],
+    ['steps', (r: RobustnessReport) => (r.walk.alternatingShare = 0.94)],
+    ['steps', (r: RobustnessReport) => (r.walk.minLift = 0.029)],
+    ['steps', (r: RobustnessReport) => (r.walk.minLift = null)],
+    ['slip', (r: RobustnessReport) => (r.walk.contactSlipShare = 0.051)],
+    ['slip', (r: RobustnessReport) => (r.walk.contactSlipShare = null)],
+    ['pushes', (r: RobustnessReport) => (r.pushes[2]!.survived = false)],
+    ['slopes', (r: RobustnessReport) => (r.slopes[0]!.distance = 14.9)],
+    ['slopes', (r: RobustnessReport) => (r.slopes[1]!.fallTime = 20)],
+    ['fall', (r: RobustnessReport) => (r.walk.fallTime = 29)],
+  ])('name the one missed: %s', (name, spoil) => {
+    const report = passing();
+    spoil(report);
+    expect(missedBars(report)).toEqual([name]);
+  });
+});
 
 describe('robustness figures', () => {
   it("read the pelvis's pitch and each foot's lift between its touch-downs from the trace", () => {
@@ -78,5 +133,7 @@ describe('robustness figures', () => {
       expect(slope.fallTime, `slope ${slope.slope}°`).toBeNull();
       expect(slope.distance, `slope ${slope.slope}°`).toBeGreaterThanOrEqual(15);
     }
+    // The gallery's and the robustness report's check agrees.
+    expect(missedBars(report)).toEqual([]);
   }, 120_000);
 });
