@@ -324,6 +324,12 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     'walk-balance-drawn with F the mean of the trials\' mean and their worst (trialScore "mean-worst"), so that a push lost costs more than a seventh of F.',
     { trialScore: 'mean-worst' },
   ),
+  'walk-balance-drawn-mean-worst-remeasured': drawnSearch(
+    'walk-balance-drawn-mean-worst-remeasured',
+    'walk-balance-drawn-mean-worst keeping its best as walk-balance-drawn-remeasured does: the same searches, another walker kept.',
+    { trialScore: 'mean-worst' },
+    { ...DRAWN_PUSHED_TRIALS, remeasureBest: true },
+  ),
   'walk-balance-drawn-all-mean-worst': drawnSearch(
     'walk-balance-drawn-all-mean-worst',
     'walk-balance-drawn-all with the mean-worst trial score, as walk-balance-drawn-mean-worst.',
