@@ -16,9 +16,10 @@ import { simulate } from '../physics/simulate.ts';
 import { parseCommand, runMain } from './cli.ts';
 import { readRun } from './run-file.ts';
 
-/** Configurations whose best walker goes into the gallery, with the name it gets there. The page
- *  opens on the one that `opensThePage` (the walker that balances on its own and grips); the rest
- *  follow best first. */
+/** Configurations whose best walker goes into the gallery, with the name it gets there (of a
+ *  configuration's runs, for a walker on a free pelvis the one that misses fewest of its issue's
+ *  bars, then the best by rank). The page opens on the one that `opensThePage` (the walker that
+ *  balances on its own and grips); the rest follow best first. */
 const SOURCES: { config: string; name: (type: number) => string; description: string; opensThePage?: true }[] = [
   {
     config: 'walk-balance',
@@ -26,6 +27,12 @@ const SOURCES: { config: string; name: (type: number) => string; description: st
     description:
       'Free pelvis held by a stable PD, internal torques, anatomical knees, torques as impulses (feet that grip); a balancing state machine, CMA-ES, trained pushed and on ±5° slopes, same-foot steps charged.',
     opensThePage: true,
+  },
+  {
+    config: 'walk-balance-drawn-mean-worst',
+    name: () => 'Walker that balances on its own, pushes drawn (type 7)',
+    description:
+      "As the walker that balances on its own, trained with two of its pushed trials drawn afresh each generation and F the mean of the trials' mean and their worst.",
   },
   {
     config: 'walk-robust',
@@ -83,13 +90,13 @@ runMain('presets', async () => {
       .map((f) => readRun(join(directory, f)))
       .filter((r): r is EvolutionRun & { best: NonNullable<EvolutionRun['best']> } => r.best !== null);
     const byType = new Map<number, Preset>();
-    // The walker the page opens on is first judged by the free-pelvis issue's bars it meets.
+    // A walker on a free pelvis is first judged by how many of the free-pelvis issue's bars it misses.
     const misses = new Map<Preset, number>();
     const better = (a: Preset, b: Preset) =>
-      source.opensThePage && misses.get(a) !== misses.get(b) ? misses.get(a)! < misses.get(b)! : rank(a) > rank(b);
+      misses.get(a) !== misses.get(b) ? misses.get(a)! < misses.get(b)! : rank(a) > rank(b);
     for (const run of runs) {
       const preset = toPreset(ammo, run, source.name(run.settings.type), `${source.description} Seed ${run.settings.seed}.`);
-      if (source.opensThePage)
+      if (preset.settings.pelvis === 'free')
         misses.set(preset, missedBars(robustnessReport(ammo, preset.type, preset.genes, preset.settings)).length);
       const kept = byType.get(run.settings.type);
       if (!kept || better(preset, kept)) byType.set(run.settings.type, preset);

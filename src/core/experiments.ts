@@ -324,6 +324,12 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     'walk-balance-drawn with F the mean of the trials\' mean and their worst (trialScore "mean-worst"), so that a push lost costs more than a seventh of F.',
     { trialScore: 'mean-worst' },
   ),
+  'walk-balance-drawn4-mean-worst': drawnSearch(
+    'walk-balance-drawn4-mean-worst',
+    'walk-balance-drawn-mean-worst with four pushes in each drawn trial instead of three (the same trials, more pushes in them), against the pushes its seed 2 loses.',
+    { trialScore: 'mean-worst' },
+    { ...DRAWN_PUSHED_TRIALS, pushes: 4 },
+  ),
   'walk-balance-drawn-mean-worst-remeasured': drawnSearch(
     'walk-balance-drawn-mean-worst-remeasured',
     'walk-balance-drawn-mean-worst keeping its best as walk-balance-drawn-remeasured does: the same searches, another walker kept.',

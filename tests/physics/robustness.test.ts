@@ -136,4 +136,14 @@ describe('robustness figures', () => {
     // The gallery's and the robustness report's check agrees.
     expect(missedBars(report)).toEqual([]);
   }, 120_000);
+
+  it('the gallery holds a second such walker, trained with drawn pushes, that meets every bar too', () => {
+    const presets = JSON.parse(readFileSync(new URL('../../public/presets.json', import.meta.url), 'utf8')) as Preset[];
+    const walker = presets.find((p) => p.name === 'Walker that balances on its own, pushes drawn (type 7)');
+    expect(walker).toBeDefined();
+    const settings = resolveSettings(walker!.settings);
+    expect([walker!.type, settings.pelvis, settings.torqueMode, settings.knee]).toEqual([7, 'free', 'joint', 'anatomical']);
+    expect(walker!.genes).not.toEqual(presets[0]!.genes);
+    expect(missedBars(robustnessReport(ammo, walker!.type, walker!.genes, settings))).toEqual([]);
+  }, 120_000);
 });
