@@ -23,6 +23,9 @@ export interface ExperimentConfig {
 const THESIS_TYPES: IndividualType[] = [1, 2, 3, 4, 5];
 const ALL_TYPES: IndividualType[] = [1, 2, 3, 4, 5, 6];
 
+/** The robust training's slope trials: ±5°, alone for searches whose pushed trials are all drawn. */
+const SLOPE_TRIALS = 'slope=5;slope=-5';
+
 /** Type 7's robust training (walk-robust and the searches after it): 10 s evaluations that stop at
  *  a fall, the gait term, V aiming at 0.9 m/s, and four trials besides — pushed three times forward
  *  and back at two sets of staggered times, and on ±5°. Speculative limits armed every step and the
@@ -34,7 +37,7 @@ const ROBUST_TRAINING = {
   gaitReward: true,
   seconds: 10,
   targetSpeed: 0.9,
-  trials: 'push=2.5:150:0.2+5:-150:0.2+7.5:150:0.2;push=3.7:-150:0.2+6.2:150:0.2+8.7:-150:0.2;slope=5;slope=-5',
+  trials: `push=2.5:150:0.2+5:-150:0.2+7.5:150:0.2;push=3.7:-150:0.2+6.2:150:0.2+8.7:-150:0.2;${SLOPE_TRIALS}`,
 };
 
 /** walk-balance's training: the robust one with same-foot touch-downs charged (a = 4) and the pelvis
@@ -50,9 +53,6 @@ const BETWEEN_TRAINING = { ...BALANCE_TRAINING, targetSpeed: 0.925 } as const;
 /** Two pushed trials drawn afresh each generation, as the robust training's: three pushes of 150 N
  *  for 0.2 s each, forward or back, at times drawn in 2–9.5 s. */
 const DRAWN_PUSHED_TRIALS: DrawnPushes = { trials: 2, pushes: 3, force: 150, duration: 0.2, first: 2, last: 9.5 };
-
-/** The robust training's slope trials alone, for searches whose pushed trials are all drawn. */
-const SLOPE_TRIALS = 'slope=5;slope=-5';
 
 /** As many drawn pushed trials as the robust training and walk-balance-drawn have pushed ones. */
 const ALL_DRAWN_PUSHED_TRIALS: DrawnPushes = { ...DRAWN_PUSHED_TRIALS, trials: 4 };
