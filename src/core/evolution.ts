@@ -168,8 +168,10 @@ export function completeGeneration(
   };
   if (run.settings.drawnPushes?.remeasureBest) {
     const leader = generationLeader(evaluations);
-    if (leader >= 0 && !remeasured) throw new RangeError("this run remeasures its best: the leader's evaluation is missing");
-    if (leader >= 0 && remeasured) consider(remeasured, asked.genomes[leader]!);
+    if (leader >= 0) {
+      if (!remeasured) throw new RangeError("this run remeasures its best: the leader's evaluation is missing");
+      consider(remeasured, asked.genomes[leader]!);
+    }
   } else {
     evaluations.forEach((e, i) => consider(e, asked.genomes[i]!));
   }

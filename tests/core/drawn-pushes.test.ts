@@ -57,15 +57,18 @@ describe('drawnPushTrials', () => {
   });
 });
 
-describe('generationSimulation', () => {
-  const settings = {
-    type: 7 as const,
-    optimizer: 'cmaes' as const,
-    optimizerSettings: {},
-    simulation: resolveSettings({ seconds: 10, trials: 'slope=5' }),
-    seed: 3,
-  };
+/** A run's settings with one trial of its own, to which drawn ones are added. */
+const settings = {
+  type: 7 as const,
+  optimizer: 'cmaes' as const,
+  optimizerSettings: {},
+  simulation: resolveSettings({ seconds: 10, trials: 'slope=5' }),
+  seed: 3,
+};
+/** `run` as at generation `generation` (the generation a run is at is the length of its history). */
+const at = (run: EvolutionRun, generation: number): EvolutionRun => ({ ...run, history: new Array(generation) });
 
+describe('generationSimulation', () => {
   it('is the run’s own simulation when the run draws nothing (every run made before)', () => {
     const run = createRun(settings);
     expect(generationSimulation(run)).toBe(run.settings.simulation);
@@ -73,25 +76,15 @@ describe('generationSimulation', () => {
 
   it('adds the generation’s drawn trials after the run’s own, and nothing else', () => {
     const run = createRun({ ...settings, drawnPushes: DRAWN });
-    // The generation a run is at is the length of its history.
-    const at = (generation: number): EvolutionRun => ({ ...run, history: new Array(generation) });
     const first = generationSimulation(run);
     expect(first.trials).toBe(`slope=5;${drawnPushTrials(DRAWN, 3, 0)}`);
     expect({ ...first, trials: '' }).toEqual({ ...run.settings.simulation, trials: '' });
-    expect(generationSimulation(at(2)).trials).toBe(`slope=5;${drawnPushTrials(DRAWN, 3, 2)}`);
+    expect(generationSimulation(at(run, 2)).trials).toBe(`slope=5;${drawnPushTrials(DRAWN, 3, 2)}`);
   });
 });
 
 describe('remeasuring the best', () => {
-  const settings = {
-    type: 7 as const,
-    optimizer: 'cmaes' as const,
-    optimizerSettings: {},
-    simulation: resolveSettings({ seconds: 10, trials: 'slope=5' }),
-    seed: 3,
-  };
   const remeasuring = createRun({ ...settings, drawnPushes: { ...DRAWN, remeasureBest: true } });
-  const at = (run: EvolutionRun, generation: number): EvolutionRun => ({ ...run, history: new Array(generation) });
   const modules = { H: 0, V: 0, D: 0, S: 0, PA: 0 };
   const diagnostics = {} as never;
   const scored = (run: EvolutionRun, scores: number[]) =>
