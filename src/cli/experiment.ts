@@ -130,6 +130,7 @@ runMain('experiment', async () => {
               optimizerSettings: config.optimizerSettings,
               simulation: config.simulation,
               ...(config.drawnPushes ? { drawnPushes: config.drawnPushes } : {}),
+              ...(config.geneRanges ? { geneRanges: config.geneRanges } : {}),
             })
           : found.run;
       if (found.status === 'done') {

@@ -62,7 +62,13 @@ export interface EvolutionSettings {
   seed: number;
   /** Absent in every run made before it: the simulation's own trials only. */
   drawnPushes?: DrawnPushes;
+  /** Where the search looks for some genes, by name, within the type's ranges (searchBounds).
+   *  Absent in every run made before it: every gene over its whole range. */
+  geneRanges?: GeneRanges;
 }
+
+/** A search's own [min, max] for some genes of its type, by gene name. */
+export type GeneRanges = Readonly<Record<string, readonly [number, number]>>;
 
 export interface EvolutionRun {
   version: typeof RUN_FORMAT_VERSION;
@@ -77,8 +83,35 @@ export function geneBounds(type: IndividualType): Bounds {
   return { min: genes.map((g) => g.min), max: genes.map((g) => g.max) };
 }
 
+/** What is wrong with `ranges` for a run of `type`, in one line; null when nothing is. */
+export function geneRangesProblem(type: IndividualType, ranges: GeneRanges): string | null {
+  const genes = typeInfo(type).genes;
+  for (const [name, [min, max]] of Object.entries(ranges)) {
+    const gene = genes.find((g) => g.name === name);
+    if (!gene) return `geneRanges.${name}: type ${type} has no such gene`;
+    if (!(min < max)) return `geneRanges.${name}: [${min}, ${max}] is empty (min must be below max)`;
+    if (min < gene.min || max > gene.max)
+      return `geneRanges.${name}: [${min}, ${max}] goes beyond the gene's range [${gene.min}, ${gene.max}]`;
+  }
+  return null;
+}
+
+/** The bounds the run's optimiser searches: the type's gene ranges, narrowed by `geneRanges`.
+ *  @throws RangeError naming a range that is not a sub-range of its gene's. */
+export function searchBounds(type: IndividualType, geneRanges: GeneRanges = {}): Bounds {
+  const problem = geneRangesProblem(type, geneRanges);
+  if (problem) throw new RangeError(problem);
+  const bounds = geneBounds(type);
+  typeInfo(type).genes.forEach((gene, i) => {
+    const range = geneRanges[gene.name];
+    if (range) [bounds.min[i], bounds.max[i]] = range;
+  });
+  return bounds;
+}
+
 export function createRun(settings: EvolutionSettings): EvolutionRun {
-  const state = initOptimizer(settings.optimizer, geneBounds(settings.type), settings.optimizerSettings as never, settings.seed);
+  const bounds = searchBounds(settings.type, settings.geneRanges);
+  const state = initOptimizer(settings.optimizer, bounds, settings.optimizerSettings as never, settings.seed);
   return { version: RUN_FORMAT_VERSION, settings, state, history: [], best: null };
 }
 

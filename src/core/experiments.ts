@@ -1,6 +1,6 @@
 // Named experiment configurations (issue "make it walk"): each is one measured change from another,
 // the thesis's values the default. Plain data, so the runner and the report read the same thing.
-import type { DrawnPushes, EvolutionSettings } from './evolution.ts';
+import type { DrawnPushes, EvolutionSettings, GeneRanges } from './evolution.ts';
 import { resolveSettings, settingsForType, type SimulationSettings } from './settings.ts';
 import type { IndividualType } from './types.ts';
 
@@ -18,6 +18,8 @@ export interface ExperimentConfig {
   forTests?: boolean;
   /** Pushed trials drawn afresh for each generation (EvolutionSettings.drawnPushes). */
   drawnPushes?: DrawnPushes;
+  /** The search's own ranges for some genes (EvolutionSettings.geneRanges). */
+  geneRanges?: GeneRanges;
 }
 
 const THESIS_TYPES: IndividualType[] = [1, 2, 3, 4, 5];
@@ -56,6 +58,11 @@ const DRAWN_PUSHED_TRIALS: DrawnPushes = { trials: 2, pushes: 3, force: 150, dur
 
 /** As many drawn pushed trials as the robust training and walk-balance-drawn have pushed ones. */
 const ALL_DRAWN_PUSHED_TRIALS: DrawnPushes = { ...DRAWN_PUSHED_TRIALS, trials: 4 };
+
+/** Type 7's balance feedback searched with SIMBICON's signs only (Yin et al. 2007: the swing foot
+ *  placed further ahead the further ahead and the faster the pelvis goes): the genes' ranges allow
+ *  either sign, and the searches that settle on negative gains walk but cannot catch a fall back. */
+const SIMBICON_SIGNS: GeneRanges = { 'bal.feedback.distance': [0, 3], 'bal.feedback.velocity': [0, 1.5] };
 
 /** CMA-ES restarting (IPOP) once 40 generations in a row improve the best F by less than 0.005. */
 const QUICK_RESTARTS = { stallGenerations: 40, fitnessTolerance: 0.005 };
@@ -342,6 +349,14 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     { trials: SLOPE_TRIALS, trialScore: 'mean-worst' },
     ALL_DRAWN_PUSHED_TRIALS,
   ),
+  'walk-balance-drawn-mean-worst-signed': {
+    ...drawnSearch(
+      'walk-balance-drawn-mean-worst-signed',
+      "walk-balance-drawn-mean-worst with the balance feedback's two gains searched with SIMBICON's signs only (bal.feedback.distance in [0, 3], bal.feedback.velocity in [0, 1.5]), against the walkers whose negative gains fall back on +5°.",
+      { trialScore: 'mean-worst' },
+    ),
+    geneRanges: SIMBICON_SIGNS,
+  },
   'walk-balance-steady-mean-worst': balanceSearch(
     'walk-balance-steady-mean-worst',
     'walk-balance-steady with F the mean of the trials\' mean and their worst (trialScore "mean-worst"), against the steady walkers\' forward pushes lost (4 and 6 of 10 survived).',

@@ -4,7 +4,14 @@
 // was expected. Simulation settings are checked by resolveSettings alone (so that a new setting is
 // checked in one place), genes by validateGenes, a run's optimiser state by asking it once.
 import * as v from 'valibot';
-import { drawnPushesProblem, RUN_FORMAT_VERSION, type EvolutionRun, type EvolutionSettings } from './evolution.ts';
+import {
+  drawnPushesProblem,
+  geneRangesProblem,
+  RUN_FORMAT_VERSION,
+  searchBounds,
+  type EvolutionRun,
+  type EvolutionSettings,
+} from './evolution.ts';
 import { typeInfo, validateGenes } from './genome.ts';
 import { anyOptimizer, OPTIMIZER_KINDS, OPTIMIZERS } from './optimizers/registry.ts';
 import { MAX_PUSH_FORCE, MAX_TRIALS, resolveSettings, type SimulationSettings } from './settings.ts';
@@ -287,6 +294,7 @@ const evolutionSettingsEntries = {
   simulation: simulationSettingsSchema,
   seed: v.pipe(v.number(), v.integer()),
   drawnPushes: v.optional(drawnPushesSchema),
+  geneRanges: v.optional(v.record(v.string(), v.tuple([finiteNumber, finiteNumber]))),
 };
 
 /** What makes the parts of a run agree with each other; null when they do. */
@@ -306,6 +314,14 @@ function runProblem(run: EvolutionRun): string | null {
     return `best.genes: type ${settings.type} has ${genes} genes, the best walker ${best.genes.length}`;
   const drawn = settings.drawnPushes ? drawnPushesProblem(settings.drawnPushes, settings.simulation) : null;
   if (drawn) return `settings.${drawn}`;
+  if (settings.geneRanges) {
+    const ranges = geneRangesProblem(settings.type, settings.geneRanges);
+    if (ranges) return `settings.${ranges}`;
+    const wanted = searchBounds(settings.type, settings.geneRanges);
+    const differs = (a: readonly number[], b: readonly number[]) => a.some((x, i) => x !== b[i]);
+    if (differs(state.bounds.min, wanted.min) || differs(state.bounds.max, wanted.max))
+      return 'state.bounds: not the bounds settings.geneRanges makes';
+  }
   if (history.length !== state.generation)
     return `history: ${history.length} generations recorded, the optimiser has told ${state.generation}`;
   const gap = history.findIndex((record, i) => record.generation !== i);
