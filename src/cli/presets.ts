@@ -1,9 +1,9 @@
 // npm run presets [-- --runs runs --out public/presets.json]
 // The gallery: the best genome of each type from the thesis baseline, and the best walker of each
-// walk configuration, each replayed for 30 s; the walker that balances on its own first (the page
-// opens on it), then walking first, then by distance without a fall. Writes a small JSON file that
-// the page and a test read. A configuration with no runs here keeps its presets from the file as
-// they were (the runs of every configuration need not be on one machine).
+// walk configuration, each replayed for 30 s; the walker the page opens on first (found by 2 of
+// its configuration's 3 seeds), then walking first, then by distance without a fall. Writes a small
+// JSON file that the page and a test read. A configuration with no runs here keeps its presets from
+// the file as they were (the runs of every configuration need not be on one machine).
 import { existsSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import type { EvolutionRun } from '../core/evolution.ts';
@@ -18,15 +18,21 @@ import { readRun } from './run-file.ts';
 
 /** Configurations whose best walker goes into the gallery, with the name it gets there (of a
  *  configuration's runs, for a walker on a free pelvis the one that misses fewest of its issue's
- *  bars, then the best by rank). The page opens on the one that `opensThePage` (the walker that
- *  balances on its own and grips); the rest follow best first. */
+ *  bars, then the best by rank). The page opens on the one that `opensThePage` (the walker found
+ *  by 2 of its configuration's 3 seeds); the rest follow best first. */
 const SOURCES: { config: string; name: (type: number) => string; description: string; opensThePage?: true }[] = [
+  {
+    config: 'walk-balance-signed',
+    name: () => "Walker that balances on its own, SIMBICON's feedback signs (type 7)",
+    description:
+      "Free pelvis held by a stable PD, internal torques, anatomical knees, feet that grip; a balancing state machine, CMA-ES, trained pushed (two trials' pushes drawn afresh each generation) and on ±5° slopes, the worst trial counted, its balance feedback searched with SIMBICON's signs (the swing foot placed further ahead the further ahead and faster the pelvis goes).",
+    opensThePage: true,
+  },
   {
     config: 'walk-balance',
     name: () => 'Walker that balances on its own (type 7)',
     description:
       'Free pelvis held by a stable PD, internal torques, anatomical knees, torques as impulses (feet that grip); a balancing state machine, CMA-ES, trained pushed and on ±5° slopes, same-foot steps charged.',
-    opensThePage: true,
   },
   {
     config: 'walk-balance-drawn-mean-worst',

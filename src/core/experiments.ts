@@ -357,6 +357,15 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     ),
     geneRanges: SIMBICON_SIGNS,
   },
+  'walk-balance-signed': {
+    ...drawnSearch(
+      'walk-balance-signed',
+      "walk-balance-drawn-mean-worst-signed with a budget that fits the issue's 10 minutes: 5,000 evaluations (8 min 52 s at its slowest seed's 9.4 evaluations/s with 2 workers), where it ran 6,000.",
+      { trialScore: 'mean-worst' },
+    ),
+    geneRanges: SIMBICON_SIGNS,
+    evaluations: 5_000,
+  },
   'walk-balance-steady-mean-worst': balanceSearch(
     'walk-balance-steady-mean-worst',
     'walk-balance-steady with F the mean of the trials\' mean and their worst (trialScore "mean-worst"), against the steady walkers\' forward pushes lost (4 and 6 of 10 survived).',

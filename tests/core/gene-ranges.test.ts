@@ -101,4 +101,12 @@ describe('the signed configuration', () => {
     expect(name).toBe('walk-balance-drawn-mean-worst-signed');
     expect(description).toMatch(/SIMBICON/);
   });
+
+  it('walk-balance-signed is the same search with a budget that fits 10 minutes, and nothing else changed', () => {
+    const { evaluations, name: _n, description, ...search } = EXPERIMENTS['walk-balance-signed']!;
+    const { evaluations: before, name: _m, description: _d, ...signed } = EXPERIMENTS['walk-balance-drawn-mean-worst-signed']!;
+    expect([evaluations, before]).toEqual([5_000, 6_000]);
+    expect(search).toEqual(signed);
+    expect(description).toMatch(/5,000 evaluations/);
+  });
 });

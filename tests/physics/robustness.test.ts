@@ -115,7 +115,9 @@ describe('robustness figures', () => {
   // on its 30 s replay, pushed and on slopes, its body does what the issue asks.
   it('the gallery opens on a walker that balances on its own and meets every bar of its issue', () => {
     const presets = JSON.parse(readFileSync(new URL('../../public/presets.json', import.meta.url), 'utf8')) as Preset[];
-    const { type, genes, settings: stated } = presets[0]!;
+    const { type, genes, settings: stated, name } = presets[0]!;
+    // The walker of the configuration whose seeds meet every bar 2 times in 3 (docs/RESULTS.md §5.11).
+    expect(name).toBe("Walker that balances on its own, SIMBICON's feedback signs (type 7)");
     const settings = resolveSettings(stated);
     expect([type, settings.pelvis, settings.torqueMode, settings.knee]).toEqual([7, 'free', 'joint', 'anatomical']);
     const report = robustnessReport(ammo, type, genes, settings);
@@ -137,9 +139,12 @@ describe('robustness figures', () => {
     expect(missedBars(report)).toEqual([]);
   }, 120_000);
 
-  it('the gallery holds a second such walker, trained with drawn pushes, that meets every bar too', () => {
+  it.each([
+    ['trained pushed at fixed times', 'Walker that balances on its own (type 7)'],
+    ['trained with drawn pushes', 'Walker that balances on its own, pushes drawn (type 7)'],
+  ])('the gallery holds another such walker, %s, that meets every bar too', (_, name) => {
     const presets = JSON.parse(readFileSync(new URL('../../public/presets.json', import.meta.url), 'utf8')) as Preset[];
-    const walker = presets.find((p) => p.name === 'Walker that balances on its own, pushes drawn (type 7)');
+    const walker = presets.find((p) => p.name === name);
     expect(walker).toBeDefined();
     const settings = resolveSettings(walker!.settings);
     expect([walker!.type, settings.pelvis, settings.torqueMode, settings.knee]).toEqual([7, 'free', 'joint', 'anatomical']);
