@@ -142,13 +142,17 @@ describe('robustness figures', () => {
   it.each([
     ['trained pushed at fixed times', 'Walker that balances on its own (type 7)'],
     ['trained with drawn pushes', 'Walker that balances on its own, pushes drawn (type 7)'],
-  ])('the gallery holds another such walker, %s, that meets every bar too', (_, name) => {
-    const presets = JSON.parse(readFileSync(new URL('../../public/presets.json', import.meta.url), 'utf8')) as Preset[];
-    const walker = presets.find((p) => p.name === name);
-    expect(walker).toBeDefined();
-    const settings = resolveSettings(walker!.settings);
-    expect([walker!.type, settings.pelvis, settings.torqueMode, settings.knee]).toEqual([7, 'free', 'joint', 'anatomical']);
-    expect(walker!.genes).not.toEqual(presets[0]!.genes);
-    expect(missedBars(robustnessReport(ammo, walker!.type, walker!.genes, settings))).toEqual([]);
-  }, 120_000);
+  ])(
+    'the gallery holds another such walker, %s, that meets every bar too',
+    (_, name) => {
+      const presets = JSON.parse(readFileSync(new URL('../../public/presets.json', import.meta.url), 'utf8')) as Preset[];
+      const walker = presets.find((p) => p.name === name);
+      expect(walker).toBeDefined();
+      const settings = resolveSettings(walker!.settings);
+      expect([walker!.type, settings.pelvis, settings.torqueMode, settings.knee]).toEqual([7, 'free', 'joint', 'anatomical']);
+      expect(walker!.genes).not.toEqual(presets[0]!.genes);
+      expect(missedBars(robustnessReport(ammo, walker!.type, walker!.genes, settings))).toEqual([]);
+    },
+    120_000,
+  );
 });
