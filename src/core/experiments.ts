@@ -105,6 +105,16 @@ function drawnSearch(
  *  an anatomical knee, evaluations that stop at a fall, a gait term in F, 10 s evaluations. */
 const WALK_SIMULATION = resolveSettings({ knee: 'anatomical', stopAtFall: true, gaitReward: true, seconds: 10 });
 
+/** walk-balance-drawn-mean-worst with its feedback gains searched with SIMBICON's signs. */
+const SIGNED_SEARCH: ExperimentConfig = {
+  ...drawnSearch(
+    'walk-balance-drawn-mean-worst-signed',
+    "walk-balance-drawn-mean-worst with the balance feedback's two gains searched with SIMBICON's signs only (bal.feedback.distance in [0, 3], bal.feedback.velocity in [0, 1.5]), against the walkers whose negative gains fall back on +5°.",
+    { trialScore: 'mean-worst' },
+  ),
+  geneRanges: SIMBICON_SIGNS,
+};
+
 export const EXPERIMENTS: Record<string, ExperimentConfig> = {
   thesis: {
     name: 'thesis',
@@ -349,21 +359,12 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     { trials: SLOPE_TRIALS, trialScore: 'mean-worst' },
     ALL_DRAWN_PUSHED_TRIALS,
   ),
-  'walk-balance-drawn-mean-worst-signed': {
-    ...drawnSearch(
-      'walk-balance-drawn-mean-worst-signed',
-      "walk-balance-drawn-mean-worst with the balance feedback's two gains searched with SIMBICON's signs only (bal.feedback.distance in [0, 3], bal.feedback.velocity in [0, 1.5]), against the walkers whose negative gains fall back on +5°.",
-      { trialScore: 'mean-worst' },
-    ),
-    geneRanges: SIMBICON_SIGNS,
-  },
+  'walk-balance-drawn-mean-worst-signed': SIGNED_SEARCH,
   'walk-balance-signed': {
-    ...drawnSearch(
-      'walk-balance-signed',
+    ...SIGNED_SEARCH,
+    name: 'walk-balance-signed',
+    description:
       "walk-balance-drawn-mean-worst-signed with a budget that fits the issue's 10 minutes: 5,000 evaluations (8 min 52 s at its slowest seed's 9.4 evaluations/s with 2 workers), where it ran 6,000.",
-      { trialScore: 'mean-worst' },
-    ),
-    geneRanges: SIMBICON_SIGNS,
     evaluations: 5_000,
   },
   'walk-balance-steady-mean-worst': balanceSearch(

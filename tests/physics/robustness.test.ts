@@ -18,6 +18,9 @@ import type { SimulationResult } from '../../src/physics/simulate.ts';
 import { DT, REFERENCE, sample } from '../core/trace-fixtures.ts';
 import { ammoPromise } from './ammo.ts';
 
+/** The gallery as the page serves it. */
+const presets = JSON.parse(readFileSync(new URL('../../public/presets.json', import.meta.url), 'utf8')) as Preset[];
+
 let ammo: AmmoModule;
 beforeAll(async () => {
   ammo = await ammoPromise;
@@ -102,7 +105,6 @@ describe('robustness figures', () => {
   });
 
   it('find a push the walker survives and one just above that it does not (bisection)', () => {
-    const presets = JSON.parse(readFileSync(new URL('../../public/presets.json', import.meta.url), 'utf8')) as Preset[];
     const { type, genes, settings: stated } = presets[0]!;
     const settings = resolveSettings(stated);
     const force = largestPush(ammo, type, genes, settings, -1);
@@ -114,7 +116,6 @@ describe('robustness figures', () => {
   // The free-pelvis issue's bars, on the walker the page opens on: nothing external holds it up, and
   // on its 30 s replay, pushed and on slopes, its body does what the issue asks.
   it('the gallery opens on a walker that balances on its own and meets every bar of its issue', () => {
-    const presets = JSON.parse(readFileSync(new URL('../../public/presets.json', import.meta.url), 'utf8')) as Preset[];
     const { type, genes, settings: stated, name } = presets[0]!;
     // The walker of the configuration whose seeds meet every bar 2 times in 3 (docs/RESULTS.md §5.11).
     expect(name).toBe("Walker that balances on its own, SIMBICON's feedback signs (type 7)");
@@ -145,7 +146,6 @@ describe('robustness figures', () => {
   ])(
     'the gallery holds another such walker, %s, that meets every bar too',
     (_, name) => {
-      const presets = JSON.parse(readFileSync(new URL('../../public/presets.json', import.meta.url), 'utf8')) as Preset[];
       const walker = presets.find((p) => p.name === name);
       expect(walker).toBeDefined();
       const settings = resolveSettings(walker!.settings);
