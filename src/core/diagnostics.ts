@@ -55,9 +55,10 @@ export class GaitAccumulator {
     this.startZ = ref.pelvisStartZ;
   }
 
-  add(sample: TraceSample): void {
+  /** `finite`: whether sampleIsFinite(sample), when the caller has checked it already. */
+  add(sample: TraceSample, finite = sampleIsFinite(sample)): void {
     this.sampleCount++;
-    if (!sampleIsFinite(sample)) {
+    if (!finite) {
       this.nonFinite = true;
       return;
     }

@@ -106,9 +106,10 @@ export class FitnessAccumulator {
     this.targetSpeed = targetSpeed;
   }
 
-  add(sample: TraceSample): void {
+  /** `finite`: whether sampleIsFinite(sample), when the caller has checked it already. */
+  add(sample: TraceSample, finite = sampleIsFinite(sample)): void {
     if (this.nonFinite) return;
-    if (!sampleIsFinite(sample)) {
+    if (!finite) {
       this.nonFinite = true;
       return;
     }

@@ -106,6 +106,8 @@ interface LimitedJoint {
   time: number;
   /** With limits "near": whether its limit is armed for the coming (sub)step. */
   armed: boolean;
+  /** With limits "near": whether it may reach a limit within the whole step, as read when the step began. */
+  nearInStep: boolean;
 }
 
 interface Segment {
@@ -115,8 +117,13 @@ interface Segment {
   /** Its rotation [x, y, z, w] as of world state `rotationVersion` (read once per step). */
   rotation: Quat;
   rotationVersion: number;
+  /** Its pitch less the start pitch, rad, as of world state `pitchVersion` (the joints and the sample both read it). */
+  pitch: number;
+  pitchVersion: number;
   /** Pitch at start, rad. */
   startPitch: number;
+  /** The actuators' net torque on it for the coming step, N·m (actuatorTorqueOn, set with the torques). */
+  actuatorTorque: number;
   /** kg, and the moment of inertia about the pitch axis through its centre of mass, kg·m² (0 when locked). */
   mass: number;
   pitchInertia: number;
@@ -235,6 +242,7 @@ export class HumanoidWorld {
     this.leftShin = this.segment(shinFootShape, frame.mass, frame.inertia, shinCentre(side), shinRotation);
     this.rightShin = this.segment(shinFootShape, frame.mass, frame.inertia, shinCentre(-side), shinRotation);
     this.segments = POSE_BODY_ORDER.map((name) => this[name]);
+    this.applyTorques(this.torques);
     if (!locked) this.keepInSagittalPlane();
     // In a shared world (a race) the ground is the race's: contacts are not read there.
     if (options.readContacts && !shared) this.contacts = this.contactReader();
@@ -270,7 +278,13 @@ export class HumanoidWorld {
   /** Sets the actuator torques for the coming step (N·m, positive = forward swing); they act
    *  over the whole step, with the reaction on the parent in "joint" mode. */
   applyTorques(torques: SegmentTorques): void {
-    Object.assign(this.torques, torques);
+    const tq = this.torques;
+    tq.leftThigh = torques.leftThigh;
+    tq.rightThigh = torques.rightThigh;
+    tq.leftShin = torques.leftShin;
+    tq.rightShin = torques.rightShin;
+    // Read several times a step (each substep, and the limits' reach): computed once.
+    for (const segment of this.segments) segment.actuatorTorque = this.actuatorTorqueOn(segment);
   }
 
   /** Advances exactly one step of dt (docs/MODEL.md §11: the default arguments would step 1/60 s). When a
@@ -303,7 +317,11 @@ export class HumanoidWorld {
     for (const joint of this.limited) {
       this.read(heap, joint);
       if (mode === 'motor') split ||= nearLimit(joint, dt);
-      else if (mode === 'speculative' || this.mayReachLimit(joint, dt)) split ||= fastStep(joint, dt);
+      else if (mode === 'speculative') split ||= fastStep(joint, dt);
+      else {
+        joint.nearInStep = this.mayReachLimit(joint, dt);
+        if (joint.nearInStep) split ||= fastStep(joint, dt);
+      }
     }
     return split ? LIMIT_SUBSTEPS : 1;
   }
@@ -316,8 +334,10 @@ export class HumanoidWorld {
       return;
     }
     if (this.options.limits === 'near') {
+      // An unsplit step's first substep is the step as substepsWanted read it.
+      const asRead = k === 0 && subDt === this.options.dt;
       for (const joint of this.limited) {
-        const near = this.mayReachLimit(joint, subDt);
+        const near = asRead ? joint.nearInStep : this.mayReachLimit(joint, subDt);
         if (near) armSpeculativeLimit(joint);
         else if (joint.armed) joint.hinge.setLimit(joint.low, joint.high, LIMIT_SOFTNESS, LIMIT_BIAS, LIMIT_RELAXATION);
         joint.armed = near;
@@ -341,13 +361,13 @@ export class HumanoidWorld {
 
   /** The actuators' torques for the coming (sub)step of `dt` s. */
   private applyActuatorTorques(dt: number): void {
-    this.torque(this.leftThigh.body, this.actuatorTorqueOn(this.leftThigh), dt);
-    this.torque(this.rightThigh.body, this.actuatorTorqueOn(this.rightThigh), dt);
-    this.torque(this.leftShin.body, this.actuatorTorqueOn(this.leftShin), dt);
-    this.torque(this.rightShin.body, this.actuatorTorqueOn(this.rightShin), dt);
+    this.torque(this.leftThigh.body, this.leftThigh.actuatorTorque, dt);
+    this.torque(this.rightThigh.body, this.rightThigh.actuatorTorque, dt);
+    this.torque(this.leftShin.body, this.leftShin.actuatorTorque, dt);
+    this.torque(this.rightShin.body, this.rightShin.actuatorTorque, dt);
     // The hips' reaction on the pelvis; a locked pelvis cannot turn, so it is left out there.
     if (this.options.torqueMode === 'joint' && this.options.pelvis === 'free')
-      this.torque(this.pelvis.body, this.actuatorTorqueOn(this.pelvis), dt);
+      this.torque(this.pelvis.body, this.pelvis.actuatorTorque, dt);
     for (const push of this.pushList) {
       // A (sub)step that starts within the push feels it for its whole length.
       if (this.elapsed >= push.time - 1e-9 && this.elapsed < push.time + push.duration - 1e-9) {
@@ -376,8 +396,8 @@ export class HumanoidWorld {
   private mayReachLimit(joint: LimitedJoint, dt: number): boolean {
     const { parent, child } = joint;
     const driven =
-      Math.abs(this.actuatorTorqueOn(child)) / joint.inertia +
-      (parent.pitchInertia > 0 ? Math.abs(this.actuatorTorqueOn(parent)) / parent.pitchInertia : 0);
+      Math.abs(child.actuatorTorque) / joint.inertia +
+      (parent.pitchInertia > 0 ? Math.abs(parent.actuatorTorque) / parent.pitchInertia : 0);
     const reach = Math.abs(joint.velocity) * dt + Math.max(Math.abs(joint.acceleration), driven) * dt * dt + LIMIT_SUBSTEP_MARGIN;
     return joint.angle + reach > joint.high || joint.angle - reach < joint.low;
   }
@@ -646,7 +666,10 @@ export class HumanoidWorld {
       state: bodyStateView(this.ammo, body),
       rotation: [0, 0, 0, 1],
       rotationVersion: -1,
+      pitch: 0,
+      pitchVersion: -1,
       startPitch: pitchOf(rotation[0], rotation[3]),
+      actuatorTorque: 0,
       mass,
       pitchInertia: locked ? 0 : inertia[0],
     };
@@ -705,6 +728,7 @@ export class HumanoidWorld {
       acceleration: 0,
       time: 0,
       armed: false,
+      nearInStep: false,
     });
   }
 
@@ -721,8 +745,12 @@ export class HumanoidWorld {
   }
 
   private pitch(heap: Float32Array, segment: Segment): number {
-    const r = this.rotation(heap, segment);
-    return pitchOf(r[0], r[3]) - segment.startPitch;
+    if (segment.pitchVersion !== this.stateVersion) {
+      const r = this.rotation(heap, segment);
+      segment.pitch = pitchOf(r[0], r[3]) - segment.startPitch;
+      segment.pitchVersion = this.stateVersion;
+    }
+    return segment.pitch;
   }
 
   /** The segment's rotation now, computed once per world state. */

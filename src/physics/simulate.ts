@@ -2,10 +2,17 @@
 // A fresh world per call, so the same input gives the same result bit for bit (docs/MODEL.md §7.3).
 import { FALL_HEIGHT_FRACTION } from '../core/constants.ts';
 import { GaitAccumulator } from '../core/diagnostics.ts';
-import { FitnessAccumulator, evaluationFitness } from '../core/fitness.ts';
+import { FitnessAccumulator, evaluationFitness, sampleIsFinite } from '../core/fitness.ts';
 import { createWalkerController } from '../core/genome.ts';
 import { parseTrials, type SimulationSettings } from '../core/settings.ts';
-import type { FitnessModules, GaitDiagnostics, IndividualType, TraceReference, TraceSample } from '../core/types.ts';
+import type {
+  FitnessModules,
+  GaitDiagnostics,
+  IndividualType,
+  SegmentTorques,
+  TraceReference,
+  TraceSample,
+} from '../core/types.ts';
 import type { AmmoModule } from './ammo.ts';
 import { POSE_BODIES, POSE_STRIDE } from './body-layout.ts';
 import { HumanoidWorld } from './humanoid.ts';
@@ -97,9 +104,10 @@ function simulateOnce(
       world.step();
       if (trace && step > 0) sample = world.emptySample();
       world.sample(sample, (step + 1) * dt);
-      Object.assign(sample.torques, torques);
-      fitness.add(sample);
-      gait.add(sample);
+      copyTorques(torques, sample.torques);
+      const finite = sampleIsFinite(sample);
+      fitness.add(sample, finite);
+      gait.add(sample, finite);
       trace?.push(sample);
       taken++;
       if (poses && posesEvery && (step + 1) % posesEvery === 0) {
@@ -127,4 +135,12 @@ function simulateOnce(
   } finally {
     world.destroy();
   }
+}
+
+/** The four torques of `from` into `to` (Object.assign's lookup of every key, each step, costs more). */
+function copyTorques(from: SegmentTorques, to: SegmentTorques): void {
+  to.leftThigh = from.leftThigh;
+  to.rightThigh = from.rightThigh;
+  to.leftShin = from.leftShin;
+  to.rightShin = from.rightShin;
 }
