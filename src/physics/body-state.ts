@@ -75,3 +75,42 @@ export function rotationOf(heap: Float32Array, view: BodyStateView, out: Quat): 
   out[k] = f(f(heap[rk + i]! + heap[ri + k]!) * s);
   return out;
 }
+
+/** Where a body's torque accumulator and angular factor live in HEAPF32 (float indices). */
+export interface BodyTorqueView {
+  /** btRigidBody::m_totalTorque: the torques applied since the last step. */
+  readonly totalTorque: number;
+  readonly angularFactor: number;
+}
+
+/** m_totalTorque comes five btVector3s (4 floats each) after m_linearFactor: m_linearFactor,
+ *  m_gravity, m_gravity_acceleration, m_invInertiaLocal, m_totalForce. */
+const TOTAL_TORQUE_AFTER_LINEAR_FACTOR = 5 * 4;
+/** A probe torque that a float32 holds exactly. */
+const PROBE_TORQUE = 12345.5;
+
+/** The body's torque accumulator in the heap, found from the linear factor's address and checked
+ *  by a probe torque through the bindings, then cleared. Call it on a new body: no force applied
+ *  yet, its angular factor still Bullet's default of 1. */
+export function bodyTorqueView(ammo: AmmoModule, body: RigidBody, probe: InstanceType<AmmoModule['btVector3']>): BodyTorqueView {
+  const view = {
+    totalTorque: ammo.getPointer(body.getLinearFactor()) / FLOAT_BYTES + TOTAL_TORQUE_AFTER_LINEAR_FACTOR,
+    angularFactor: ammo.getPointer(body.getAngularFactor()) / FLOAT_BYTES,
+  };
+  probe.setValue(PROBE_TORQUE, 0, 0);
+  body.applyTorque(probe);
+  const heap = ammo.HEAPF32;
+  const found = heap[view.totalTorque];
+  body.clearForces();
+  if (heap[view.angularFactor] !== 1 || found !== PROBE_TORQUE || heap[view.totalTorque] !== 0) {
+    throw new Error('ammo.js btRigidBody layout is not as expected: cannot apply torques through the heap');
+  }
+  return view;
+}
+
+/** What body.applyTorque((torque, 0, 0)) does, bit for bit, without the calls into wasm:
+ *  m_totalTorque += torque · m_angularFactor, each number a float32 (the heap rounds the sum; the
+ *  product is rounded first, as Bullet rounds it). Y and Z add +0 to +0 and stay as they are. */
+export function addTorqueX(heap: Float32Array, view: BodyTorqueView, torque: number): void {
+  heap[view.totalTorque] = heap[view.totalTorque]! + f(f(torque) * heap[view.angularFactor]!);
+}

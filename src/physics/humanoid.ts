@@ -6,7 +6,15 @@ import { parsePushes, type ActuationMode, type KneeMode, type LimitMode, type Pe
 import type { SegmentTorques, TorqueMode, TraceReference, TraceSample, Vec3 } from '../core/types.ts';
 import type { AmmoModule } from './ammo.ts';
 import { AmmoOwner } from './ammo-owner.ts';
-import { bodyStateView, originOf, rotationOf, type BodyStateView } from './body-state.ts';
+import {
+  addTorqueX,
+  bodyStateView,
+  bodyTorqueView,
+  originOf,
+  rotationOf,
+  type BodyStateView,
+  type BodyTorqueView,
+} from './body-state.ts';
 import { ANKLE_HEIGHT, HIP_HEIGHT, KNEE_HEIGHT, POSE_BODY_ORDER, POSE_STRIDE, SHIN_FOOT } from './body-layout.ts';
 import { emptyFootContact, FootContactReader } from './foot-contact.ts';
 import { capsuleInertia } from './inertia.ts';
@@ -114,6 +122,8 @@ interface Segment {
   body: RigidBody;
   /** Where its state lives in the wasm heap (read without a call per number). */
   state: BodyStateView;
+  /** Where its torque accumulator lives (torques added without a call into wasm). */
+  torqueView: BodyTorqueView;
   /** Its rotation [x, y, z, w] as of world state `rotationVersion` (read once per step). */
   rotation: Quat;
   rotationVersion: number;
@@ -359,15 +369,15 @@ export class HumanoidWorld {
       for (const joint of this.limited) this.read(this.ammo.HEAPF32, joint);
   }
 
-  /** The actuators' torques for the coming (sub)step of `dt` s. */
-  private applyActuatorTorques(dt: number): void {
-    this.torque(this.leftThigh.body, this.leftThigh.actuatorTorque, dt);
-    this.torque(this.rightThigh.body, this.rightThigh.actuatorTorque, dt);
-    this.torque(this.leftShin.body, this.leftShin.actuatorTorque, dt);
-    this.torque(this.rightShin.body, this.rightShin.actuatorTorque, dt);
+  /** The actuators' torques for the coming (sub)step of `dt` s; through ammo.js's bindings, as a
+   *  plain ammo.js loop applies them, or (the same numbers) written to the heap. */
+  private applyActuatorTorques(dt: number, throughBindings = false): void {
+    this.torque(this.leftThigh, dt, throughBindings);
+    this.torque(this.rightThigh, dt, throughBindings);
+    this.torque(this.leftShin, dt, throughBindings);
+    this.torque(this.rightShin, dt, throughBindings);
     // The hips' reaction on the pelvis; a locked pelvis cannot turn, so it is left out there.
-    if (this.options.torqueMode === 'joint' && this.options.pelvis === 'free')
-      this.torque(this.pelvis.body, this.pelvis.actuatorTorque, dt);
+    if (this.options.torqueMode === 'joint' && this.options.pelvis === 'free') this.torque(this.pelvis, dt, throughBindings);
     for (const push of this.pushList) {
       // A (sub)step that starts within the push feels it for its whole length.
       if (this.elapsed >= push.time - 1e-9 && this.elapsed < push.time + push.duration - 1e-9) {
@@ -452,10 +462,11 @@ export class HumanoidWorld {
     return { normal: this.groundNormal ?? [0, 1, 0], offset: this.groundOffset };
   }
 
-  /** One step of dt with the torques set and nothing else: no limit guard, no substeps, no reads.
-   *  The floor the evaluator is measured against (npm run bench); the hips may overrun their limits. */
+  /** One step of dt with the torques set and nothing else: no limit guard, no substeps, no reads,
+   *  the torques through ammo.js's bindings. The floor the evaluator is measured against (npm run
+   *  bench): a plain ammo.js loop; the hips may overrun their limits. */
   stepUnguarded(): void {
-    this.applyActuatorTorques(this.options.dt);
+    this.applyActuatorTorques(this.options.dt, true);
     this.world.stepSimulation(this.options.dt, 0);
     this.afterSubstep(0, 1, this.options.dt);
   }
@@ -654,6 +665,7 @@ export class HumanoidWorld {
     locked = false,
   ): Segment {
     const body = this.addBody(shape, mass, locked ? [0, 0, 0] : inertia, position, rotation, CONTACT.bodyFriction);
+    const torqueView = bodyTorqueView(this.ammo, body, this.scratch);
     body.setActivationState(DISABLE_DEACTIVATION);
     if (locked) {
       this.scratch.setValue(0, 0, 0);
@@ -664,6 +676,7 @@ export class HumanoidWorld {
     return {
       body,
       state: bodyStateView(this.ammo, body),
+      torqueView,
       rotation: [0, 0, 0, 1],
       rotationVersion: -1,
       pitch: 0,
@@ -696,16 +709,20 @@ export class HumanoidWorld {
     return hinge;
   }
 
-  /** `torque` N·m about the pitch axis on `body` over the coming (sub)step of `dt` s: as an
-   *  angular impulse now with actuation "impulse", else as a torque (ActuationMode). */
-  private torque(body: RigidBody, torque: number, dt: number): void {
+  /** The segment's actuator torque about the pitch axis over the coming (sub)step of `dt` s: as
+   *  an angular impulse now with actuation "impulse", else as a torque (ActuationMode). */
+  private torque(segment: Segment, dt: number, throughBindings: boolean): void {
+    const { body, actuatorTorque: torque } = segment;
     if (this.options.actuation === 'impulse') {
       this.scratch.setValue(PITCH_AXIS[0] * torque * dt, 0, 0);
       body.applyTorqueImpulse(this.scratch);
       return;
     }
-    this.scratch.setValue(PITCH_AXIS[0] * torque, 0, 0);
-    body.applyTorque(this.scratch);
+    // Two calls into wasm fewer per body and step (README "Speed"); the same float32s.
+    if (throughBindings) {
+      this.scratch.setValue(PITCH_AXIS[0] * torque, 0, 0);
+      body.applyTorque(this.scratch);
+    } else addTorqueX(this.ammo.HEAPF32, segment.torqueView, PITCH_AXIS[0] * torque);
   }
 
   private guard(

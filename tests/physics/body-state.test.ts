@@ -2,7 +2,7 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { Random } from '../../src/core/random.ts';
 import type { AmmoModule } from '../../src/physics/ammo.ts';
 import { AmmoOwner } from '../../src/physics/ammo-owner.ts';
-import { bodyStateView, originOf, rotationOf } from '../../src/physics/body-state.ts';
+import { addTorqueX, bodyStateView, bodyTorqueView, originOf, rotationOf } from '../../src/physics/body-state.ts';
 import type { Quat } from '../../src/physics/rotation.ts';
 import { ammoPromise } from './ammo.ts';
 
@@ -71,6 +71,54 @@ describe('body state read from the heap', () => {
         branches.add(trace > 0 ? 'trace' : `diagonal ${d.indexOf(Math.max(...d))}`);
       }
       expect([...branches].sort()).toEqual(['diagonal 0', 'diagonal 1', 'diagonal 2', 'trace']);
+    } finally {
+      owner.release();
+    }
+  });
+
+  it('adds a torque to the heap as applyTorque adds it, bit for bit, for a free, a locked and a scaled axis', () => {
+    const A = ammo;
+    const owner = new AmmoOwner(A);
+    try {
+      const shape = owner.own(new A.btSphereShape(0.1));
+      const transform = owner.own(new A.btTransform());
+      transform.setIdentity();
+      const vector = owner.own(new A.btVector3(1, 1, 1));
+      const newBody = () => {
+        const motion = owner.own(new A.btDefaultMotionState(transform));
+        return owner.own(new A.btRigidBody(owner.own(new A.btRigidBodyConstructionInfo(1, motion, shape, vector))));
+      };
+      const throughBindings = newBody();
+      const throughHeap = newBody();
+      // Each view is checked by its own probe; the bindings' body is read where its probe landed.
+      const bindingsView = bodyTorqueView(A, throughBindings, vector);
+      const heapView = bodyTorqueView(A, throughHeap, vector);
+      const accumulated = (view: typeof heapView) => [0, 1, 2].map((c) => A.HEAPF32[view.totalTorque + c]);
+      const rng = new Random(11);
+      let compared = 0;
+      for (const factor of [
+        [1, 0, 0],
+        [0, 0, 0],
+        [0.7, 1, 1],
+      ] as const) {
+        for (const body of [throughBindings, throughHeap]) {
+          vector.setValue(factor[0], factor[1], factor[2]);
+          body.setAngularFactor(vector);
+          body.clearForces();
+        }
+        for (let n = 0; n < 5_000; n++) {
+          // Torques of the actuators' sizes and far beyond, sums that cancel, and a clear now and then (a step).
+          const torque = (rng.next() * 2 - 1) * 10 ** (rng.next() * 8 - 4);
+          vector.setValue(torque, 0, 0);
+          throughBindings.applyTorque(vector);
+          addTorqueX(A.HEAPF32, heapView, torque);
+          expect(accumulated(heapView)).toEqual(accumulated(bindingsView));
+          compared++;
+          if (n % 7 === 6) for (const body of [throughBindings, throughHeap]) body.clearForces();
+        }
+      }
+      expect(compared).toBe(15_000);
+      expect(accumulated(heapView).slice(1)).toEqual([0, 0]);
     } finally {
       owner.release();
     }
