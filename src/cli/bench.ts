@@ -54,7 +54,8 @@ runMain('bench', async () => {
   log(`settings: 4 s evaluations at each type's default step, ${repeats} repeats of ${perRepeat}`);
 
   /** The floor: the same world stepped with torques only (no controller, guard, substeps, reads,
-   *  trace or fitness), driven by sines of the thesis's largest amplitude. Returns ms per evaluation. */
+   *  trace or fitness; the torques through ammo.js's bindings, as a plain ammo.js loop applies
+   *  them), driven by sines of the thesis's largest amplitude. Returns ms per evaluation. */
   const bareEvaluation = (settings: SimulationSettings): number => {
     const steps = Math.round(settings.seconds / settings.dt);
     const torques = { leftThigh: 0, rightThigh: 0, leftShin: 0, rightShin: 0 };

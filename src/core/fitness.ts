@@ -27,7 +27,7 @@ export function speedTerm(sample: TraceSample, targetSpeed: number = FITNESS.tar
  */
 export function directionTerm(sample: TraceSample): number {
   const [vx, , vz] = sample.pelvisVelocity;
-  const speed = Math.hypot(vx, vz);
+  const speed = horizontalLength(vx, vz);
   const heading = speed < FITNESS.minDirectionSpeed ? 0 : vz / speed;
   const dd = heading - 1;
   return Math.exp(-C * dd * dd);
@@ -54,6 +54,12 @@ export function feetDownTerm(sample: TraceSample, ref: TraceReference): number {
   const ldf = leftFoot[1] - ref.leftFootHeight;
   const rdf = rightFoot[1] - ref.rightFootHeight;
   return 0.5 * (Math.exp(-C * ldf * ldf) + Math.exp(-C * rdf * rdf));
+}
+
+/** Math.hypot(x, z), bit for bit; the walker in the sagittal plane has x = 0, where hypot's
+ *  scaled sum gives |z| exactly (and is several times slower, once or more every step). */
+export function horizontalLength(x: number, z: number): number {
+  return x === 0 ? Math.abs(z) : Math.hypot(x, z);
 }
 
 function vecIsFinite(v: Vec3): boolean {

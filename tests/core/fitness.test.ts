@@ -8,6 +8,7 @@ import {
   alternatingShare,
   gaitTerm,
   heightTerm,
+  horizontalLength,
   speedTerm,
   symmetryTerm,
 } from '../../src/core/fitness.ts';
@@ -77,6 +78,21 @@ function movingTrace(): TraceSample[] {
     });
   });
 }
+
+describe('horizontalLength', () => {
+  it('is Math.hypot bit for bit, with x = 0 (its shortcut) and without, over every scale and the special values', () => {
+    const special = [0, -0, Number.MIN_VALUE, -Number.MIN_VALUE, 1e-310, 1e300, -1e300, Infinity, -Infinity, Number.NaN];
+    const values = [...special];
+    for (let e = -30; e <= 30; e++) values.push(1.7 ** e, -(1.3 ** e) * 3.1);
+    let shortcuts = 0;
+    for (const x of values)
+      for (const z of values) {
+        expect(Object.is(horizontalLength(x, z), Math.hypot(x, z))).toBe(true);
+        if (x === 0) shortcuts++;
+      }
+    expect(shortcuts).toBe(2 * values.length);
+  });
+});
 
 describe('FitnessAccumulator', () => {
   it('is the product of the module means', () => {
