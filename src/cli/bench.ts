@@ -15,6 +15,7 @@ import { INDIVIDUAL_TYPES } from '../core/types.ts';
 import { loadAmmoNode } from '../physics/ammo-node.ts';
 import { HumanoidWorld } from '../physics/humanoid.ts';
 import { simulate } from '../physics/simulate.ts';
+import { replayTorques } from './bench-loops.ts';
 import { EvaluatorPool } from '../../workers/pool.ts';
 import { defaultWorkerCount, spawnNodeWorker } from '../../workers/spawn-node.ts';
 import { median } from '../core/statistics.ts';
@@ -81,15 +82,7 @@ runMain('bench', async () => {
    *  two move alike: what is left between them is the project's own work. Returns ms. */
   const bareReplay = (settings: SimulationSettings, torques: readonly SegmentTorques[]): number => {
     const start = cpuMilliseconds();
-    const world = new HumanoidWorld(ammo, settings);
-    try {
-      for (const step of torques) {
-        world.applyTorques(step);
-        world.stepUnguarded();
-      }
-    } finally {
-      world.destroy();
-    }
+    replayTorques(ammo, settings, torques, 'bare');
     return cpuMilliseconds() - start;
   };
 
@@ -114,7 +107,10 @@ runMain('bench', async () => {
     bareEvaluation(settings);
     const project: number[] = [];
     const bare: number[] = [];
-    const bareSameTorques: number[] = [];
+    // Each repeat's ratios are of its own batches, bare · project · bare: the load then falls alike
+    // on the project and on the mean of the bare batches around it.
+    const ratios: number[] = [];
+    const sameTorquesRatios: number[] = [];
     const bareBatch = () => {
       let total = 0;
       let replayed = 0;
@@ -122,31 +118,36 @@ runMain('bench', async () => {
         total += bareEvaluation(settings);
         replayed += bareReplay(settings, appliedTorques[i]!);
       }
-      bare.push(total / perRepeat);
-      bareSameTorques.push(replayed / perRepeat);
+      return { bareMs: total / perRepeat, sameTorquesMs: replayed / perRepeat };
     };
     for (let r = 0; r < repeats; r++) {
-      bareBatch();
+      const before = bareBatch();
       const start = cpuMilliseconds();
       for (const genes of genomes) simulate(ammo, type, genes, settings);
-      project.push((cpuMilliseconds() - start) / perRepeat);
-      bareBatch();
+      const projectMs = (cpuMilliseconds() - start) / perRepeat;
+      const after = bareBatch();
+      project.push(projectMs);
+      bare.push(before.bareMs, after.bareMs);
+      ratios.push((before.bareMs + after.bareMs) / 2 / projectMs);
+      sameTorquesRatios.push((before.sameTorquesMs + after.sameTorquesMs) / 2 / projectMs);
     }
     const ms = median(project);
     const bareMs = median(bare);
-    const sameTorquesMs = median(bareSameTorques);
+    const ratio = median(ratios);
+    const sameTorquesRatio = median(sameTorquesRatios);
+    const range = (values: number[]) => `${Math.min(...values).toFixed(2)}–${Math.max(...values).toFixed(2)}`;
     single[type] = {
       dt: settings.dt,
       evaluationsPerSecond: 1000 / ms,
       microsecondsPerStep: (ms * 1000) / steps,
       bareEvaluationsPerSecond: 1000 / bareMs,
-      ratioToBare: bareMs / ms,
-      ratioToBareSameTorques: sameTorquesMs / ms,
+      ratioToBare: ratio,
+      ratioToBareSameTorques: sameTorquesRatio,
     };
     log(
       `type ${type} at dt 1/${Math.round(1 / settings.dt)} s: ${(1000 / ms).toFixed(1)} evaluations/s on one thread (${((ms * 1000) / steps).toFixed(1)} µs per step); ` +
-        `bare loop ${(1000 / bareMs).toFixed(1)}; ratio ${(bareMs / ms).toFixed(2)}; ` +
-        `ratio to the bare loop with the same torques ${(sameTorquesMs / ms).toFixed(2)}`,
+        `bare loop ${(1000 / bareMs).toFixed(1)}; ratio ${ratio.toFixed(2)} (repeats ${range(ratios)}); ` +
+        `ratio to the bare loop with the same torques ${sameTorquesRatio.toFixed(2)} (${range(sameTorquesRatios)})`,
     );
   }
 

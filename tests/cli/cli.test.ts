@@ -62,12 +62,12 @@ describe('the simulation flags', () => {
   });
 });
 
-const COMMANDS = ['simulate', 'evolve', 'experiment', 'bench', 'presets', 'report', 'verify'];
+const COMMANDS = ['simulate', 'evolve', 'experiment', 'bench', 'bench:instructions', 'presets', 'report', 'verify'];
 
 describe('every command', () => {
   for (const name of COMMANDS) {
     it(`${name} answers --help with its flags and exits 0`, () => {
-      const result = spawnSync('npx', ['tsx', `src/cli/${name}.ts`, '--help'], { encoding: 'utf8' });
+      const result = spawnSync('npx', ['tsx', `src/cli/${name.replace(':', '-')}.ts`, '--help'], { encoding: 'utf8' });
       expect(result.status).toBe(0);
       expect(result.stdout).toMatch(new RegExp(`^usage: npm run ${name} -- \\[options\\]`));
       expect(result.stdout).toMatch(/--help\s+this text/);
