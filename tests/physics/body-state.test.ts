@@ -11,18 +11,23 @@ beforeAll(async () => {
   ammo = await ammoPromise;
 });
 
+/** A sphere of 1 kg and unit inertia at the origin, at rest, owned by `owner`. */
+function restingSphere(owner: AmmoOwner) {
+  const A = ammo;
+  const shape = owner.own(new A.btSphereShape(0.1));
+  const transform = owner.own(new A.btTransform());
+  transform.setIdentity();
+  const motion = owner.own(new A.btDefaultMotionState(transform));
+  const inertia = owner.own(new A.btVector3(1, 1, 1));
+  return owner.own(new A.btRigidBody(owner.own(new A.btRigidBodyConstructionInfo(1, motion, shape, inertia))));
+}
+
 describe('body state read from the heap', () => {
   it('gives the bindings’ rotation, origin and velocities bit for bit, over every branch of getRotation', () => {
     const A = ammo;
     const owner = new AmmoOwner(A);
     try {
-      const shape = owner.own(new A.btSphereShape(0.1));
-      const transform = owner.own(new A.btTransform());
-      transform.setIdentity();
-      const motion = owner.own(new A.btDefaultMotionState(transform));
-      const inertia = owner.own(new A.btVector3(1, 1, 1));
-      const info = owner.own(new A.btRigidBodyConstructionInfo(1, motion, shape, inertia));
-      const body = owner.own(new A.btRigidBody(info));
+      const body = restingSphere(owner);
       const view = bodyStateView(A, body);
       const rng = new Random(7);
       const quaternion = owner.own(new A.btQuaternion(0, 0, 0, 1));
@@ -80,16 +85,9 @@ describe('body state read from the heap', () => {
     const A = ammo;
     const owner = new AmmoOwner(A);
     try {
-      const shape = owner.own(new A.btSphereShape(0.1));
-      const transform = owner.own(new A.btTransform());
-      transform.setIdentity();
-      const vector = owner.own(new A.btVector3(1, 1, 1));
-      const newBody = () => {
-        const motion = owner.own(new A.btDefaultMotionState(transform));
-        return owner.own(new A.btRigidBody(owner.own(new A.btRigidBodyConstructionInfo(1, motion, shape, vector))));
-      };
-      const throughBindings = newBody();
-      const throughHeap = newBody();
+      const vector = owner.own(new A.btVector3(0, 0, 0));
+      const throughBindings = restingSphere(owner);
+      const throughHeap = restingSphere(owner);
       // Each view is checked by its own probe; the bindings' body is read where its probe landed.
       const bindingsView = bodyTorqueView(A, throughBindings, vector);
       const heapView = bodyTorqueView(A, throughHeap, vector);
