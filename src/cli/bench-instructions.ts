@@ -1,21 +1,28 @@
 // npm run bench:instructions [-- --types 3,5] [--evaluations N] [--json]
 // The evaluator's work against the bare ammo.js loop's, counted in instructions rather than timed:
 // each loop of src/cli/bench-loops.ts and the evaluator itself, run under valgrind (cachegrind,
-// no cache simulation) with V8 compiling on the main thread and wasm compiled by its optimising
-// tier only, so that a count repeats to about 0.1 % where CPU time on this shared machine moves by
-// ±20 %. A loop's count per evaluation is the difference between a run of warm-up + N evaluations
+// no cache simulation) as one bundled script (no TypeScript loader thread), with V8 compiling on
+// the main thread and wasm compiled by its optimising tier only: two runs alike differ by 0.1–0.4 %
+// (about ±1 % of an evaluation's count with 32 evaluations), where CPU time here moves by ±20 %. A loop's count per evaluation is the difference between a run of warm-up + N evaluations
 // and one of warm-up alone (the same set-up in both). Instructions are not time (a cache miss
 // costs more than an add), so `npm run bench` stays the speed figure; this one shows where the
 // work is, and whether a change removed some.
 import { spawn, spawnSync } from 'node:child_process';
+import { mkdirSync } from 'node:fs';
+import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { buildSync } from 'esbuild';
 import { INDIVIDUAL_TYPES, type IndividualType } from '../core/types.ts';
 import { INSTRUCTION_STAGES, type InstructionStage } from './bench-loops.ts';
 import { numberOption, parseCommand, runMain, UsageError } from './cli.ts';
 
-const STAGE_SCRIPT = fileURLToPath(new URL('./instruction-stage.ts', import.meta.url));
+const STAGE_SOURCE = fileURLToPath(new URL('./instruction-stage.ts', import.meta.url));
+/** The stage bundled where node resolves ammojs-typed as the sources do. A TypeScript loader
+ *  (tsx) would run on a thread of its own: two runs alike then differ by 0.7 %. */
+const STAGE_DIRECTORY = join(dirname(STAGE_SOURCE), '..', '..', 'node_modules', '.cache', 'walker');
+const STAGE_SCRIPT = join(STAGE_DIRECTORY, 'instruction-stage.mjs');
 /** V8 without background compilation or GC threads, wasm by TurboFan only: counts that repeat. */
-const NODE_FLAGS = ['--single-threaded', '--no-liftoff', '--import', 'tsx'];
+const NODE_FLAGS = ['--single-threaded', '--no-liftoff'];
 /** Evaluations run before the counted ones in both runs (the JIT's warm-up cancels). */
 const WARM_UP = 16;
 
@@ -94,8 +101,16 @@ runMain('bench:instructions', async () => {
   if (spawnSync('valgrind', ['--version']).error) {
     throw new UsageError('valgrind is not installed (Debian: apt-get install -y valgrind)');
   }
-  // The first run of tsx on a file fills its cache; both counted runs must find it full.
-  spawnSync(process.execPath, [...NODE_FLAGS, STAGE_SCRIPT, '3', 'bare', '0'], { stdio: 'ignore' });
+  mkdirSync(STAGE_DIRECTORY, { recursive: true });
+  buildSync({
+    entryPoints: [STAGE_SOURCE],
+    bundle: true,
+    platform: 'node',
+    format: 'esm',
+    external: ['ammojs-typed'],
+    outfile: STAGE_SCRIPT,
+    logLevel: 'warning',
+  });
   const log = (line: string) => {
     if (!args.json) process.stdout.write(`${line}\n`);
   };
