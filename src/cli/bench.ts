@@ -1,6 +1,6 @@
 // npm run bench [-- --json] [--repeats N] [--evaluations N] [--workers W]
 // Speed figures (medians of several repeats; the machine is shared and noisy, so read ratios):
-// single-thread evaluations/s and µs per physics step per type at its default step, in CPU time,
+// single-thread evaluations/s and µs per physics step per type at its default step, in the thread's CPU time,
 // beside a bare ammo.js loop of the same world (bare · project · bare in each repeat), driven by
 // sines and by the evaluations' own torques, the cost of reading the contact manifolds, the saving
 // of arming the limits only near them, the worst joint-limit overrun, the cost of building and
@@ -10,7 +10,7 @@ import { FALL_HEIGHT_FRACTION, JOINT_LIMITS } from '../core/constants.ts';
 import { randomGenes, typeInfo } from '../core/genome.ts';
 import { Random } from '../core/random.ts';
 import { settingsForType, type SimulationSettings } from '../core/settings.ts';
-import type { IndividualType, SegmentTorques } from '../core/types.ts';
+import type { IndividualType } from '../core/types.ts';
 import { INDIVIDUAL_TYPES } from '../core/types.ts';
 import { loadAmmoNode } from '../physics/ammo-node.ts';
 import { HumanoidWorld } from '../physics/humanoid.ts';
@@ -20,18 +20,12 @@ import { EvaluatorPool } from '../../workers/pool.ts';
 import { defaultWorkerCount, spawnNodeWorker } from '../../workers/spawn-node.ts';
 import { median } from '../core/statistics.ts';
 import { numberOption, parseCommand, runMain } from './cli.ts';
+import { processCpuMilliseconds, singleThreadClock } from './thread-clock.ts';
 
 /** Amplitude of the bare loop's torques, N·m: the thesis's largest (its Table 4). */
 const BARE_TORQUE = 80;
 /** A thesis-sized GA run: 1000 generations of 50, the elite of each generation after the first kept. */
 const THESIS_RUN_EVALUATIONS = 50 * 1000 - 999;
-
-/** This thread's CPU time, ms: steadier than wall time on a shared machine, and the same
- *  clock for the project and the bare loop (one thread each, so it is the work done). */
-function cpuMilliseconds(): number {
-  const { user, system } = process.cpuUsage();
-  return (user + system) / 1000;
-}
 
 runMain('bench', async () => {
   const args = parseCommand(process.argv.slice(2), {
@@ -52,15 +46,27 @@ runMain('bench', async () => {
   };
   const ammo = await loadAmmoNode();
   const rng = new Random(1);
-  log(`settings: 4 s evaluations at each type's default step, ${repeats} repeats of ${perRepeat}`);
+  // The figures are of the one thread that evaluates; the process's CPU time, which also counts
+  // V8's compiler and garbage-collector threads, is printed beside the ratios.
+  const clock = singleThreadClock();
+  /** CPU time of `run` on both clocks, ms. */
+  const timed = (run: () => void) => {
+    const thread = clock.read();
+    const process = processCpuMilliseconds();
+    run();
+    return { ms: clock.read() - thread, processMs: processCpuMilliseconds() - process };
+  };
+  log(
+    `settings: 4 s evaluations at each type's default step, ${repeats} repeats of ${perRepeat}; ` +
+      `one thread's figures in ${clock.name === 'thread' ? "the thread's own" : "the process's (this system gives no per-thread clock)"} CPU time`,
+  );
 
   /** The floor: the same world stepped with torques only (no controller, guard, substeps, reads,
    *  trace or fitness; the torques through ammo.js's bindings, as a plain ammo.js loop applies
-   *  them), driven by sines of the thesis's largest amplitude. Returns ms per evaluation. */
-  const bareEvaluation = (settings: SimulationSettings): number => {
+   *  them), driven by sines of the thesis's largest amplitude. */
+  const bareEvaluation = (settings: SimulationSettings): void => {
     const steps = Math.round(settings.seconds / settings.dt);
     const torques = { leftThigh: 0, rightThigh: 0, leftShin: 0, rightShin: 0 };
-    const start = cpuMilliseconds();
     const world = new HumanoidWorld(ammo, settings);
     try {
       for (let k = 0; k < steps; k++) {
@@ -75,15 +81,6 @@ runMain('bench', async () => {
     } finally {
       world.destroy();
     }
-    return cpuMilliseconds() - start;
-  };
-
-  /** The same floor driven by the very torques an evaluation applied (its trace's), so that the
-   *  two move alike: what is left between them is the project's own work. Returns ms. */
-  const bareReplay = (settings: SimulationSettings, torques: readonly SegmentTorques[]): number => {
-    const start = cpuMilliseconds();
-    replayTorques(ammo, settings, torques, 'bare');
-    return cpuMilliseconds() - start;
   };
 
   const single: Record<
@@ -95,6 +92,8 @@ runMain('bench', async () => {
       bareEvaluationsPerSecond: number;
       ratioToBare: number;
       ratioToBareSameTorques: number;
+      /** The ratio to the bare loop in the process's CPU time (every thread). */
+      processRatioToBare: number;
     }
   > = {};
   for (const type of INDIVIDUAL_TYPES) {
@@ -111,30 +110,36 @@ runMain('bench', async () => {
     // on the project and on the mean of the bare batches around it.
     const ratios: number[] = [];
     const sameTorquesRatios: number[] = [];
+    const processRatios: number[] = [];
+    // Each loop timed as a batch: the thread's clock is read from Linux's scheduler statistics,
+    // which lag by up to a scheduler tick, too coarse to time one evaluation.
     const bareBatch = () => {
-      let total = 0;
-      let replayed = 0;
-      for (let i = 0; i < perRepeat; i++) {
-        total += bareEvaluation(settings);
-        replayed += bareReplay(settings, appliedTorques[i]!);
-      }
-      return { bareMs: total / perRepeat, sameTorquesMs: replayed / perRepeat };
+      const sines = timed(() => {
+        for (let i = 0; i < perRepeat; i++) bareEvaluation(settings);
+      });
+      const replayed = timed(() => {
+        for (let i = 0; i < perRepeat; i++) replayTorques(ammo, settings, appliedTorques[i]!, 'bare');
+      });
+      return { bareMs: sines.ms / perRepeat, bareProcessMs: sines.processMs / perRepeat, sameTorquesMs: replayed.ms / perRepeat };
     };
     for (let r = 0; r < repeats; r++) {
       const before = bareBatch();
-      const start = cpuMilliseconds();
-      for (const genes of genomes) simulate(ammo, type, genes, settings);
-      const projectMs = (cpuMilliseconds() - start) / perRepeat;
+      const time = timed(() => {
+        for (const genes of genomes) simulate(ammo, type, genes, settings);
+      });
+      const projectMs = time.ms / perRepeat;
       const after = bareBatch();
       project.push(projectMs);
       bare.push(before.bareMs, after.bareMs);
       ratios.push((before.bareMs + after.bareMs) / 2 / projectMs);
       sameTorquesRatios.push((before.sameTorquesMs + after.sameTorquesMs) / 2 / projectMs);
+      processRatios.push((before.bareProcessMs + after.bareProcessMs) / 2 / (time.processMs / perRepeat));
     }
     const ms = median(project);
     const bareMs = median(bare);
     const ratio = median(ratios);
     const sameTorquesRatio = median(sameTorquesRatios);
+    const processRatio = median(processRatios);
     const range = (values: number[]) => `${Math.min(...values).toFixed(2)}–${Math.max(...values).toFixed(2)}`;
     single[type] = {
       dt: settings.dt,
@@ -143,17 +148,19 @@ runMain('bench', async () => {
       bareEvaluationsPerSecond: 1000 / bareMs,
       ratioToBare: ratio,
       ratioToBareSameTorques: sameTorquesRatio,
+      processRatioToBare: processRatio,
     };
     log(
       `type ${type} at dt 1/${Math.round(1 / settings.dt)} s: ${(1000 / ms).toFixed(1)} evaluations/s on one thread (${((ms * 1000) / steps).toFixed(1)} µs per step); ` +
         `bare loop ${(1000 / bareMs).toFixed(1)}; ratio ${ratio.toFixed(2)} (repeats ${range(ratios)}); ` +
-        `ratio to the bare loop with the same torques ${sameTorquesRatio.toFixed(2)} (${range(sameTorquesRatios)})`,
+        `ratio to the bare loop with the same torques ${sameTorquesRatio.toFixed(2)} (${range(sameTorquesRatios)}); ` +
+        `in the process's CPU time ${processRatio.toFixed(2)} (${range(processRatios)})`,
     );
   }
 
   /** The CPU cost of settings `b` over settings `a` for one type: each genome in both (the other
-   *  order in every other repeat), so that the machine's load falls on both alike, timed in this
-   *  process's CPU time; the cost is the median over repeats of the ratio of their sums. */
+   *  order in every other repeat), so that the machine's load falls on both alike, each evaluation
+   *  timed in the process's CPU time (finer than the thread's clock); the cost is the median over repeats of the ratio of their sums. */
   const abCost = (type: IndividualType, a: SimulationSettings, b: SimulationSettings) => {
     const genomes = Array.from({ length: perRepeat }, () => randomGenes(type, rng));
     const times = { a: [] as number[], b: [] as number[] };
@@ -163,10 +170,7 @@ runMain('bench', async () => {
       const order = r % 2 === 0 ? (['a', 'b'] as const) : (['b', 'a'] as const);
       for (const genes of genomes) {
         for (const which of order) {
-          const start = process.cpuUsage();
-          simulate(ammo, type, genes, which === 'a' ? a : b);
-          const used = process.cpuUsage(start);
-          sums[which] += (used.user + used.system) / 1000;
+          sums[which] += timed(() => simulate(ammo, type, genes, which === 'a' ? a : b)).processMs;
         }
       }
       times.a.push(sums.a / perRepeat);
@@ -285,12 +289,14 @@ runMain('bench', async () => {
   const thesisRunSeconds = THESIS_RUN_EVALUATIONS / defaultRate;
   log(
     `a thesis-sized run (type 3, 1000 generations of 50, 4 s at dt 1/${Math.round(1 / settings.dt)} s) with the default ${defaultWorkers} workers: ` +
-      `about ${(thesisRunSeconds / 60).toFixed(1)} min at ${defaultRate.toFixed(1)} evaluations/s`,
+      `about ${(thesisRunSeconds / 60).toFixed(1)} min at ${defaultRate.toFixed(1)} evaluations/s` +
+      (defaultWorkers === workers ? '' : `; with ${workers} workers about ${(THESIS_RUN_EVALUATIONS / all / 60).toFixed(1)} min`),
   );
   if (args.json) {
     process.stdout.write(
       `${JSON.stringify({
         repeats,
+        clock: clock.name,
         single,
         contact,
         limitModes,
