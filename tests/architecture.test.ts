@@ -101,3 +101,38 @@ describe('import graph', () => {
     expect(wrong).toEqual([]);
   });
 });
+
+describe('elementary functions', () => {
+  /** Math's functions that the language leaves to each engine to approximate (engines differ). */
+  const APPROXIMATED =
+    /\bMath\.(sin|cos|tan|asin|acos|atan2?|sinh|cosh|tanh|asinh|acosh|atanh|exp|expm1|log|log1p|log2|log10|pow|hypot|cbrt)\b/;
+  /** The ** operator with an exponent other than 2 (engines agree on x ** 2 = x·x only). */
+  const POWER = /\*\*\s*(?!2\b)[\w(]/;
+
+  /** The file's code, its comments blanked. */
+  function code(file: string): string[] {
+    return readFileSync(join(ROOT, file), 'utf8')
+      .replace(/\/\*[\s\S]*?\*\//g, (comment) => comment.replace(/[^\n]/g, ' '))
+      .split('\n')
+      .map((line) => line.replace(/\/\/.*$/, ''));
+  }
+
+  it('are computed by src/core/math.ts wherever a walk or a run depends on them', () => {
+    const wrong: string[] = [];
+    for (const file of FILES.filter(
+      (f) => ['src/core', 'src/physics'].includes(layerOf(f)!) && f !== join('src', 'core', 'math.ts'),
+    ))
+      code(file).forEach((line, i) => {
+        if (APPROXIMATED.test(line) || POWER.test(line)) wrong.push(`${file}:${i + 1}: ${line.trim()}`);
+      });
+    expect(wrong).toEqual([]);
+  });
+
+  it('the check sees what it looks for', () => {
+    expect(APPROXIMATED.test('const y = Math.sin(x);')).toBe(true);
+    expect(APPROXIMATED.test('const y = Math.sqrt(x) + Math.abs(x);')).toBe(false);
+    expect(POWER.test('a ** 3')).toBe(true);
+    expect(POWER.test('a ** (2 * n)')).toBe(true);
+    expect(POWER.test('a ** 2 + b ** 2')).toBe(false);
+  });
+});

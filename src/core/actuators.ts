@@ -1,6 +1,8 @@
 // The actuators of thesis §4 (docs/MODEL.md §3): periodic torques, N·m, as functions of time t, s.
 // Each equation is one function named after it; they allocate nothing (they run every physics step).
 
+import { cos, sin, sinCos } from './math.ts';
+
 const TWO_PI = 2 * Math.PI;
 
 /** Genes of the generic actuator (eq. 7); also each segment's start function (§5). */
@@ -52,7 +54,7 @@ export type Actuator =
 
 /** Generic actuator, thesis eq. 7: A1·sin(ω1·t + φ) + A2·cos(ω2·t + φ) + C. */
 export function genericTorque(p: GenericParams, t: number): number {
-  return p.a1 * Math.sin(p.w1 * t + p.phase) + p.a2 * Math.cos(p.w2 * t + p.phase) + p.constant;
+  return p.a1 * sin(p.w1 * t + p.phase) + p.a2 * cos(p.w2 * t + p.phase) + p.constant;
 }
 
 /** Period of the double cosine, thesis eq. 9: P = π/ω1 + π/ω2, s. */
@@ -73,8 +75,8 @@ export function doubleCosineTorque(p: DoubleCosineParams, t: number): number {
   // Rounding can give exactly P for a tiny negative t + φ; P and 0 are the same point of the cycle.
   if (psi >= period) psi = 0;
   const firstHalf = Math.PI / p.w1;
-  if (psi < firstHalf) return p.amplitude * Math.cos(p.w1 * psi) + p.constant;
-  return p.amplitude * Math.cos(p.w2 * (psi - firstHalf + Math.PI / p.w2)) + p.constant;
+  if (psi < firstHalf) return p.amplitude * cos(p.w1 * psi) + p.constant;
+  return p.amplitude * cos(p.w2 * (psi - firstHalf + Math.PI / p.w2)) + p.constant;
 }
 
 /**
@@ -85,11 +87,14 @@ export function fourierTorque(p: FourierParams, t: number): number {
   let torque = p.constant;
   const n = p.a.length;
   for (let k = 1; k <= n; k++) {
-    const angle = k * p.w * t + p.phase;
-    torque += p.a[k - 1]! * Math.sin(angle) + p.b[k - 1]! * Math.cos(angle);
+    sinCos(k * p.w * t + p.phase, harmonic);
+    torque += p.a[k - 1]! * harmonic[0]! + p.b[k - 1]! * harmonic[1]!;
   }
   return torque;
 }
+
+/** The sine and cosine of one harmonic's angle, for fourierTorque (which allocates nothing). */
+const harmonic = new Float64Array(2);
 
 /** Fundamental period of the generic actuator, s: that of its first term, 2π/ω1 (docs/MODEL.md §4). */
 export function genericPeriod(p: Pick<GenericParams, 'w1'>): number {

@@ -6,19 +6,20 @@
 import { FITNESS } from './constants.ts';
 import type { SimulationSettings } from './settings.ts';
 import type { FitnessModules, GaitDiagnostics, TraceReference, TraceSample, Vec3 } from './types.ts';
+import { exp, hypot, pow } from './math.ts';
 
 const C = FITNESS.sharpness;
 
 /** H, eq. 16: exp(−C·(h − h0)²), h the pelvis height, m; 1 while the pelvis keeps its start height. */
 export function heightTerm(sample: TraceSample, ref: TraceReference): number {
   const dh = sample.pelvisHeight - ref.pelvisHeight;
-  return Math.exp(-C * dh * dh);
+  return exp(-C * dh * dh);
 }
 
 /** V, eq. 17: exp(−C·(v_z − 0.7)²), v_z the pelvis velocity along +Z, m/s; 1 at the target speed. */
 export function speedTerm(sample: TraceSample, targetSpeed: number = FITNESS.targetSpeed): number {
   const dv = sample.pelvisVelocity[2] - targetSpeed;
-  return Math.exp(-C * dv * dv);
+  return exp(-C * dv * dv);
 }
 
 /**
@@ -30,7 +31,7 @@ export function directionTerm(sample: TraceSample): number {
   const speed = horizontalLength(vx, vz);
   const heading = speed < FITNESS.minDirectionSpeed ? 0 : vz / speed;
   const dd = heading - 1;
-  return Math.exp(-C * dd * dd);
+  return exp(-C * dd * dd);
 }
 
 /**
@@ -41,7 +42,7 @@ export function symmetryTerm(sample: TraceSample): number {
   const { pelvis, leftFoot, rightFoot } = sample;
   const sumZ = leftFoot[2] - pelvis[2] + (rightFoot[2] - pelvis[2]);
   const sumX = leftFoot[0] - pelvis[0] + (rightFoot[0] - pelvis[0]);
-  return 0.5 * (Math.exp(-C * sumZ * sumZ) + Math.exp(-C * sumX * sumX));
+  return 0.5 * (exp(-C * sumZ * sumZ) + exp(-C * sumX * sumX));
 }
 
 /**
@@ -53,13 +54,13 @@ export function feetDownTerm(sample: TraceSample, ref: TraceReference): number {
   if (leftFoot[1] > pelvis[1] || rightFoot[1] > pelvis[1]) return 0;
   const ldf = leftFoot[1] - ref.leftFootHeight;
   const rdf = rightFoot[1] - ref.rightFootHeight;
-  return 0.5 * (Math.exp(-C * ldf * ldf) + Math.exp(-C * rdf * rdf));
+  return 0.5 * (exp(-C * ldf * ldf) + exp(-C * rdf * rdf));
 }
 
-/** Math.hypot(x, z), bit for bit; the walker in the sagittal plane has x = 0, where hypot's
+/** hypot(x, z), bit for bit; the walker in the sagittal plane has x = 0, where hypot's
  *  scaled sum gives |z| exactly (and is several times slower, once or more every step). */
 export function horizontalLength(x: number, z: number): number {
-  return x === 0 ? Math.abs(z) : Math.hypot(x, z);
+  return x === 0 ? Math.abs(z) : hypot(x, z);
 }
 
 function vecIsFinite(v: Vec3): boolean {
@@ -195,9 +196,9 @@ export function gaitTerm(
   alternationWeight: number = FITNESS.alternationWeight,
 ): number {
   const cadence = Math.min(1, diagnostics.alternatingSteps / (FITNESS.targetCadence * seconds));
-  const grip = Math.exp((-slipWeight * gaitSlip(diagnostics)) / Math.max(1, Math.abs(diagnostics.distance)));
+  const grip = exp((-slipWeight * gaitSlip(diagnostics)) / Math.max(1, Math.abs(diagnostics.distance)));
   // Without the weight, nothing is multiplied: old walks keep their last bit.
-  return alternationWeight > 0 ? cadence * grip * alternatingShare(diagnostics) ** alternationWeight : cadence * grip;
+  return alternationWeight > 0 ? cadence * grip * pow(alternatingShare(diagnostics), alternationWeight) : cadence * grip;
 }
 
 /**

@@ -1,6 +1,8 @@
 // The one seeded random generator of the project (docs/MODEL.md §7.3): every random draw of an
 // optimiser run comes from a Random, whose state is plain data so that a run can be saved and resumed.
 
+import { cos, log } from './math.ts';
+
 const UINT32_RANGE = 4294967296; // 2^32
 
 const GOLDEN_GAMMA = 0x9e3779b9;
@@ -64,7 +66,7 @@ export class Random {
   normal(): number {
     const u1 = 1 - this.next(); // in (0, 1]: log stays finite
     const u2 = this.next();
-    return Math.sqrt(-2 * Math.log(u1)) * Math.cos(2 * Math.PI * u2);
+    return Math.sqrt(-2 * log(u1)) * cos(2 * Math.PI * u2);
   }
 
   /** The full state as four unsigned 32-bit integers (JSON-safe). */

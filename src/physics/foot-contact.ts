@@ -7,6 +7,7 @@ import type { FootContact } from '../core/types.ts';
 import type { AmmoModule } from './ammo.ts';
 import { bodyStateView, originOf, type BodyStateView } from './body-state.ts';
 import type { Point } from './rotation.ts';
+import { hypot3 } from '../core/math.ts';
 
 type Ammo = AmmoModule;
 type RigidBody = InstanceType<Ammo['btRigidBody']>;
@@ -220,8 +221,7 @@ export class FootContactReader {
     c[0] = start[0] + along * direction[0];
     c[1] = start[1] + along * direction[1];
     c[2] = start[2] + along * direction[2];
-    if (Math.hypot(px + start[0] - c[0], py + start[1] - c[1], pz + start[2] - c[2]) > radius + CONTACT_POINTS.footSurface)
-      return;
+    if (hypot3(px + start[0] - c[0], py + start[1] - c[1], pz + start[2] - c[2]) > radius + CONTACT_POINTS.footSurface) return;
 
     // r: from the body's centre of mass to the capsule's surface point nearest the ground, at the
     // contact's place along the segment, in the pose at the step's end (the manifold's points are
@@ -249,6 +249,6 @@ export class FootContactReader {
     const sy = heap[lv + 1]! + wz * r[0] - wx * r[2];
     const sz = heap[lv + 2]! + wx * r[1] - wy * r[0];
     const normal = sx * n[0] + sy * n[1] + sz * n[2];
-    out.slipSpeed += Math.hypot(sx - normal * n[0], sy - normal * n[1], sz - normal * n[2]);
+    out.slipSpeed += hypot3(sx - normal * n[0], sy - normal * n[1], sz - normal * n[2]);
   }
 }

@@ -30,6 +30,7 @@ import {
   type Point,
   type Quat,
 } from './rotation.ts';
+import { cos, sin } from '../core/math.ts';
 
 type Ammo = AmmoModule;
 type RigidBody = InstanceType<Ammo['btRigidBody']>;
@@ -202,7 +203,7 @@ export class HumanoidWorld {
 
     // Ground: a static plane through the origin, tilted about X by the slope (+ rises along +Z).
     const slope = (options.slope * Math.PI) / 180;
-    this.groundNormal = options.slope === 0 ? null : [0, Math.cos(slope), -Math.sin(slope)];
+    this.groundNormal = options.slope === 0 ? null : [0, cos(slope), -sin(slope)];
     this.pushList = parsePushes(options.pushes);
     if (this.groundNormal) this.scratch.setValue(...this.groundNormal);
     else this.scratch.setValue(0, 1, 0);
@@ -432,7 +433,7 @@ export class HumanoidWorld {
     this.world.removeRigidBody(this.groundBody);
     this.bodies.splice(this.bodies.indexOf(this.groundBody), 1);
     const slope = (degrees * Math.PI) / 180;
-    const normal: Point = [0, Math.cos(slope), -Math.sin(slope)];
+    const normal: Point = [0, cos(slope), -sin(slope)];
     let offset = Infinity;
     for (const shin of [this.leftShin.body, this.rightShin.body]) {
       const t = shin.getWorldTransform();

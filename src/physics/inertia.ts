@@ -1,11 +1,13 @@
 // Mass properties of capsules and of the rigid shin+foot body, computed exactly (uniform density).
 // Pure math: no ammo.js, so it is tested on its own.
 
+import { atan2, cos, pow, sin } from '../core/math.ts';
+
 /** Principal moments of a solid capsule, kg·m²: about its long axis and about a transverse axis
  *  through its centre. `segment` is the distance between the hemisphere centres, m. */
 export function capsuleInertia(mass: number, radius: number, segment: number): { axial: number; transverse: number } {
   const cylinderVolume = Math.PI * radius * radius * segment;
-  const spheresVolume = (4 / 3) * Math.PI * radius ** 3;
+  const spheresVolume = (4 / 3) * Math.PI * pow(radius, 3);
   const density = mass / (cylinderVolume + spheresVolume);
   const mc = density * cylinderVolume;
   const ms = density * spheresVolume;
@@ -66,9 +68,9 @@ export function principalFrame(parts: readonly BodyPart[]): PrincipalFrame {
     iyz -= p.mass * dy * dz;
   }
   // Eigenvectors of the Y–Z block [[iyy, iyz], [iyz, izz]]: local Y = (cos a, sin a).
-  const angle = 0.5 * Math.atan2(2 * iyz, iyy - izz);
-  const c = Math.cos(angle);
-  const s = Math.sin(angle);
+  const angle = 0.5 * atan2(2 * iyz, iyy - izz);
+  const c = cos(angle);
+  const s = sin(angle);
   const localY = c * c * iyy + 2 * c * s * iyz + s * s * izz;
   const localZ = s * s * iyy - 2 * c * s * iyz + c * c * izz;
   return { mass, y: cy, z: cz, angle, inertia: [ixx, localY, localZ] };

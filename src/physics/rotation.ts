@@ -1,5 +1,7 @@
 // Minimal quaternion math for building joint frames and reading planar joint angles.
 
+import { atan2, cos, sin } from '../core/math.ts';
+
 /** [x, y, z, w] */
 export type Quat = [number, number, number, number];
 export type Point = [number, number, number];
@@ -7,8 +9,8 @@ export type Point = [number, number, number];
 export const IDENTITY: Quat = [0, 0, 0, 1];
 
 export function axisAngle(axis: Point, angle: number): Quat {
-  const s = Math.sin(angle / 2);
-  return [axis[0] * s, axis[1] * s, axis[2] * s, Math.cos(angle / 2)];
+  const s = sin(angle / 2);
+  return [axis[0] * s, axis[1] * s, axis[2] * s, cos(angle / 2)];
 }
 
 export function multiply(a: Quat, b: Quat): Quat {
@@ -46,7 +48,7 @@ export function rotateInto(q: Quat, v: Point, out: Point): Point {
 /** Angle of rotation about −X (the walker's pitch axis: positive swings a hanging limb forward, +Z)
  *  of the rotation q, taken as planar; in (−π, π]. */
 export function pitchOf(x: number, w: number): number {
-  return 2 * Math.atan2(-x, w);
+  return 2 * atan2(-x, w);
 }
 
 export function wrapAngle(a: number): number {

@@ -230,3 +230,26 @@ describe('the walker page', () => {
     await page.close();
   });
 });
+
+describe('the presets in the page', () => {
+  it('each replays to the F it was saved with in Node, bit for bit', async () => {
+    const context = await built.browser.newContext({ viewport: { width: 1366, height: 768 } });
+    try {
+      const { page, errors } = await openPage(context);
+      const stated = await page.evaluate(async () =>
+        ((await (await fetch('./presets.json')).json()) as { fitness: number }[]).map((p) => p.fitness),
+      );
+      const shown: number[] = [];
+      for (let i = 0; i < stated.length; i++) {
+        await page.locator('#presets button').nth(i).click();
+        shown.push(Number(await currentFitness(page)));
+      }
+      // Node made them: the page's own evaluation gives the same bits (before the engine's Math was
+      // replaced by src/core/math.ts, two of the thesis presets differed in their last digit).
+      expect(shown).toEqual(stated);
+      expect(unexpected(errors)).toEqual([]);
+    } finally {
+      await context.close();
+    }
+  });
+});

@@ -19,6 +19,7 @@ import type { Bounds, GenerationRecord, Optimizer, OptimizerState } from './opti
 import { better, checkBounds, checkFitnessCount, initialStateFields, summarise } from './optimizer.ts';
 import { requireChoice, requireInRange, requireInteger, withDefaults } from './optimizer.ts';
 import { dot, identity, multiply, multiplyTransposed, norm, symmetricEigen } from './linalg.ts';
+import { exp, log, pow } from '../math.ts';
 
 export type InitialMean = 'random' | 'centre';
 const INITIAL_MEANS: readonly InitialMean[] = ['random', 'centre'];
@@ -131,7 +132,7 @@ export interface StrategyParameters {
 
 /** λ = 4 + ⌊3 ln n⌋ (eq. 48). */
 export function defaultPopulationSize(n: number): number {
-  return 4 + Math.floor(3 * Math.log(n));
+  return 4 + Math.floor(3 * log(n));
 }
 
 /** (Σw)² / Σw², the effective number of the weights. */
@@ -144,7 +145,7 @@ function effectiveMass(weights: readonly number[]): number {
 export function strategyParameters(n: number, lambda: number): StrategyParameters {
   const mu = Math.floor(lambda / 2);
   // eq. 49: w'_i = ln((λ + 1)/2) − ln i
-  const raw = Array.from({ length: lambda }, (_, i) => Math.log((lambda + 1) / 2) - Math.log(i + 1));
+  const raw = Array.from({ length: lambda }, (_, i) => log((lambda + 1) / 2) - log(i + 1));
   const positive = raw.slice(0, mu);
   const negative = raw.slice(mu).filter((w) => w < 0);
   const mueff = effectiveMass(positive);
@@ -235,12 +236,12 @@ function updatedPathSigma(state: CmaesState, step: readonly number[], p: Strateg
 
 /** σ ← σ exp((c_σ/d_σ)(‖p_σ‖/E‖N(0, I)‖ − 1)) (eq. 44). */
 function updatedSigma(sigma: number, pathSigma: readonly number[], p: StrategyParameters): number {
-  return sigma * Math.exp((p.cSigma / p.dSigma) * (norm(pathSigma) / p.expectedNormalNorm - 1));
+  return sigma * exp((p.cSigma / p.dSigma) * (norm(pathSigma) / p.expectedNormalNorm - 1));
 }
 
 /** h_σ of eq. 45: stalls the rank-one path while ‖p_σ‖ is large, i.e. while σ grows fast. */
 function pathSigmaIsShort(pathSigma: readonly number[], runGeneration: number, n: number, p: StrategyParameters): boolean {
-  const bias = Math.sqrt(1 - (1 - p.cSigma) ** (2 * (runGeneration + 1)));
+  const bias = Math.sqrt(1 - pow(1 - p.cSigma, 2 * (runGeneration + 1)));
   return norm(pathSigma) / bias < (1.4 + 2 / (n + 1)) * p.expectedNormalNorm;
 }
 
@@ -342,7 +343,7 @@ function restartReason(state: CmaesState, positiveDefinite: boolean, fitness: re
     const values = [...recentBest, ...fitness].filter((f): f is number => f !== null && Number.isFinite(f));
     if (values.length > 0 && Math.max(...values) - Math.min(...values) < settings.fitnessTolerance) return 'flat fitness';
   }
-  const stallGenerations = settings.stallGenerations ?? 100 + Math.ceil((100 * n ** 1.5) / lambda);
+  const stallGenerations = settings.stallGenerations ?? 100 + Math.ceil((100 * pow(n, 1.5)) / lambda);
   if (state.runGeneration - state.runImprovedAt >= stallGenerations) return 'no improvement';
   return null;
 }
