@@ -119,42 +119,11 @@ const MULTIPLES_OF_PIO2_HIGH = [
   0x404858eb, 0x404921fb,
 ];
 
-/** The reduction's argument x in, and its result out, head and tail: x − n·π/2 = reduced[0] +
- *  reduced[1] (through an array, as `io`). */
+/** The reductions' results, head and tail: x − n·π/2 = reduced[0] + reduced[1] (through an array,
+ *  as `io`). */
 const reduced = new Float64Array(2);
 
-/** Reduces x = reduced[0] (finite, |x| > π/4) by π/2: returns n (an int32) with x − n·π/2 in reduced. */
-function reduceByPio2(): number {
-  const x = reduced[0]!;
-  const t = Math.abs(x);
-  if (t < THREE_PIO4_BOUND) return reduceNearPio2(x, t);
-  if (t >= MEDIUM_BOUND) return reduceLargeByPio2(x);
-  // |x| ≲ 2^19·π/2: n·π/2 subtracted with 33 + 53 bits of π/2, unless that cancels too many bits.
-  const n = (t * INV_PIO2 + 0.5) | 0;
-  const r = t - n * PIO2_1;
-  const w = n * PIO2_1T;
-  let head = r - w;
-  let tail: number;
-  const ix = highWord(x) & 0x7fffffff;
-  if ((n < 32 && ix !== MULTIPLES_OF_PIO2_HIGH[n - 1]) || (ix >> 20) - ((highWord(head) >> 20) & 0x7ff) <= 16) {
-    tail = r - head - w;
-  } else {
-    reduced[0] = r;
-    reduceFurther(n, ix >> 20);
-    head = reduced[0]!;
-    tail = reduced[1]!;
-  }
-  if (x < 0) {
-    reduced[0] = -head;
-    reduced[1] = -tail;
-    return -n;
-  }
-  reduced[0] = head;
-  reduced[1] = tail;
-  return n;
-}
-
-/** |x| < 3π/4: n = ±1. */
+/** Reduces x (π/4 < |x| < 3π/4) by π/2: returns n = ±1 with x − n·π/2 in reduced. */
 function reduceNearPio2(x: number, t: number): number {
   const sign = x > 0 ? 1 : -1;
   let z = x - sign * PIO2_1;
@@ -380,7 +349,7 @@ function sinAndCos(which: number): void {
     }
     hasTail = true;
     if (t >= THREE_PIO4_BOUND && t < MEDIUM_BOUND) {
-      // fdlibm's medium reduction, as reduceByPio2's.
+      // |x| ≲ 2^19·π/2: n·π/2 subtracted with 33 + 53 bits of π/2, unless that cancels too many bits.
       const n = (t * INV_PIO2 + 0.5) | 0;
       const r = t - n * PIO2_1;
       const w = n * PIO2_1T;
@@ -402,8 +371,7 @@ function sinAndCos(which: number): void {
         quadrant = n & 3;
       }
     } else {
-      reduced[0] = x;
-      quadrant = reduceByPio2() & 3;
+      quadrant = (t < THREE_PIO4_BOUND ? reduceNearPio2(x, t) : reduceLargeByPio2(x)) & 3;
       head = reduced[0]!;
       tail = reduced[1]!;
     }
