@@ -4,6 +4,12 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { BrowserContext, Page } from 'playwright-core';
 import { presetOptimizer } from '../../src/app/files.ts';
+import { runKey } from '../../src/app/storage.ts';
+import { evolveTo } from '../../src/cli/run-file.ts';
+import { createRun } from '../../src/core/evolution.ts';
+import { parseRun } from '../../src/core/schemas.ts';
+import { EvaluatorPool } from '../../workers/pool.ts';
+import { spawnNodeWorker } from '../../workers/spawn-node.ts';
 import type { IndividualType } from '../../src/core/types.ts';
 import { canvasColourCount, recordErrors, useThesisGa } from './browser.ts';
 import { useBuiltPage } from './built-page.ts';
@@ -249,6 +255,43 @@ describe('the presets in the page', () => {
       expect(shown).toEqual(stated);
       expect(unexpected(errors)).toEqual([]);
     } finally {
+      await context.close();
+    }
+  });
+});
+
+describe('a run in the page', () => {
+  it("is the CLI's run: the same settings and seed evolve the same history in Node, bit for bit", async () => {
+    const context = await built.browser.newContext({ viewport: { width: 1366, height: 768 } });
+    const pool = new EvaluatorPool(spawnNodeWorker, { size: 1 });
+    try {
+      const { page, errors } = await openPage(context);
+      await currentFitness(page);
+      // Type 1's generic actuators and CMA-ES's normal draws call sin, cos, log and exp throughout
+      // (with the engine's Math, this run left Node's in its first generations).
+      await page.selectOption('#type', '1');
+      await useThesisGa(page); // the thesis's model options
+      await page.selectOption('#optimizer', 'cmaes');
+      await page.fill('#seconds', '2');
+      await page.click('#start');
+      await page.waitForFunction(
+        () => Number(document.querySelector<HTMLElement>('#status')?.dataset.generation) >= 4,
+        null,
+        WAIT,
+      );
+      await page.click('#start'); // pause
+      await page.waitForFunction(() => document.querySelector<HTMLElement>('#status')?.dataset.state === 'paused', null, WAIT);
+      const stored = await page.evaluate((key) => localStorage.getItem(key), runKey(1));
+      const inPage = parseRun(JSON.parse(stored!));
+      // The CLI's loop (npm run evolve) from the page's settings and seed, as many generations.
+      const inNode = await evolveTo(createRun(inPage.settings), pool, inPage.history.length, () => {});
+      const withoutTimes = (history: typeof inPage.history) => history.map(({ elapsed: _, ...record }) => record);
+      expect(withoutTimes(inNode.history)).toEqual(withoutTimes(inPage.history));
+      expect(inNode.best).toEqual(inPage.best);
+      expect(inNode.state).toEqual(inPage.state);
+      expect(unexpected(errors)).toEqual([]);
+    } finally {
+      pool.terminate();
       await context.close();
     }
   });
