@@ -51,10 +51,10 @@ runMain('bench', async () => {
   const clock = singleThreadClock();
   /** CPU time of `run` on both clocks, ms. */
   const timed = (run: () => void) => {
-    const thread = clock.read();
-    const process = processCpuMilliseconds();
+    const threadStart = clock.read();
+    const processStart = processCpuMilliseconds();
     run();
-    return { ms: clock.read() - thread, processMs: processCpuMilliseconds() - process };
+    return { ms: clock.read() - threadStart, processMs: processCpuMilliseconds() - processStart };
   };
   log(
     `settings: 4 s evaluations at each type's default step, ${repeats} repeats of ${perRepeat}; ` +
