@@ -69,8 +69,8 @@ function scaleByPowerOfTwo(x: number, n: number): number {
 // allocation a call), and it inlines only so much code into one caller. So sin, cos and sinCos are
 // a few lines that pass the argument and the results through `io` to one function that computes
 // both (too large to inline, and with nothing to box); exp, atan and atan2 are kept small enough to
-// inline, their rare cases apart. Measured (A/B, medians of 21 repeats), the evaluator runs at
-// 0.96–0.98 of its speed with the engine's Math for types 3–5.
+// inline, their rare cases apart. Measured against the engine's Math, the evaluator does 1.5 % more
+// instructions for type 3 and 4.9 % for type 5 (its 36 sines and cosines a step; docs/MODEL.md §7.3).
 const io = new Float64Array(2);
 
 // ---- sin and cos: reduction to [−π/4, π/4], then a polynomial.
