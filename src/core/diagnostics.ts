@@ -2,7 +2,8 @@
 // They tell a walk from a slide or a fall, which F alone does not (docs/MODEL.md §12).
 
 import { CONTACT_POINTS, FALL_HEIGHT_FRACTION, FOOT_CONTACT } from './constants.ts';
-import { gaitSlip, horizontalLength, sampleIsFinite } from './fitness.ts';
+import { gaitSlip, sampleIsFinite } from './fitness.ts';
+import { hypot } from './math.ts';
 import type { ContactMode } from './settings.ts';
 import type { FootContact, GaitDiagnostics, TraceReference, TraceSample } from './types.ts';
 
@@ -103,7 +104,7 @@ export class GaitAccumulator {
   private slip(foot: readonly number[], inContact: boolean, last: { x: number; z: number; contact: boolean }): void {
     const x = foot[0]!;
     const z = foot[2]!;
-    if (inContact && last.contact) this.stanceSlip += horizontalLength(x - last.x, z - last.z);
+    if (inContact && last.contact) this.stanceSlip += hypot(x - last.x, z - last.z);
     last.x = x;
     last.z = z;
     last.contact = inContact;

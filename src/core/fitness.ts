@@ -28,7 +28,7 @@ export function speedTerm(sample: TraceSample, targetSpeed: number = FITNESS.tar
  */
 export function directionTerm(sample: TraceSample): number {
   const [vx, , vz] = sample.pelvisVelocity;
-  const speed = horizontalLength(vx, vz);
+  const speed = hypot(vx, vz);
   const heading = speed < FITNESS.minDirectionSpeed ? 0 : vz / speed;
   const dd = heading - 1;
   return exp(-C * dd * dd);
@@ -55,12 +55,6 @@ export function feetDownTerm(sample: TraceSample, ref: TraceReference): number {
   const ldf = leftFoot[1] - ref.leftFootHeight;
   const rdf = rightFoot[1] - ref.rightFootHeight;
   return 0.5 * (exp(-C * ldf * ldf) + exp(-C * rdf * rdf));
-}
-
-/** hypot(x, z), bit for bit; the walker in the sagittal plane has x = 0, where hypot's
- *  scaled sum gives |z| exactly (and is several times slower, once or more every step). */
-export function horizontalLength(x: number, z: number): number {
-  return x === 0 ? Math.abs(z) : hypot(x, z);
 }
 
 function vecIsFinite(v: Vec3): boolean {

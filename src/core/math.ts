@@ -718,7 +718,6 @@ const OVT = 8.008566259537294e-17; // −(1024 − log2(overflow + ½ ulp))
 const CP = 0.9617966939259756; // 2/(3·ln2)
 const CP_H = 0.9617967009544373;
 const CP_L = -7.028461650952758e-9;
-const IVLN2 = Math.LOG2E;
 const IVLN2_H = 1.4426950216293335;
 const IVLN2_L = 1.9259629911266175e-8;
 
@@ -796,7 +795,7 @@ export function pow(x: number, y: number): number {
     const t = ax - 1;
     const w = t * t * (0.5 - t * (3.3333333333333331e-1 - t * 0.25));
     const u = IVLN2_H * t;
-    const v = t * IVLN2_L - w * IVLN2;
+    const v = t * IVLN2_L - w * INV_LN2;
     t1 = withoutLowWord(u + v);
     t2 = v - (t1 - u);
   } else {
