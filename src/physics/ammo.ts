@@ -15,7 +15,7 @@ export interface AmmoSource {
 type ImportTable = Record<string, unknown>;
 
 /** A wasm function `() -> f64` that returns 0: a call from wasm to wasm, not across into JS (which
- *  costs about 1 % of an evaluation at Bullet's rate of clock reads; README "Speed"). */
+ *  costs about 1 % of an evaluation at Bullet's rate of clock reads; docs/speed.md "The profile, and the clock"). */
 function constantClock(): () => number {
   // The whole module: type () -> f64; one function; exported as "now"; its body `f64.const 0`.
   // biome-ignore format: the module's sections, one a line
@@ -32,7 +32,7 @@ function constantClock(): () => number {
 
 /** Bullet's built-in profiler (BT_PROFILE, compiled into ammo.js) reads the wall clock several
  *  times per stepSimulation through a wasm → JS call to Date.now(): 8 % of an evaluation's time,
- *  measured with `node --cpu-prof` (README "Speed"). The profile is never read and nothing in the
+ *  measured with `node --cpu-prof` (docs/speed.md "The profile, and the clock"). The profile is never read and nothing in the
  *  dynamics depends on it, so those imports are replaced by a constant clock. Returns the names
  *  replaced; ammo.js 1.1.0 has exactly one. */
 export function silenceProfilerClock(imports: Record<string, ImportTable>): string[] {

@@ -1,6 +1,6 @@
 // A rigid body's state read straight from the wasm heap, without a call into ammo.js per number.
 // Each read through ammo.js's bindings crosses into wasm and looks up a wrapper object; the
-// evaluator made about 80 of them per step for 9 in a bare loop (README "Speed"). The numbers are
+// evaluator made about 80 of them per step for 9 in a bare loop (docs/speed.md "State read from the heap"). The numbers are
 // the same float32s either way: origins and velocities are copied, and the rotation is computed
 // as Bullet's btMatrix3x3::getRotation computes it, in float32, step for step (tested bit for bit).
 import type { AmmoModule } from './ammo.ts';
