@@ -24,7 +24,7 @@ export type PoolEvent =
 export interface PoolOptions {
   /** Workers to run. */
   size: number;
-  /** Genomes per request; default spreads a batch into about 4 requests per worker. */
+  /** Genomes per request; by default a batch is cut by `chunkSizes`, its last requests small. */
   chunkSize?: number;
   /** A request whose answer takes longer than this (ms) is retried on a fresh worker; default from its size. */
   timeoutMs?: number;
@@ -53,6 +53,25 @@ interface Slot {
   task: Task | null;
   requestId: number;
   timer: ReturnType<typeof setTimeout> | null;
+}
+
+/** How a batch of `count` genomes is cut into requests for `workers` workers (factoring: each round
+ *  hands out half of what is left, in one equal request per worker). The first requests are large,
+ *  so that few messages are sent, and the last ones small, so that the workers finish nearly
+ *  together: cut into equal requests, 49 genomes in 7 requests of 7 keep one of 2 workers idle for
+ *  a whole request at the end of each generation (the batch then takes 28 genomes' time, not 24.5). */
+export function chunkSizes(count: number, workers: number): number[] {
+  const sizes: number[] = [];
+  let left = count;
+  while (left > 0) {
+    const size = Math.max(1, Math.ceil(left / (2 * workers)));
+    for (let w = 0; w < workers && left > 0; w++) {
+      const taken = Math.min(size, left);
+      sizes.push(taken);
+      left -= taken;
+    }
+  }
+  return sizes;
 }
 
 export class PoolError extends Error {
@@ -111,11 +130,14 @@ export class EvaluatorPool {
     posesEvery: number | undefined,
   ): Promise<{ evaluations: Evaluation[]; poses?: Float32Array[] }> {
     if (genomes.length === 0) return posesEvery ? { evaluations: [], poses: [] } : { evaluations: [] };
-    const chunk = this.options.chunkSize ?? Math.max(1, Math.ceil(genomes.length / (this.slots.length * 4)));
+    const fixed = this.options.chunkSize;
+    const sizes = fixed ? Array.from({ length: Math.ceil(genomes.length / fixed) }, () => fixed) : chunkSizes(genomes.length, this.slots.length);
     const stepsPerGenome = Math.round(settings.seconds / settings.dt);
     const parts: Promise<{ evaluations: Evaluation[]; poses?: Float32Array[] }>[] = [];
-    for (let start = 0; start < genomes.length; start += chunk) {
-      const slice = genomes.slice(start, start + chunk).map((g) => [...g]);
+    let start = 0;
+    for (const size of sizes) {
+      const slice = genomes.slice(start, start + size).map((g) => [...g]);
+      start += size;
       const body: RequestBody = { op: 'evaluate', type, settings, genomes: slice, ...(posesEvery ? { posesEvery } : {}) };
       parts.push(
         this.submit(body, stepsPerGenome * slice.length, false).then((response) => {

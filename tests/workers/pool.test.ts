@@ -11,7 +11,7 @@ import {
 import { evolveTo } from '../../src/cli/run-file.ts';
 import { resolveSettings } from '../../src/core/settings.ts';
 import { POSE_BODIES, POSE_STRIDE } from '../../src/physics/body-layout.ts';
-import { EvaluatorPool, type WorkerHandle } from '../../workers/pool.ts';
+import { chunkSizes, EvaluatorPool, type WorkerHandle } from '../../workers/pool.ts';
 import { spawnNodeWorker } from '../../workers/spawn-node.ts';
 
 const pools: EvaluatorPool[] = [];
@@ -49,6 +49,37 @@ function pool(size: number, spawn: () => WorkerHandle = spawnNodeWorker, options
   pools.push(p);
   return p;
 }
+
+/** When the last of `sizes` is done, each request taken by whichever of `workers` is free first
+ *  and every genome taking one unit of time. */
+function finishTime(sizes: readonly number[], workers: number): number {
+  const free = new Array<number>(workers).fill(0);
+  for (const size of sizes) {
+    const first = free.indexOf(Math.min(...free));
+    free[first]! += size;
+  }
+  return Math.max(...free);
+}
+
+describe('how a batch is cut into requests', () => {
+  it('covers the batch in order, largest requests first, and the workers finish together', () => {
+    for (let workers = 1; workers <= 8; workers++) {
+      for (let count = 1; count <= 300; count++) {
+        const sizes = chunkSizes(count, workers);
+        expect(sizes.reduce((sum, size) => sum + size, 0)).toBe(count);
+        expect(sizes.every((size, i) => size >= 1 && (i === 0 || size <= sizes[i - 1]!))).toBe(true);
+        // Genomes alike in cost: no worker is left waiting on another's last request.
+        expect(finishTime(sizes, workers)).toBe(Math.ceil(count / workers));
+        // Few messages: about one request per worker for each halving of the batch.
+        expect(sizes.length).toBeLessThanOrEqual(workers * (Math.ceil(Math.log2(count)) + 1));
+      }
+    }
+    // A thesis-sized generation on 2 workers: 49 new genomes.
+    expect(chunkSizes(49, 2)).toEqual([13, 13, 6, 6, 3, 3, 2, 2, 1]);
+    // Cut in equal requests of 7 instead, one worker would wait for 7 of the other's genomes at the end.
+    expect(finishTime(new Array<number>(7).fill(7), 2)).toBe(28);
+  });
+});
 
 describe('the evaluator pool', () => {
   it('gives the same history bit for bit with 1 worker and with 2', async () => {
