@@ -131,7 +131,9 @@ export class EvaluatorPool {
   ): Promise<{ evaluations: Evaluation[]; poses?: Float32Array[] }> {
     if (genomes.length === 0) return posesEvery ? { evaluations: [], poses: [] } : { evaluations: [] };
     const fixed = this.options.chunkSize;
-    const sizes = fixed ? Array.from({ length: Math.ceil(genomes.length / fixed) }, () => fixed) : chunkSizes(genomes.length, this.slots.length);
+    const sizes = fixed
+      ? Array.from({ length: Math.ceil(genomes.length / fixed) }, () => fixed)
+      : chunkSizes(genomes.length, this.slots.length);
     const stepsPerGenome = Math.round(settings.seconds / settings.dt);
     const parts: Promise<{ evaluations: Evaluation[]; poses?: Float32Array[] }>[] = [];
     let start = 0;
