@@ -719,7 +719,7 @@ export class HumanoidWorld {
       body.applyTorqueImpulse(this.scratch);
       return;
     }
-    // Two calls into wasm fewer per body and step (docs/speed.md "A later session: the remainder"); the same float32s.
+    // Two calls into wasm fewer per body and step (docs/speed.md "The remainder, every bit kept"); the same float32s.
     if (throughBindings) {
       this.scratch.setValue(PITCH_AXIS[0] * torque, 0, 0);
       body.applyTorque(this.scratch);
