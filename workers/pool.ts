@@ -33,7 +33,7 @@ export interface PoolOptions {
   onEvent?: (event: PoolEvent) => void;
 }
 
-/** Physics cost assumed for timeouts, ms per step: about 10× what one step costs (README). */
+/** Physics cost assumed for timeouts, ms per step: several times what one step costs here (docs/speed.md). */
 const TIMEOUT_MS_PER_STEP = 0.3;
 const TIMEOUT_BASE_MS = 15_000;
 
@@ -57,10 +57,11 @@ interface Slot {
 
 /** How a batch of `count` genomes is cut into requests for `workers` workers (factoring: each round
  *  hands out half of what is left, in one equal request per worker). The first requests are large,
- *  so that few messages are sent, and the last ones small, so that the workers finish nearly
- *  together: cut into equal requests, 49 genomes in 7 requests of 7 keep one of 2 workers idle for
- *  a whole request at the end of each generation (the batch then takes 28 genomes' time, not 24.5). */
+ *  so that few messages are sent, and the last ones small, so that the workers finish together.
+ *  Cut into equal requests, 49 genomes in 7 requests of 7 kept one of 2 workers idle for a whole
+ *  request at the end of each generation: the batch took 28 genomes' time, this cut 25. */
 export function chunkSizes(count: number, workers: number): number[] {
+  if (!Number.isInteger(workers) || workers < 1) throw new PoolError(`workers must be a positive integer, got ${workers}`);
   const sizes: number[] = [];
   let left = count;
   while (left > 0) {
@@ -91,6 +92,8 @@ export class EvaluatorPool {
   ) {
     if (!Number.isInteger(options.size) || options.size < 1)
       throw new PoolError(`pool size must be a positive integer, got ${options.size}`);
+    if (options.chunkSize !== undefined && (!Number.isInteger(options.chunkSize) || options.chunkSize < 1))
+      throw new PoolError(`chunk size must be a positive integer, got ${options.chunkSize}`);
     this.maxAttempts = options.maxAttempts ?? 3;
     for (let i = 0; i < options.size; i++) this.slots.push(this.createSlot(i));
   }
@@ -130,9 +133,9 @@ export class EvaluatorPool {
     posesEvery: number | undefined,
   ): Promise<{ evaluations: Evaluation[]; poses?: Float32Array[] }> {
     if (genomes.length === 0) return posesEvery ? { evaluations: [], poses: [] } : { evaluations: [] };
-    const fixed = this.options.chunkSize;
-    const sizes = fixed
-      ? Array.from({ length: Math.ceil(genomes.length / fixed) }, () => fixed)
+    const chunkSize = this.options.chunkSize;
+    const sizes = chunkSize
+      ? Array.from({ length: Math.ceil(genomes.length / chunkSize) }, () => chunkSize)
       : chunkSizes(genomes.length, this.slots.length);
     const stepsPerGenome = Math.round(settings.seconds / settings.dt);
     const parts: Promise<{ evaluations: Evaluation[]; poses?: Float32Array[] }>[] = [];

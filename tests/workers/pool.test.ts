@@ -12,7 +12,10 @@ import { evolveTo } from '../../src/cli/run-file.ts';
 import { resolveSettings } from '../../src/core/settings.ts';
 import { POSE_BODIES, POSE_STRIDE } from '../../src/physics/body-layout.ts';
 import { chunkSizes, EvaluatorPool, type WorkerHandle } from '../../workers/pool.ts';
+import { respond } from '../../workers/evaluator.ts';
+import type { EvaluateRequest, EvaluateResponse } from '../../workers/protocol.ts';
 import { spawnNodeWorker } from '../../workers/spawn-node.ts';
+import { loadAmmoNode } from '../../src/physics/ammo-node.ts';
 
 const pools: EvaluatorPool[] = [];
 afterEach(() => {
@@ -55,14 +58,14 @@ function pool(size: number, spawn: () => WorkerHandle = spawnNodeWorker, options
 function finishTime(sizes: readonly number[], workers: number): number {
   const free = new Array<number>(workers).fill(0);
   for (const size of sizes) {
-    const first = free.indexOf(Math.min(...free));
-    free[first]! += size;
+    const soonest = free.indexOf(Math.min(...free));
+    free[soonest]! += size;
   }
   return Math.max(...free);
 }
 
 describe('how a batch is cut into requests', () => {
-  it('covers the batch in order, largest requests first, and the workers finish together', () => {
+  it('covers the batch, largest requests first, and the workers finish together', () => {
     for (let workers = 1; workers <= 8; workers++) {
       for (let count = 1; count <= 300; count++) {
         const sizes = chunkSizes(count, workers);
@@ -78,6 +81,38 @@ describe('how a batch is cut into requests', () => {
     expect(chunkSizes(49, 2)).toEqual([13, 13, 6, 6, 3, 3, 2, 2, 1]);
     // Cut in equal requests of 7 instead, one worker would wait for 7 of the other's genomes at the end.
     expect(finishTime(new Array<number>(7).fill(7), 2)).toBe(28);
+    expect(() => chunkSizes(10, 0)).toThrow(/workers must be a positive integer/);
+  });
+
+  it('sends the genomes in order in those requests, and gives each its own result whatever order the answers come in', async () => {
+    const ammo = loadAmmoNode();
+    const posted: EvaluateRequest[] = [];
+    // In-process workers: the first answers each request 40 ms late, the second at once, so that
+    // the second's later requests are answered before the first's earlier ones.
+    let spawned = 0;
+    const spawnInProcess = (): WorkerHandle => {
+      const delay = spawned++ === 0 ? 40 : 0;
+      let listener: (response: unknown) => void = () => {};
+      return {
+        post: (request) => {
+          posted.push(request as EvaluateRequest);
+          void respond(ammo, request).then(({ response }) => setTimeout(() => listener(response), delay));
+        },
+        onResponse: (l) => {
+          listener = l;
+        },
+        onFailure: () => {},
+        terminate: () => {},
+      };
+    };
+    const s = settings({ simulation: resolveSettings({ seconds: 0.25 }) });
+    const genomes = pendingGenomes(createRun(settings({ optimizerSettings: { populationSize: 19 } })));
+    const evaluations = await pool(2, spawnInProcess).evaluate(3, s.simulation, genomes);
+    expect(posted.map((r) => r.genomes.length)).toEqual(chunkSizes(genomes.length, 2));
+    expect(posted.flatMap((r) => r.genomes)).toEqual(genomes);
+    const alone = await respond(ammo, { op: 'evaluate', id: 0, type: 3, settings: s.simulation, genomes });
+    expect(alone.response.op).toBe('evaluated');
+    expect(evaluations).toEqual((alone.response as EvaluateResponse).evaluations);
   });
 });
 
