@@ -49,12 +49,14 @@ runMain('bench', async () => {
   // The figures are of the one thread that evaluates; the process's CPU time, which also counts
   // V8's compiler and garbage-collector threads, is printed beside the ratios.
   const clock = singleThreadClock();
-  /** CPU time of `run` on both clocks, ms. */
+  /** CPU time of `run` on both clocks, ms; the process's read innermost, so that its window holds
+   *  none of the thread clock's file reads (abCost reads the process's alone, per evaluation). */
   const timed = (run: () => void) => {
     const threadStart = clock.read();
     const processStart = processCpuMilliseconds();
     run();
-    return { ms: clock.read() - threadStart, processMs: processCpuMilliseconds() - processStart };
+    const processMs = processCpuMilliseconds() - processStart;
+    return { ms: clock.read() - threadStart, processMs };
   };
   log(
     `settings: 4 s evaluations at each type's default step, ${repeats} repeats of ${perRepeat}; ` +
