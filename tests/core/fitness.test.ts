@@ -12,7 +12,6 @@ import {
   symmetryTerm,
 } from '../../src/core/fitness.ts';
 import { emptyGaitDiagnostics } from '../../src/core/diagnostics.ts';
-import { hypot } from '../../src/core/math.ts';
 import type { GaitDiagnostics, TraceSample } from '../../src/core/types.ts';
 import { DT, H0, LEFT_X, REFERENCE, RIGHT_X, sample } from './trace-fixtures.ts';
 
@@ -78,15 +77,6 @@ function movingTrace(): TraceSample[] {
     });
   });
 }
-
-describe('the horizontal length the heading and the slip read (hypot)', () => {
-  it('is Math.hypot bit for bit, with x = 0 (the sagittal plane) and without, over every scale and the special values', () => {
-    const special = [0, -0, Number.MIN_VALUE, -Number.MIN_VALUE, 1e-310, 1e300, -1e300, Infinity, -Infinity, Number.NaN];
-    const values = [...special];
-    for (let e = -30; e <= 30; e++) values.push(1.7 ** e, -(1.3 ** e) * 3.1);
-    for (const x of values) for (const z of values) expect(Object.is(hypot(x, z), Math.hypot(x, z))).toBe(true);
-  });
-});
 
 describe('FitnessAccumulator', () => {
   it('is the product of the module means', () => {

@@ -3,20 +3,8 @@
 // (on Node 20's V8, whose Math every stored run was made with).
 import { describe, expect, it } from 'vitest';
 import * as math from '../../src/core/math.ts';
+import { fromBits, spreadInput, toBits } from '../fixtures/math-inputs.ts';
 import recorded from '../fixtures/math-values.json' with { type: 'json' };
-
-const word = new Float64Array(1);
-const bits = new BigUint64Array(word.buffer);
-
-function fromBits(hex: string): number {
-  bits[0] = BigInt(`0x${hex}`);
-  return word[0]!;
-}
-
-function toBits(x: number): string {
-  word[0] = x;
-  return bits[0]!.toString(16).padStart(16, '0');
-}
 
 /** x is the recorded double, bit for bit; any NaN is NaN (JavaScript cannot tell their payloads). */
 function same(x: number, hex: string): boolean {
@@ -30,30 +18,7 @@ function inputs(seed: number) {
     state = (Math.imul(state, 1103515245) + 12345) >>> 0;
     return state / 4294967296;
   };
-  return {
-    uniform,
-    /** Ranges each function's branches split at, and any double at all. */
-    spread: (k: number): number => {
-      switch (k % 6) {
-        case 0:
-          return (uniform() - 0.5) * 4;
-        case 1:
-          return (uniform() - 0.5) * 400;
-        case 2:
-          return (uniform() - 0.5) * 4e6;
-        case 3:
-          return (uniform() - 0.5) * 1e12;
-        case 4:
-          return (uniform() < 0.5 ? -1 : 1) * 2 ** ((uniform() - 0.5) * 2100);
-        default: {
-          const high = BigInt((uniform() * 2 ** 32) >>> 0);
-          const low = BigInt((uniform() * 2 ** 32) >>> 0);
-          bits[0] = (high << 32n) | low;
-          return word[0]!;
-        }
-      }
-    },
-  };
+  return { uniform, spread: (k: number): number => spreadInput(uniform, k) };
 }
 
 type Values = Record<keyof typeof recorded.values, string[][]>;
@@ -140,6 +105,13 @@ describe.skipIf(!NODE_20)("the elementary functions, against Node 20's own Math"
       if (!Object.is(math.hypot3(a, b, c), Math.hypot(a, b, c))) wrong++;
     }
     expect(wrong).toBe(0);
+  });
+
+  it('hypot over every scale and the special values, x = 0 (the sagittal plane, where the heading and the slip read it) among them', () => {
+    const special = [0, -0, Number.MIN_VALUE, -Number.MIN_VALUE, 1e-310, 1e300, -1e300, Infinity, -Infinity, Number.NaN];
+    const values = [...special];
+    for (let e = -30; e <= 30; e++) values.push(1.7 ** e, -(1.3 ** e) * 3.1);
+    for (const x of values) for (const z of values) expect(Object.is(math.hypot(x, z), Math.hypot(x, z))).toBe(true);
   });
 
   it('sin and cos near the multiples of π/2, where the reduction needs its longer π/2', () => {
