@@ -711,7 +711,6 @@ const L3 = 0.33333332981837743;
 const L4 = 0.272728123808534;
 const L5 = 0.23066074577556175;
 const L6 = 0.20697501780033842;
-const LN2 = Math.LN2;
 const LN2_H = 0.6931471824645996;
 const LN2_L = -1.904654299957768e-9;
 const OVT = 8.008566259537294e-17; // −(1024 − log2(overflow + ½ ulp))
@@ -876,7 +875,7 @@ export function pow(x: number, y: number): number {
   }
   const t = withoutLowWord(pL + pH);
   const u = t * LN2_H;
-  const v = (pL - (t - pH)) * LN2 + t * LN2_L;
+  const v = (pL - (t - pH)) * Math.LN2 + t * LN2_L;
   z = u + v;
   const w = v - (z - u);
   const tt = z * z;
