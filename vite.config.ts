@@ -1,6 +1,11 @@
 import { fileURLToPath } from 'node:url';
 import { defineConfig } from 'vitest/config';
 
+// tests/e2e: the browser (vitest.e2e.config.ts); *.slow.test.ts: on demand (vitest.slow.config.ts).
+const UNIT_EXCLUDE = ['tests/e2e/**', 'tests/**/*.slow.test.ts'];
+/** Test files that measure their own process (its CPU clock). */
+const OWN_PROCESS = ['tests/cli/thread-clock.test.ts'];
+
 // base './' so that the static build works from any server and under any sub-path.
 export default defineConfig({
   base: './',
@@ -18,11 +23,17 @@ export default defineConfig({
     },
   },
   test: {
-    include: ['tests/**/*.test.ts'],
-    // tests/e2e: the browser (vitest.e2e.config.ts); *.slow.test.ts: on demand (vitest.slow.config.ts).
-    exclude: ['tests/e2e/**', 'tests/**/*.slow.test.ts'],
     // Both cores: the suite's files run two at a time (vitest's default here is one).
     maxWorkers: 2,
+    // Threads start faster than processes; the files that read the process's own CPU clock run
+    // in a process of their own, where no other file's thread adds to it.
+    projects: [
+      {
+        extends: true,
+        test: { name: 'unit', pool: 'threads', include: ['tests/**/*.test.ts'], exclude: [...UNIT_EXCLUDE, ...OWN_PROCESS] },
+      },
+      { extends: true, test: { name: 'own-process', pool: 'forks', include: OWN_PROCESS } },
+    ],
     testTimeout: 60_000,
     hookTimeout: 60_000,
   },

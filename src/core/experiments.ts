@@ -496,7 +496,7 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     seeds: [1, 2],
     optimizer: 'ga',
     optimizerSettings: { populationSize: 8 },
-    simulation: resolveSettings({ seconds: 2 }),
+    simulation: resolveSettings({ seconds: 1 }),
     evaluations: 50,
     forTests: true,
   },

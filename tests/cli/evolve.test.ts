@@ -6,13 +6,15 @@ import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 
 const directory = mkdtempSync(join(tmpdir(), 'walker-evolve-'));
-// Its own process group, so that SIGINT reaches npx, tsx and node alike, as a terminal's Ctrl-C does.
-const tsx = (args: string[]) => spawn('npx', ['tsx', ...args], { stdio: ['ignore', 'pipe', 'pipe'], detached: true });
+// Its own process group, so that SIGINT reaches every process of the command, as a terminal's Ctrl-C does.
+const tsx = (args: string[]) =>
+  spawn('node', ['--import', 'tsx', ...args], { stdio: ['ignore', 'pipe', 'pipe'], detached: true });
 
 describe('npm run evolve', () => {
   it('writes a run whose best genome `simulate --from` replays with the same F', () => {
     const out = join(directory, 'run.json');
-    execFileSync('npx', [
+    execFileSync('node', [
+      '--import',
       'tsx',
       'src/cli/evolve.ts',
       '--type',
@@ -32,7 +34,9 @@ describe('npm run evolve', () => {
     const file = JSON.parse(readFileSync(out, 'utf8'));
     expect(file.history).toHaveLength(3);
     expect(Object.keys(file.history[0])).toEqual(expect.arrayContaining(['generation', 'best', 'mean', 'bestModules']));
-    const replay = JSON.parse(execFileSync('npx', ['tsx', 'src/cli/simulate.ts', '--from', out, '--json'], { encoding: 'utf8' }));
+    const replay = JSON.parse(
+      execFileSync('node', ['--import', 'tsx', 'src/cli/simulate.ts', '--from', out, '--json'], { encoding: 'utf8' }),
+    );
     expect(replay.fitness).toBe(file.best.fitness);
   });
 
