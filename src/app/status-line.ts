@@ -1,5 +1,6 @@
 // The status line at the top: the active type's generation, best F, the loop's state, the
 // evaluations per second (smoothed) and the busy workers. Redrawn at most once a frame.
+import { GAIT_WORDS } from '../core/diagnostics.ts';
 import type { EvolutionRun } from '../core/evolution.ts';
 import type { IndividualType } from '../core/types.ts';
 import type { LoopState } from './evolution-loop.ts';
@@ -74,7 +75,7 @@ export class StatusLine {
         : { idle: 'not started', running: 'running', pausing: 'pausing', paused: 'paused' }[state],
     ];
     const gait = this.source.bestGait();
-    if (gait) parts.push(`best ${gait.gait} ${distanceWords(gait.distance)} (${gait.seconds} s replay)`);
+    if (gait) parts.push(`best ${GAIT_WORDS[gait.gait]} ${distanceWords(gait.distance)} (${gait.seconds} s replay)`);
     if (state === 'running' && this.evaluationsPerSecond !== null)
       parts.push(`${this.evaluationsPerSecond.toFixed(0)} evaluations/s`);
     parts.push(`workers busy ${this.workersBusy}/${this.source.poolSize()}`);

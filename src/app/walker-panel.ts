@@ -2,7 +2,7 @@
 // evaluated again on every change, latest wish first; its F, modules and gait over the replay; the
 // URL hash that links to it. The 3D view and the walker charts show it live (live-panel.ts); only
 // where the live walker cannot start do they show the recorded replay.
-import { classifyGait, gaitFromTrace } from '../core/diagnostics.ts';
+import { classifyGait, GAIT_WORDS, type GaitClass, gaitFromTrace, isGaitClass } from '../core/diagnostics.ts';
 import { typeInfo } from '../core/genome.ts';
 import type { SimulationSettings } from '../core/settings.ts';
 import type { SimulationResult } from '../physics/simulate.ts';
@@ -60,7 +60,7 @@ export interface WalkerPanelParts {
 
 /** A replay's gait as the page shows it. */
 export interface ShownGait {
-  gait: string;
+  gait: GaitClass;
   seconds: number;
   /** Along +Z, m (negative: backwards). */
   distance: number;
@@ -152,7 +152,7 @@ export class WalkerPanel {
    *  its class, the replay's length, s, and how far it went along +Z, m. */
   shownGait(): ShownGait | null {
     const shown = byId('walker-gait').dataset;
-    return shown.current === 'true' && shown.gait
+    return shown.current === 'true' && shown.gait && isGaitClass(shown.gait)
       ? { gait: shown.gait, seconds: Number(shown.seconds), distance: Number(shown.distance) }
       : null;
   }
@@ -276,7 +276,7 @@ export class WalkerPanel {
       `${d.steps} touch-downs (${d.alternatingSteps} alternating)${d.fallTime === null ? ', no fall' : `, fell at ${d.fallTime.toFixed(2)} s`}` +
       `${contactSlipText(replay)}.`;
     const shown = byId('walker-gait');
-    shown.textContent = `${gait}, ${distanceWords(d.distance)} (${replay.settings.seconds} s replay)`;
+    shown.textContent = `${GAIT_WORDS[gait]}, ${distanceWords(d.distance)} (${replay.settings.seconds} s replay)`;
     shown.dataset.gait = gait;
     shown.dataset.distance = String(d.distance);
     shown.dataset.seconds = String(replay.settings.seconds);

@@ -3,12 +3,14 @@
 // walk configuration, each replayed for 30 s; the walker the page opens on first (found by 2 of
 // its configuration's 3 seeds), then walking first, then by distance without a fall. Writes a small
 // JSON file that the page and a test read. A configuration with no runs here keeps its presets from
-// the file as they were (the runs of every configuration need not be on one machine).
+// the file, replayed again so that their summary and gait are today's classifier's (the runs of
+// every configuration need not be on one machine).
 import { existsSync, readdirSync } from 'node:fs';
 import { join } from 'node:path';
 import type { EvolutionRun } from '../core/evolution.ts';
 import { curate, type Preset } from '../core/presets.ts';
 import { parseJsonText } from '../core/schemas.ts';
+import { resolveSettings } from '../core/settings.ts';
 import { loadAmmoNode } from '../physics/ammo-node.ts';
 import type { AmmoModule } from '../physics/ammo.ts';
 import { REPLAY_SECONDS, replayWalker } from '../physics/replay.ts';
@@ -91,11 +93,14 @@ runMain('presets', async () => {
   checkOutputPath(out);
   const ammo = await loadAmmoNode();
   const before: Preset[] = existsSync(out) ? (parseJsonText(readBoundedText(out)) as Preset[]) : [];
-  /** A source's presets: the best walker of each type of its runs here, else those it has in the file. */
+  /** A source's presets: the best walker of each type of its runs here, else those it has in the
+   *  file, their replay summarised again (deterministic: only what the summary reads can change). */
   const presetsOf = (source: (typeof SOURCES)[number]): Preset[] => {
     const directory = join(runsDirectory, source.config);
     if (!existsSync(directory)) {
-      const kept = before.filter((p) => p.name === source.name(p.type));
+      const kept = before
+        .filter((p) => p.name === source.name(p.type))
+        .map((p) => ({ ...p, replay: replayWalker(ammo, p.type, p.genes, resolveSettings(p.settings)).summary }));
       if (kept.length > 0)
         process.stdout.write(`${source.config}: no runs in ${runsDirectory}; kept its ${kept.length} preset(s)\n`);
       return kept;

@@ -117,6 +117,11 @@ export const CONTACT_POINTS = {
   minAirTime: 0.05,
 } as const;
 
+/** Both feet off the ground for longer than this, s, is a flight, a phase of the gait; shorter, a
+ *  contact's flicker (chosen: more than one physics step at 1/120 s, so one sample off is not a
+ *  flight and two are; docs/MODEL.md §6). The gait diagnostics and the gait lab read it. */
+export const FLIGHT_TOLERANCE = 0.01;
+
 /** Genes may exceed their range by this fraction of the range's largest bound (rounding in text round trips). */
 export const GENE_RANGE_TOLERANCE = 1e-12;
 

@@ -1,7 +1,7 @@
 // Gait diagnostics beside the fitness (docs/MODEL.md §6, beyond the thesis): distance, speed, steps, falls.
 // They tell a walk from a slide or a fall, which F alone does not (docs/MODEL.md §12).
 
-import { CONTACT_POINTS, FALL_HEIGHT_FRACTION, FOOT_CONTACT } from './constants.ts';
+import { CONTACT_POINTS, FALL_HEIGHT_FRACTION, FLIGHT_TOLERANCE, FOOT_CONTACT } from './constants.ts';
 import { gaitSlip, sampleIsFinite } from './fitness.ts';
 import { hypot } from './math.ts';
 import type { ContactMode } from './settings.ts';
@@ -17,6 +17,9 @@ type Foot = 'left' | 'right';
  * touch-downs, airborne and flight fractions read the samples' manifold contacts instead (a foot
  * is down while it has a contact point; it touches down when it comes back after
  * CONTACT_POINTS.minAirTime without one), and the contact-point slip is integrated.
+ * Strides run from a left touch-down to the next (both touch-down samples in it, as the gait lab
+ * reads them); each notes whether both feet were down at some sample, and whether both were off
+ * for longer than FLIGHT_TOLERANCE at a stretch, by the same contact as the flight fraction.
  * Non-finite samples set `nonFinite` and count in `samples` but are otherwise ignored.
  */
 export class GaitAccumulator {
@@ -47,6 +50,17 @@ export class GaitAccumulator {
   private rightAir = 0;
   private leftContactSlip = 0;
   private rightContactSlip = 0;
+  /** Strides: whether one is open (a left touch-down seen), this sample's left touch-down, and the
+   *  open stride's double support and flight so far. */
+  private strideOpen = false;
+  private leftTouchdownNow = false;
+  private strideDoubleSupport = false;
+  private strideFlight = false;
+  private strides = 0;
+  private stridesWithDoubleSupport = 0;
+  private stridesWithFlight = 0;
+  private flightRun = 0;
+  private longestFlight = 0;
 
   /** The distance counts from ref.pelvisStartZ, or from the first sample's pelvis z when it is absent. */
   constructor(ref: TraceReference, contact: ContactMode = 'height') {
@@ -96,8 +110,29 @@ export class GaitAccumulator {
     }
     if (!leftDown || !rightDown) this.airborneSampleCount++;
     if (!leftDown && !rightDown) this.flightSampleCount++;
+    this.phases(leftDown, rightDown, dt);
     this.slip(sample.leftFoot, this.leftInContact, this.leftLast);
     this.slip(sample.rightFoot, this.rightInContact, this.rightLast);
+  }
+
+  /** Follows the strides' double support and flight through one sample (its contacts, its dt). */
+  private phases(leftDown: boolean, rightDown: boolean, dt: number): void {
+    const both = leftDown && rightDown;
+    this.flightRun = !leftDown && !rightDown ? this.flightRun + dt : 0;
+    if (this.flightRun > this.longestFlight) this.longestFlight = this.flightRun;
+    if (both) this.strideDoubleSupport = true;
+    if (this.flightRun > FLIGHT_TOLERANCE) this.strideFlight = true;
+    if (!this.leftTouchdownNow) return;
+    // The touch-down's sample ends one stride and begins the next.
+    this.leftTouchdownNow = false;
+    if (this.strideOpen) {
+      this.strides++;
+      if (this.strideDoubleSupport) this.stridesWithDoubleSupport++;
+      if (this.strideFlight) this.stridesWithFlight++;
+    }
+    this.strideOpen = true;
+    this.strideDoubleSupport = both;
+    this.strideFlight = false;
   }
 
   /** Adds the horizontal travel of a foot that stays in contact (sliding rather than stepping). */
@@ -133,8 +168,10 @@ export class GaitAccumulator {
   }
 
   private touchdown(foot: Foot): void {
-    if (foot === 'left') this.leftTouchdowns++;
-    else this.rightTouchdowns++;
+    if (foot === 'left') {
+      this.leftTouchdowns++;
+      this.leftTouchdownNow = true;
+    } else this.rightTouchdowns++;
     this.countTouchdown(foot);
   }
 
@@ -168,6 +205,10 @@ export class GaitAccumulator {
       airborneFootFraction: this.finiteSampleCount > 0 ? this.airborneSampleCount / this.finiteSampleCount : 0,
       flightFraction: this.finiteSampleCount > 0 ? this.flightSampleCount / this.finiteSampleCount : 0,
       stanceSlip: this.stanceSlip,
+      strides: this.strides,
+      stridesWithDoubleSupport: this.stridesWithDoubleSupport,
+      stridesWithFlight: this.stridesWithFlight,
+      longestFlight: this.longestFlight,
       fallTime: this.fallTime,
       // With no finite sample, the start pose is all there is.
       minPelvisHeight: this.finiteSampleCount > 0 ? this.minPelvisHeight : this.startHeight,
@@ -191,6 +232,10 @@ export function emptyGaitDiagnostics(): GaitDiagnostics {
     airborneFootFraction: 0,
     flightFraction: 0,
     stanceSlip: 0,
+    strides: 0,
+    stridesWithDoubleSupport: 0,
+    stridesWithFlight: 0,
+    longestFlight: 0,
     fallTime: null,
     minPelvisHeight: 0,
     duration: 0,
@@ -210,7 +255,39 @@ export function gaitFromTrace(
   return accumulator.result();
 }
 
-export type GaitClass = 'walking' | 'backwards' | 'sliding' | 'shuffling' | 'hopping' | 'kneeling' | 'standing' | 'fallen';
+/** What kind of motion an evaluation was (classifyGait; docs/MODEL.md §6). */
+export type GaitClass =
+  | 'walking'
+  | 'walk-run'
+  | 'running'
+  | 'stepping'
+  | 'backwards'
+  | 'sliding'
+  | 'shuffling'
+  | 'hopping'
+  | 'kneeling'
+  | 'standing'
+  | 'fallen';
+
+/** Each class in the page's words. */
+export const GAIT_WORDS: Readonly<Record<GaitClass, string>> = {
+  walking: 'walking',
+  'walk-run': 'between walking and running',
+  running: 'running',
+  stepping: 'stepping (phases not measured)',
+  backwards: 'backwards',
+  sliding: 'sliding',
+  shuffling: 'shuffling',
+  hopping: 'hopping',
+  kneeling: 'kneeling',
+  standing: 'standing',
+  fallen: 'fallen',
+};
+
+/** Whether `name` is a gait class's name (as the page's data attributes carry it). */
+export function isGaitClass(name: string): name is GaitClass {
+  return Object.hasOwn(GAIT_WORDS, name);
+}
 
 /** Thresholds that tell gaits apart (chosen; docs/MODEL.md §6, docs/RESULTS.md). */
 export const GAIT_CLASSES = {
@@ -218,32 +295,55 @@ export const GAIT_CLASSES = {
   standingDistance: 0.5,
   /** A pelvis lower than this fraction of h0 at any time is kneeling (unless it fell). */
   kneelingHeight: 0.75,
-  /** With both feet in the air more than this fraction of the time, it hops or runs. */
+  /** With both feet in the air more than this fraction of the time, a gait whose touch-downs do
+   *  not alternate, or are too few for its distance, hops. */
   hoppingFlight: 0.2,
-  /** Walking: at least this fraction of the touch-downs alternate feet... */
+  /** Stepping: at least this fraction of the touch-downs alternate feet... */
   alternatingFraction: 0.8,
   /** ...at least one touch-down per this many metres... */
   metresPerStep: 1,
   /** ...and the feet slide less, while in contact, than this fraction of the distance. */
   slipFraction: 0.5,
+  /** Of such a gait, one with a flight in more than this share of its strides runs... */
+  runningStrides: 0.5,
+  /** ...and one with a flight in none and double support in at least this share walks: at one
+   *  sample per physics step, a hand-over of support within one step shows as neither double
+   *  support nor a flight, and a few such strides in a walk are a walk's. */
+  walkingDoubleSupport: 0.9,
 } as const;
 
 /**
- * What kind of motion the diagnostics describe: walking means alternating touch-downs (each foot
- * lifts off between its touch-downs, by the hysteresis that counts them), enough of them for the
- * distance, and feet that do not slide much while down (gaitSlip). Sliding moves with few steps; shuffling
- * steps but slides or does not alternate. Walking is forward progress (+Z): the same gait that goes
- * the other way is "backwards".
+ * What kind of motion the diagnostics describe. A gait steps when its touch-downs alternate (each
+ * foot lifts off between its touch-downs, by the hysteresis that counts them), are enough for the
+ * distance, and its feet do not slide much while down (gaitSlip). Of those, walking has no
+ * flight (both feet off longer than FLIGHT_TOLERANCE) in any stride and double support in at least
+ * 90 % of them (the rest handed over within one step); running has a flight in more than half its
+ * strides; "walk-run" is between them: flights in some strides, or too little double support. Without the stride figures (a record saved before them, or no whole stride) it is only
+ * "stepping". Sliding moves with few steps; shuffling steps but slides or does not alternate;
+ * hopping spends more than a fifth of the time in the air without alternating steps. These are
+ * forward progress (+Z): the same gaits going the other way are "backwards".
  */
 export function classifyGait(d: GaitDiagnostics, startHeight: number): GaitClass {
   const c = GAIT_CLASSES;
   if (d.fallTime !== null || d.nonFinite) return 'fallen';
   if (d.minPelvisHeight < c.kneelingHeight * startHeight) return 'kneeling';
   if (Math.abs(d.distance) < c.standingDistance) return 'standing';
-  if (d.flightFraction > c.hoppingFlight) return 'hopping';
   const enoughSteps = d.steps >= Math.abs(d.distance) / c.metresPerStep;
-  if (!enoughSteps) return 'sliding';
   const alternating = d.steps > 0 && (d.alternatingSteps + 1) / d.steps >= c.alternatingFraction;
+  if (d.flightFraction > c.hoppingFlight && (!alternating || !enoughSteps)) return 'hopping';
+  if (!enoughSteps) return 'sliding';
   if (!alternating || gaitSlip(d) > c.slipFraction * Math.abs(d.distance)) return 'shuffling';
-  return d.distance > 0 ? 'walking' : 'backwards';
+  if (d.distance < 0) return 'backwards';
+  return stridePhases(d);
+}
+
+/** A forward stepping gait by its strides' phases: walking, between walking and running, running, or
+ *  stepping when the strides were not measured. */
+function stridePhases(d: GaitDiagnostics): GaitClass {
+  const { strides, stridesWithDoubleSupport, stridesWithFlight } = d;
+  if (strides === undefined || stridesWithDoubleSupport === undefined || stridesWithFlight === undefined || strides === 0)
+    return 'stepping';
+  if (stridesWithFlight > GAIT_CLASSES.runningStrides * strides) return 'running';
+  if (stridesWithFlight === 0 && stridesWithDoubleSupport >= GAIT_CLASSES.walkingDoubleSupport * strides) return 'walking';
+  return 'walk-run';
 }

@@ -3,7 +3,7 @@
 // flight, cadence, step length, speed, the centre of pressure's travel, heel or toe first, the
 // torques' smoothness and time at their caps, the cost of transport, and each joint's angle over the
 // normalised gait cycle against a published adult curve. Pure: data in, figures out.
-import { CONTACT_POINTS, GRAVITY } from './constants.ts';
+import { CONTACT_POINTS, FLIGHT_TOLERANCE, GRAVITY } from './constants.ts';
 import type { BodyDescription } from './body.ts';
 import type { FootContact, TraceSample, Vec3 } from './types.ts';
 
@@ -85,8 +85,6 @@ export interface GaitLabReport {
   curves: { hip: CycleCurve | null; knee: CycleCurve | null; ankle: CycleCurve | null };
 }
 
-/** A flight of both feet shorter than this, s, is a contact's flicker, not a phase of the gait (chosen). */
-export const FLIGHT_TOLERANCE = 0.01;
 /** A joint this close to a limit, rad, is at it (chosen). */
 export const LIMIT_TOLERANCE = 0.01;
 /** The gait cycle's points: 0, 2, …, 100 %. */

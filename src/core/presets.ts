@@ -17,6 +17,11 @@ export interface ReplaySummary {
   stanceSlip: number;
   /** With contact "manifold": the feet's slip at their contact points, m (GaitDiagnostics.contactSlip). */
   contactSlip?: number;
+  /** Strides, those with double support and those with a flight (GaitDiagnostics); absent in
+   *  replays summarised before them, whose gait was classified without them. */
+  strides?: number;
+  stridesWithDoubleSupport?: number;
+  stridesWithFlight?: number;
   gait: GaitClass;
 }
 

@@ -128,6 +128,14 @@ export interface GaitDiagnostics {
   airborneFootFraction: number;
   /** Fraction of the time with both feet in the air (hopping, running). */
   flightFraction: number;
+  /** Strides (a left touch-down to the next; the time before the first and after the last is no
+   *  stride), those with both feet down at some sample, and those with a flight (both feet off
+   *  longer than FLIGHT_TOLERANCE); the longest flight anywhere, s. Contact as `contact` reads it.
+   *  Absent in runs saved before them: unknown, not none. */
+  strides?: number;
+  stridesWithDoubleSupport?: number;
+  stridesWithFlight?: number;
+  longestFlight?: number;
   /** Horizontal travel of the feet's centres while down by the height measure (FOOT_CONTACT), both
    *  feet, m: sliding, but also rolling on the capsule and the start and end of each swing. */
   stanceSlip: number;

@@ -35,6 +35,9 @@ export function replayWalker(
       minPelvisHeight: d.minPelvisHeight,
       stanceSlip: d.stanceSlip,
       ...(d.contactSlip === undefined ? {} : { contactSlip: d.contactSlip }),
+      strides: d.strides ?? 0,
+      stridesWithDoubleSupport: d.stridesWithDoubleSupport ?? 0,
+      stridesWithFlight: d.stridesWithFlight ?? 0,
       gait: classifyGait(d, result.reference.pelvisHeight),
     },
   };

@@ -7,6 +7,7 @@ import { evolveGeneration, type EvolutionRecord, type BestWalker } from '../../s
 import type { AmmoModule } from '../../src/physics/ammo.ts';
 import { resolveSettings } from '../../src/core/settings.ts';
 import { simulate } from '../../src/physics/simulate.ts';
+import type { GaitDiagnostics } from '../../src/core/types.ts';
 import { decodeShareLink } from '../../src/app/share.ts';
 import { PageStorage, type KeyValueStore } from '../../src/app/storage.ts';
 import { ammoPromise } from '../physics/ammo.ts';
@@ -50,10 +51,16 @@ describe('inputs written before the schemas', () => {
             .map(({ fitness, modules, diagnostics }) => ({ fitness, modules, diagnostics })),
         () => 2.25,
       );
-      // The record as it was recorded, and now also the hall of fame's genes when the best changed.
-      const { newBest, ...record } = next.history[2]!;
-      expect(record).toEqual(saved.nextGeneration);
-      expect(next.best).toEqual(saved.nextBest);
+      // The record as it was recorded, and now also the hall of fame's genes when the best changed
+      // and the strides' figures that the diagnostics have gained since (every older figure as it was).
+      const olderFigures = (d: GaitDiagnostics) => {
+        const { strides, stridesWithDoubleSupport, stridesWithFlight, longestFlight, ...older } = d;
+        expect([strides, stridesWithDoubleSupport, stridesWithFlight, longestFlight].every(Number.isFinite)).toBe(true);
+        return older;
+      };
+      const { newBest, bestDiagnostics, ...record } = next.history[2]!;
+      expect({ ...record, bestDiagnostics: olderFigures(bestDiagnostics!) }).toEqual(saved.nextGeneration);
+      expect({ ...next.best!, diagnostics: olderFigures(next.best!.diagnostics) }).toEqual(saved.nextBest);
       if (newBest) expect(newBest).toEqual(saved.nextBest.genes);
     });
   }

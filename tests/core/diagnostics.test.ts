@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { CONTACT_POINTS, FALL_HEIGHT_FRACTION, FOOT_CONTACT } from '../../src/core/constants.ts';
-import { GaitAccumulator, classifyGait, gaitFromTrace } from '../../src/core/diagnostics.ts';
+import { GAIT_WORDS, GaitAccumulator, classifyGait, gaitFromTrace } from '../../src/core/diagnostics.ts';
+import { gaitLab } from '../../src/core/gait-lab.ts';
 import type { FootContact, TraceSample } from '../../src/core/types.ts';
 import { DT, H0, LEFT_X, REFERENCE, sample } from './trace-fixtures.ts';
 
@@ -136,17 +137,45 @@ describe('flight, slip and the gait class', () => {
       stanceSlip: 0.5,
       minPelvisHeight: 0.85,
       fallTime: null,
+      strides: 9,
+      stridesWithDoubleSupport: 9,
+      stridesWithFlight: 0,
     };
     expect(classifyGait(walk, H0)).toBe('walking');
     expect(classifyGait({ ...walk, steps: 2, alternatingSteps: 1 }, H0)).toBe('sliding');
     expect(classifyGait({ ...walk, stanceSlip: 8 }, H0)).toBe('shuffling');
     expect(classifyGait({ ...walk, alternatingSteps: 5 }, H0)).toBe('shuffling');
-    expect(classifyGait({ ...walk, flightFraction: 0.5 }, H0)).toBe('hopping');
+    // In the air a fifth of the time or more: hopping, unless the steps alternate (then the strides tell).
+    expect(classifyGait({ ...walk, flightFraction: 0.5, alternatingSteps: 5 }, H0)).toBe('hopping');
+    expect(classifyGait({ ...walk, flightFraction: 0.5, steps: 2, alternatingSteps: 1 }, H0)).toBe('hopping');
+    expect(classifyGait({ ...walk, flightFraction: 0.5, stridesWithFlight: 9 }, H0)).toBe('running');
     expect(classifyGait({ ...walk, minPelvisHeight: 0.6 }, H0)).toBe('kneeling');
     expect(classifyGait({ ...walk, distance: 0.1 }, H0)).toBe('standing');
     // The same gait the other way is not walking.
     expect(classifyGait({ ...walk, distance: -walk.distance }, H0)).toBe('backwards');
     expect(classifyGait({ ...walk, fallTime: 2 }, H0)).toBe('fallen');
+    expect(classifyGait({ ...walk, stridesWithFlight: 9, distance: -walk.distance }, H0)).toBe('backwards');
+  });
+
+  it('walks, runs or is between them by its strides, and only steps when they are unknown', () => {
+    const base = gaitFromTrace([sample({ t: DT })], REFERENCE);
+    const stepping = { ...base, distance: 10, steps: 20, alternatingSteps: 19, minPelvisHeight: 0.85, strides: 10 };
+    const strides = (stridesWithDoubleSupport: number, stridesWithFlight: number) =>
+      classifyGait({ ...stepping, stridesWithDoubleSupport, stridesWithFlight }, H0);
+    expect(strides(10, 0)).toBe('walking');
+    // 9 of 10 strides with double support is still a walk (a hand-over within one step), 8 is not.
+    expect(strides(9, 0)).toBe('walking');
+    expect(strides(8, 0)).toBe('walk-run');
+    // One stride with a flight is no walk; more than half of them is a run.
+    expect(strides(10, 1)).toBe('walk-run');
+    expect(strides(10, 5)).toBe('walk-run');
+    expect(strides(10, 6)).toBe('running');
+    expect(strides(0, 10)).toBe('running');
+    // A record saved before the stride figures, or without a whole stride: phases unknown.
+    const { strides: _, stridesWithDoubleSupport: __, stridesWithFlight: ___, longestFlight: ____, ...old } = stepping;
+    expect(classifyGait(old, H0)).toBe('stepping');
+    expect(classifyGait({ ...stepping, strides: 0, stridesWithDoubleSupport: 0, stridesWithFlight: 0 }, H0)).toBe('stepping');
+    expect(GAIT_WORDS['walk-run']).toBe('between walking and running');
   });
 });
 
@@ -208,7 +237,112 @@ describe('gait from the manifold contact', () => {
     const base = gaitFromTrace([sample({ t: DT })], REFERENCE);
     const walk = { ...base, distance: 10, steps: 20, alternatingSteps: 19, stanceSlip: 8, minPelvisHeight: 0.85 };
     expect(classifyGait(walk, H0)).toBe('shuffling');
-    expect(classifyGait({ ...walk, contactSlip: 0.5 }, H0)).toBe('walking');
+    expect(classifyGait({ ...walk, contactSlip: 0.5 }, H0)).toBe('stepping');
+    expect(classifyGait({ ...walk, contactSlip: 0.5, strides: 9, stridesWithDoubleSupport: 9, stridesWithFlight: 0 }, H0)).toBe(
+      'walking',
+    );
     expect(classifyGait({ ...walk, stanceSlip: 0.5, contactSlip: 8 }, H0)).toBe('shuffling');
+  });
+});
+
+describe('the strides: double support and flight', () => {
+  /** Physics steps of 1/120 s, as the walkers', so that FLIGHT_TOLERANCE (10 ms) lies between one step and two. */
+  const STEP = 1 / 120;
+  /** Stance length, samples: each foot's swing (stance ± a hand-over) is longer than minAirTime. */
+  const STANCE = 24;
+  /**
+   * A gait made by hand: stances alternate left, right, left, … (the first the left's, from the
+   * first sample), each STANCE samples long; handOvers[k] is what comes between stance k and k + 1:
+   * that many samples with both feet off (> 0), both down (< 0), or neither (0: the one foot lifts
+   * at the sample the other lands). The pelvis goes forward at 1 m/s. Left touch-downs begin
+   * stances 2, 4, …: stride j (from stance 2j + 2 to 2j + 4) holds hand-overs 2j + 1 (its
+   * double support at the stride's start), 2j + 2 and 2j + 3 (its first sample, the stride's last).
+   */
+  function madeGait(handOvers: readonly number[]): TraceSample[] {
+    const starts = [0];
+    for (const h of handOvers) starts.push(starts.at(-1)! + STANCE + h);
+    const length = starts.at(-1)! + STANCE;
+    const down = (foot: 0 | 1, i: number) => starts.some((start, k) => k % 2 === foot && i >= start && i < start + STANCE);
+    return Array.from({ length }, (_, i) => {
+      const t = (i + 1) * STEP;
+      const [left, right] = [down(0, i), down(1, i)];
+      return {
+        ...sample({ t, pelvis: [0, H0, t], leftFootClearance: left ? 0 : 0.05, rightFootClearance: right ? 0 : 0.05 }),
+        leftContact: { inContact: left, points: left ? 1 : 0, point: [0, 0, 0], slipSpeed: 0 },
+        rightContact: { inContact: right, points: right ? 1 : 0, point: [0, 0, 0], slipSpeed: 0 },
+      };
+    });
+  }
+  const phasesOf = (d: ReturnType<typeof gaitFromTrace>) => [d.strides, d.stridesWithDoubleSupport, d.stridesWithFlight];
+  const both = (trace: TraceSample[]) =>
+    (['height', 'manifold'] as const).map((contact) => gaitFromTrace(trace, REFERENCE, contact));
+
+  it('a walk: 25 ms of double support at every hand-over, no flight', () => {
+    // 9 stances: left touch-downs begin stances 2, 4, 6, 8: three strides.
+    for (const d of both(madeGait(Array(8).fill(-3)))) {
+      expect([d.leftTouchdowns, d.rightTouchdowns, d.alternatingSteps]).toEqual([4, 4, 7]);
+      expect(phasesOf(d)).toEqual([3, 3, 0]);
+      expect(d.longestFlight).toBe(0);
+      expect(classifyGait(d, H0)).toBe('walking');
+    }
+  });
+
+  it('a run: 25 ms of flight at every hand-over, no double support', () => {
+    for (const d of both(madeGait(Array(8).fill(3)))) {
+      expect(phasesOf(d)).toEqual([3, 0, 3]);
+      expect(d.longestFlight).toBeCloseTo(3 * STEP, 12);
+      // 8 flights of 3 samples in 8 · 27 + 24 samples.
+      expect(d.flightFraction).toBeCloseTo(24 / 240, 12);
+      expect(classifyGait(d, H0)).toBe('running');
+    }
+  });
+
+  it('a mixed gait: double support throughout, a flight in one stride of three', () => {
+    // Hand-over 4 (inside the second stride, stances 4 to 6) is a flight of 25 ms.
+    for (const d of both(madeGait([-3, -3, -3, -3, 3, -3, -3, -3]))) {
+      expect(phasesOf(d)).toEqual([3, 3, 1]);
+      expect(classifyGait(d, H0)).toBe('walk-run');
+    }
+  });
+
+  it('a flight of one step (8.3 ms) is within FLIGHT_TOLERANCE, of two (16.7 ms) is not', () => {
+    for (const d of both(madeGait(Array(8).fill(1)))) {
+      expect(phasesOf(d)).toEqual([3, 0, 0]);
+      expect(d.longestFlight).toBeCloseTo(STEP, 12);
+      // No flight, but no double support either: not a walk.
+      expect(classifyGait(d, H0)).toBe('walk-run');
+    }
+    for (const d of both(madeGait(Array(8).fill(2)))) expect(phasesOf(d)).toEqual([3, 0, 3]);
+  });
+
+  it('a walk with one hand-over in a step of ten strides still walks, with two it does not', () => {
+    // 23 stances, ten strides; stride j holds hand-overs 2j + 1 to 2j + 3.
+    const oneStride = Array(22).fill(-3);
+    oneStride.splice(5, 3, 0, 0, 0);
+    const [height, manifold] = both(madeGait(oneStride));
+    expect(phasesOf(height!)).toEqual([10, 9, 0]);
+    expect(phasesOf(manifold!)).toEqual([10, 9, 0]);
+    expect(classifyGait(manifold!, H0)).toBe('walking');
+    const twoStrides = [...oneStride];
+    twoStrides.splice(13, 3, 0, 0, 0);
+    expect(phasesOf(gaitFromTrace(madeGait(twoStrides), REFERENCE, 'manifold'))).toEqual([10, 8, 0]);
+    expect(classifyGait(gaitFromTrace(madeGait(twoStrides), REFERENCE, 'manifold'), H0)).toBe('walk-run');
+  });
+
+  it('counts the strides as the gait lab does from the same contacts', () => {
+    const trace = madeGait([-3, 2, -1, 0, 3, -2, 1, 4, -3, 0]);
+    const d = gaitFromTrace(trace, REFERENCE, 'manifold');
+    const lab = gaitLab({
+      samples: trace,
+      mass: 1,
+      legLength: 1,
+      legs: { left: { hip: 'leftHip', knee: 'leftKnee' }, right: { hip: 'rightHip', knee: 'rightKnee' } },
+      actuators: [],
+      limits: {},
+      from: 0,
+    });
+    expect(phasesOf(d)).toEqual([lab.strides, lab.stridesWithDoubleSupport, lab.stridesWithFlight]);
+    expect(d.longestFlight).toBeCloseTo(lab.longestFlight, 12);
+    expect(d.strides).toBe(4);
   });
 });
