@@ -18,9 +18,13 @@ beforeAll(async () => {
 });
 
 describe('public/presets.json', () => {
-  it('is not empty and opens on a walker that walks', () => {
+  // The opener balances and goes forward on its feet; by the strides' phases (classifyGait) it may
+  // run rather than walk, as the type-7 opener does (a flight in every stride): the lead sets which
+  // gait the page opens on. Walkers that walk come first after it.
+  it('is not empty, opens on a walker that steps forward, and has walkers that walk', () => {
     expect(presets.length).toBeGreaterThan(0);
-    expect(presets[0]!.replay.gait).toBe('walking');
+    expect(['walking', 'walk-run', 'running']).toContain(presets[0]!.replay.gait);
+    expect(presets[1]!.replay.gait).toBe('walking');
   });
 
   it("is curated: a handful featured, named for what they do, the page's first walker among them", () => {

@@ -36,7 +36,7 @@ const SOURCES: { config: string; name: (type: number) => string; description: st
     config: 'walk-person',
     name: () => 'A body with a trunk and ankles (type 8)',
     description:
-      "A 61 kg trunk on the hips and feet on actuated ankles; type 7's balance, its torques through a 40 ms activation, effort counted in F; CMA-ES on level ground. It lands on its heels, rolls to the toe and walks with double support, but its feet slide and it falls on slopes (docs/RESULTS.md §6).",
+      "A 61 kg trunk on the hips and feet on actuated ankles; type 7's balance, its torques through a 40 ms activation, effort counted in F; CMA-ES on level ground. It lands on its heels, rolls to the toe and has double support in every stride, but a flight in some (between walking and running), its feet slide and it falls on slopes (docs/RESULTS.md §6).",
   },
   {
     config: 'walk-balance',

@@ -49,7 +49,7 @@ export const FEATURED: readonly { preset: string; title: string }[] = [
     title: 'Balances on its own and takes a shove',
   },
   { preset: 'A body with a trunk and ankles (type 8)', title: 'Has a trunk and feet, and lands on its heels' },
-  { preset: "Walker, thesis's knee (type 6)", title: 'Walks by feeling the ground with its feet' },
+  { preset: "Walker, thesis's knee (type 6)", title: 'Runs by feeling the ground with its feet' },
   { preset: 'Walker on its own (type 7)', title: 'Walks with nothing holding it up' },
   { preset: 'Thesis type 5', title: "The thesis's Fourier walker: lurches 11 m, then falls" },
   { preset: 'Thesis type 3', title: "The thesis's best type 3 (falls within seconds)" },
