@@ -29,6 +29,7 @@ import {
   compareTables,
   configTable,
   hasSeedSpread,
+  OLD_RULE_MARK,
   replayLookup,
   runKey,
   seedSpreadTable,
@@ -175,8 +176,8 @@ runMain('report', async () => {
         '## GA vs CMA-ES (compare-ga, compare-cmaes)',
         '',
         'Same walk fitness, same budget. "First walking": the first generation whose best so far walks ' +
-          '(classifyGait) over its own evaluation, from `history[].bestDiagnostics` (runs written before that ' +
-          'field was added show ?). "Walks at 30 s": whether the best walker the run ends with walks in its 30 s replay; ' +
+          '(classifyGait) over its own evaluation, from `history[].bestDiagnostics` (runs written before it ' +
+          'recorded the strides\' phases show ?). "Walks at 30 s": whether the best walker the run ends with walks in its 30 s replay; ' +
           '"to final best": the evaluations and wall time at which that walker was found.',
         '',
         compareTables(ga, cmaes, lookup, startHeights),
@@ -195,7 +196,9 @@ runMain('report', async () => {
     `- 30 s replay: the best genome replayed for ${REPLAY_SECONDS} s without stopping at a fall (from summary.json; ` +
       '† marks the report’s own replay, made where summary.json has no entry yet). Distance along +Z; steps: touch-downs; ' +
       'alternating: touch-downs on the other foot than the previous; fall: first time the pelvis is below 0.5·h0; ' +
-      'slip: horizontal travel of the feet while down; gait: classifyGait (src/core/diagnostics.ts).',
+      'slip: horizontal travel of the feet while down; gait: classifyGait (src/core/diagnostics.ts); ' +
+      `${OLD_RULE_MARK} marks a gait summary.json classified before the strides' phases were measured (the old rule, whose ` +
+      '"walking" may be a run: `npm run experiment -- --config NAME` rewrites the summary).',
     `- Runs that are still being written (partial) or missing are listed but ${includePartial ? 'drawn marked "(partial)"' : 'left out of the charts'}.`,
     ...notes.map((n) => `- ${n}`),
     '',

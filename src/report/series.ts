@@ -102,16 +102,19 @@ export function thin<T>(points: readonly T[], max: number): T[] {
 }
 
 export interface FirstWalk {
-  /** The history records the best's gait diagnostics (runs written before that was added do not). */
+  /** The history records the best's gait diagnostics with the strides' figures (runs written
+   *  before those were added do not). */
   known: boolean;
   /** The first record whose best so far walks over its evaluation (classifyGait), or null. */
   at: { generation: number; evaluations: number; elapsed?: number } | null;
 }
 
 /** When the best so far first walked, judged on its evaluation (the run's own seconds and settings,
- *  not the 30 s replay), from history[].bestDiagnostics; h0 is the start pose's pelvis height. */
+ *  not the 30 s replay), from history[].bestDiagnostics; h0 is the start pose's pelvis height.
+ *  Unknown when a record has no diagnostics, or none of the strides' figures that tell a walk from
+ *  a run (runs written before them). */
 export function firstWalkingGait(history: readonly EvolutionRecord[], h0: number): FirstWalk {
-  if (history.length === 0 || history.some((h) => h.bestDiagnostics === undefined)) return { known: false, at: null };
+  if (history.length === 0 || history.some((h) => h.bestDiagnostics?.strides === undefined)) return { known: false, at: null };
   const record = history.find((h) => classifyGait(h.bestDiagnostics!, h0) === 'walking');
   if (!record) return { known: true, at: null };
   const at = { generation: record.generation, evaluations: record.evaluations };

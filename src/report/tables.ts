@@ -10,14 +10,29 @@ export type ReplayLookup = (entry: RunEntry) => { replay: ReplaySummary; source:
 export const runKey = (entry: { config: string; type: number; seed: number }): string =>
   `${entry.config}/${entry.type}/${entry.seed}`;
 
-/** Replays from summary.json first, then from the report's own replays (keyed by runKey). */
+/** Replays from summary.json first, then from the report's own replays (keyed by runKey); the
+ *  report's own first where summary.json's was classified before the strides' figures. */
 export function replayLookup(own: ReadonlyMap<string, ReplaySummary>): ReplayLookup {
   return (entry) => {
-    if (entry.summary) return { replay: entry.summary.replay, source: 'summary' };
     const replay = own.get(runKey(entry));
+    const summary = entry.summary?.replay;
+    if (summary && (!oldRule(summary) || !replay)) return { replay: summary, source: 'summary' };
     return replay ? { replay, source: 'report' } : undefined;
   };
 }
+
+/** A replay classified before the strides' figures: its "walking" may be a run (classifyGait). */
+const oldRule = (replay: ReplaySummary): boolean => replay.strides === undefined;
+
+/** Marks a gait classified by the old rule (before the strides' figures). */
+export const OLD_RULE_MARK = '‡';
+
+/** A replay's gait in a table: † where it is the report's own replay, ‡ where the old rule named it. */
+const gaitCell = (found: { replay: ReplaySummary; source: 'summary' | 'report' }): string =>
+  `${found.replay.gait}${found.source === 'report' ? '†' : ''}${oldRule(found.replay) ? OLD_RULE_MARK : ''}`;
+
+/** Whether a replay walks: yes, no, or ? when the old rule called it walking. */
+const walksCell = (replay: ReplaySummary): string => (replay.gait === 'walking' ? (oldRule(replay) ? '?' : 'yes') : 'no');
 
 const num = (value: number | null | undefined, digits: number): string =>
   value === null || value === undefined || !Number.isFinite(value) ? '–' : value.toFixed(digits);
@@ -73,7 +88,6 @@ export function configTable(config: ConfigRuns, lookup: ReplayLookup): string {
       const last = run?.history.at(-1);
       const found = lookup(e);
       const r = found?.replay;
-      const mark = found?.source === 'report' ? '†' : '';
       return [
         String(e.type),
         String(e.seed),
@@ -90,7 +104,7 @@ export function configTable(config: ConfigRuns, lookup: ReplayLookup): string {
         r ? (r.fallTime === null ? 'none' : r.fallTime.toFixed(2)) : '–',
         num(r?.minPelvisHeight, 3),
         num(r?.stanceSlip, 2),
-        r ? `${r.gait}${mark}` : '–',
+        found ? gaitCell(found) : '–',
       ];
     });
   const missing = config.runs.filter((e) => e.status === 'missing').map((e) => `type ${e.type} seed ${e.seed}`);
@@ -142,7 +156,7 @@ export function compareTables(
         };
       });
       for (const { e, first, final, replay } of rows) {
-        const gait = replay ? `${replay.replay.gait}${replay.source === 'report' ? '†' : ''}` : '?';
+        const gait = replay ? gaitCell(replay) : '?';
         perRun.push([
           String(type),
           label,
@@ -151,7 +165,7 @@ export function compareTables(
           first.known ? (first.at ? String(first.at.evaluations) : 'never') : '?',
           first.at ? formatDuration(first.at.elapsed) : first.known ? '–' : '?',
           gait,
-          replay ? (replay.replay.gait === 'walking' ? 'yes' : 'no') : '?',
+          replay ? walksCell(replay.replay) : '?',
           final ? String(final.evaluations) : '–',
           formatDuration(final?.elapsed),
           formatDuration(e.run!.history.at(-1)?.elapsed),
@@ -161,7 +175,8 @@ export function compareTables(
       const known = rows.filter((r) => r.first.known);
       const walked = known.filter((r) => r.first.at);
       const replayed = rows.filter((r) => r.replay);
-      const walking30 = replayed.filter((r) => r.replay!.replay.gait === 'walking');
+      const walking30 = replayed.filter((r) => walksCell(r.replay!.replay) === 'yes');
+      const oldRuleWalking = replayed.filter((r) => walksCell(r.replay!.replay) === '?').length;
       perType.push([
         String(type),
         label,
@@ -169,11 +184,12 @@ export function compareTables(
         known.length === 0 ? '?' : `${walked.length} of ${known.length}`,
         walked.length > 0 ? String(median(walked.map((r) => r.first.at!.evaluations))) : '–',
         walked.length > 0 ? formatDuration(median(defined(walked.map((r) => r.first.at!.elapsed)))) : '–',
-        replayed.length === 0
+        (replayed.length === 0
           ? '?'
           : replayed.length === runs.length
             ? `${walking30.length} of ${runs.length}`
-            : `${walking30.length} of ${replayed.length} replayed`,
+            : `${walking30.length} of ${replayed.length} replayed`) +
+          (oldRuleWalking > 0 ? ` (${oldRuleWalking} walking by the old rule${OLD_RULE_MARK})` : ''),
         num(median(runs.map((e) => finalFitness(e.run!))), 4),
         formatDuration(median(defined(runs.map((e) => e.run!.history.at(-1)?.elapsed)))),
       ]);

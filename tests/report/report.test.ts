@@ -103,6 +103,10 @@ const WALKING: GaitDiagnostics = {
   airborneFootFraction: 0.5,
   flightFraction: 0,
   stanceSlip: 1,
+  strides: 5,
+  stridesWithDoubleSupport: 5,
+  stridesWithFlight: 0,
+  longestFlight: 0,
   fallTime: null,
   minPelvisHeight: 0.8,
   duration: 10,
@@ -120,6 +124,9 @@ const REPLAY: ReplaySummary = {
   fallTime: null,
   minPelvisHeight: 0.8,
   stanceSlip: 3,
+  strides: 24,
+  stridesWithDoubleSupport: 24,
+  stridesWithFlight: 0,
   gait: 'walking',
 };
 
@@ -199,6 +206,10 @@ describe('series', () => {
     expect(firstWalkingGait(h, H0)).toEqual({ known: true, at: { generation: 1, evaluations: 20, elapsed: 4 } });
     h.forEach((r) => (r.bestDiagnostics = FALLEN));
     expect(firstWalkingGait(h, H0)).toEqual({ known: true, at: null });
+    // Recorded before the strides' figures: a walk is not told from a run.
+    const { strides: _, ...beforeStrides } = WALKING;
+    h.forEach((r) => (r.bestDiagnostics = beforeStrides));
+    expect(firstWalkingGait(h, H0)).toEqual({ known: false, at: null });
   });
 
   it('thins long lines, keeping the last point', () => {
@@ -387,6 +398,21 @@ describe('tables', () => {
     expect(lines[2]).toMatch(/\| walking \|$/);
     expect(lines[3]).toMatch(/\| sliding† \|$/);
     expect(table).toContain('Not started: type 6 seed 3.');
+  });
+
+  it("marks a gait that summary.json classified before the strides, and prefers the report's own replay then", () => {
+    const a = runFile(6, 1, Array(24).fill(0.5));
+    const b = runFile(6, 2, Array(24).fill(0.6));
+    const { strides: _, stridesWithDoubleSupport: __, stridesWithFlight: ___, ...oldReplay } = REPLAY;
+    const runs = [
+      classifyRun('walk', 6, 1, a, 240, summaryOf(a, oldReplay)),
+      classifyRun('walk', 6, 2, b, 240, summaryOf(b, oldReplay)),
+    ];
+    const config: ConfigRuns = { config: 'walk', description: '', optimizer: 'cmaes', budget: 240, runs, hasSummary: true };
+    const own = new Map([[runKey(runs[1]!), { ...REPLAY, gait: 'running' as const }]]);
+    const lines = configTable(config, replayLookup(own)).split('\n');
+    expect(lines[2]).toMatch(/\| walking‡ \|$/);
+    expect(lines[3]).toMatch(/\| running† \|$/);
   });
 
   it('spreads the best F over seeds per type, and tests types 1–3 above 4–5 by rank', () => {
