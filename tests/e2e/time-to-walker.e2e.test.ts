@@ -1,8 +1,9 @@
 // Time to a walker: a first visit (empty storage), one click on Start with the page's defaults, until
 // the walker on screen is the run's best and its 30 s replay classifies as walking; that first
-// walking best goes forward (walking is forward progress). Logs the seconds (docs/page.md, "Live
-// mode"); asserts no timing. Bounded: if no best walks by then, the test fails
-// saying so and what the page showed, rather than passing.
+// walking best goes forward (walking is forward progress, with double support in its strides and no
+// flight: a best that runs does not count). Logs the seconds (docs/page.md, "Live mode"); asserts
+// no timing. Bounded: if no best walks by then, the test fails saying so and what the page showed,
+// rather than passing.
 import { describe, expect, it } from 'vitest';
 import { recordErrors } from './browser.ts';
 import { useBuiltPage } from './built-page.ts';
