@@ -273,7 +273,8 @@ export class WalkerPanel {
     const gait = classifyGait(d, replay.reference.pelvisHeight);
     byId('walker-diagnostics').textContent =
       `${this.evaluationSummary} In the ${replay.settings.seconds} s replay: ${d.distance.toFixed(2)} m at ${d.meanSpeed.toFixed(2)} m/s, ` +
-      `${d.steps} touch-downs (${d.alternatingSteps} alternating)${d.fallTime === null ? ', no fall' : `, fell at ${d.fallTime.toFixed(2)} s`}` +
+      `${d.steps} touch-downs (${d.alternatingSteps} alternating), ${d.strides} strides (double support in ${d.stridesWithDoubleSupport}, ` +
+      `a flight in ${d.stridesWithFlight})${d.fallTime === null ? ', no fall' : `, fell at ${d.fallTime.toFixed(2)} s`}` +
       `${contactSlipText(replay)}.`;
     const shown = byId('walker-gait');
     shown.textContent = `${GAIT_WORDS[gait]}, ${distanceWords(d.distance)} (${replay.settings.seconds} s replay)`;

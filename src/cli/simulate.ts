@@ -69,6 +69,8 @@ runMain('simulate', async () => {
       `fall ${d.fallTime === null ? 'none' : `at ${d.fallTime.toFixed(3)} s`}${d.nonFinite ? ', physics went non-finite: F = 0' : ''}`,
     `gait: ${classifyGait(d, result.reference.pelvisHeight)} (contact by ${settings.contact}; both feet up ${(100 * d.flightFraction).toFixed(0)}% of the time, ` +
       `lowest pelvis ${d.minPelvisHeight.toFixed(3)} m)`,
+    `strides ${d.strides}: double support in ${d.stridesWithDoubleSupport}, a flight in ${d.stridesWithFlight} ` +
+      `(longest ${(1000 * (d.longestFlight ?? 0)).toFixed(0)} ms)`,
     slipLine(d),
   ];
   process.stdout.write(`${lines.join('\n')}\n`);
