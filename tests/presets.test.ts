@@ -49,7 +49,7 @@ describe('public/presets.json', () => {
   // The bar for "it walks": 20 m in 30 s without falling, at least 20 touch-downs, left and
   // right alternating, each foot off the ground between its touch-downs (the hysteresis that counts
   // a touch-down needs the foot to lift 1.5 cm first).
-  it('has a walker that walks 20 m in 30 s with at least 20 alternating steps and never falls', () => {
+  it('opens on a walker that goes 20 m in 30 s with at least 20 alternating steps and never falls', () => {
     const walker = presets[0]!;
     const replay = simulate(ammo, walker.type, walker.genes, {
       ...resolveSettings(walker.settings),
