@@ -18,9 +18,13 @@ beforeAll(async () => {
 });
 
 describe('public/presets.json', () => {
-  it('is not empty and opens on a walker that walks', () => {
+  // The opener balances and goes forward on its feet; by the strides' phases (classifyGait) it may
+  // run rather than walk, as the type-7 opener does (a flight in every stride): the lead sets which
+  // gait the page opens on. Walkers that walk come first after it.
+  it('is not empty, opens on a walker that steps forward, and has walkers that walk', () => {
     expect(presets.length).toBeGreaterThan(0);
-    expect(presets[0]!.replay.gait).toBe('walking');
+    expect(['walking', 'walk-run', 'running']).toContain(presets[0]!.replay.gait);
+    expect(presets[1]!.replay.gait).toBe('walking');
   });
 
   it("is curated: a handful featured, named for what they do, the page's first walker among them", () => {
@@ -45,7 +49,7 @@ describe('public/presets.json', () => {
   // The issue's bar for "it walks": 20 m in 30 s without falling, at least 20 touch-downs, left and
   // right alternating, each foot off the ground between its touch-downs (the hysteresis that counts
   // a touch-down needs the foot to lift 1.5 cm first).
-  it('has a walker that walks 20 m in 30 s with at least 20 alternating steps and never falls', () => {
+  it('opens on a walker that goes 20 m in 30 s with at least 20 alternating steps and never falls', () => {
     const walker = presets[0]!;
     const replay = simulate(ammo, walker.type, walker.genes, {
       ...resolveSettings(walker.settings),

@@ -17,6 +17,11 @@ export interface ReplaySummary {
   stanceSlip: number;
   /** With contact "manifold": the feet's slip at their contact points, m (GaitDiagnostics.contactSlip). */
   contactSlip?: number;
+  /** Strides, those with double support and those with a flight (GaitDiagnostics); absent in
+   *  replays summarised before them, whose gait was classified without them. */
+  strides?: number;
+  stridesWithDoubleSupport?: number;
+  stridesWithFlight?: number;
   gait: GaitClass;
 }
 
@@ -44,7 +49,7 @@ export const FEATURED: readonly { preset: string; title: string }[] = [
     title: 'Balances on its own and takes a shove',
   },
   { preset: 'A body with a trunk and ankles (type 8)', title: 'Has a trunk and feet, and lands on its heels' },
-  { preset: "Walker, thesis's knee (type 6)", title: 'Walks by feeling the ground with its feet' },
+  { preset: "Walker, thesis's knee (type 6)", title: 'Runs by feeling the ground with its feet' },
   { preset: 'Walker on its own (type 7)', title: 'Walks with nothing holding it up' },
   { preset: 'Thesis type 5', title: "The thesis's Fourier walker: lurches 11 m, then falls" },
   { preset: 'Thesis type 3', title: "The thesis's best type 3 (falls within seconds)" },
