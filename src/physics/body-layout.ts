@@ -6,7 +6,7 @@ import type { BodyDescription, PartDescription, SegmentDescription } from '../co
 import { segmentNamed } from '../core/body.ts';
 import { thesisHumanoid } from '../core/bodies.ts';
 import type { Vec3 } from '../core/types.ts';
-import { capsuleInertia, principalFrame, type BodyPart } from './inertia.ts';
+import { capsuleInertia, principalFrame, type BodyPart } from '../core/inertia.ts';
 import { IDENTITY, axisAngle, rotate, type Point, type Quat } from './rotation.ts';
 
 /** Floats per body per pose frame: position x, y, z and rotation x, y, z, w. */

@@ -10,7 +10,7 @@ import { settingsForType } from '../../src/core/individual-types.ts';
 import type { AmmoModule } from '../../src/physics/ammo.ts';
 import { AmmoOwner } from '../../src/physics/ammo-owner.ts';
 import { emptyFootContact, FootContactReader } from '../../src/physics/foot-contact.ts';
-import { capsuleInertia } from '../../src/physics/inertia.ts';
+import { capsuleInertia } from '../../src/core/inertia.ts';
 import { simulate } from '../../src/physics/simulate.ts';
 import { ammoPromise } from './ammo.ts';
 

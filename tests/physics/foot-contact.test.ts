@@ -16,7 +16,7 @@ import type { AmmoModule } from '../../src/physics/ammo.ts';
 import { AmmoOwner } from '../../src/physics/ammo-owner.ts';
 import { emptyFootContact, FootContactReader, type FootShape } from '../../src/physics/foot-contact.ts';
 import { HumanoidWorld } from '../../src/physics/humanoid.ts';
-import { capsuleInertia } from '../../src/physics/inertia.ts';
+import { capsuleInertia } from '../../src/core/inertia.ts';
 import { axisAngle, multiply, rotate, type Point, type Quat } from '../../src/physics/rotation.ts';
 import { REFERENCE, sample } from '../core/trace-fixtures.ts';
 import { simulate } from '../../src/physics/simulate.ts';

@@ -9,7 +9,7 @@ import { ownBody, settingsForType } from '../../src/core/individual-types.ts';
 import { INDIVIDUAL_TYPES, THESIS_TYPES, type IndividualType, type SegmentTorques } from '../../src/core/types.ts';
 import type { AmmoModule } from '../../src/physics/ammo.ts';
 import { HumanoidWorld } from '../../src/physics/humanoid.ts';
-import { capsuleInertia } from '../../src/physics/inertia.ts';
+import { capsuleInertia } from '../../src/core/inertia.ts';
 import { simulate } from '../../src/physics/simulate.ts';
 import { ammoPromise } from './ammo.ts';
 

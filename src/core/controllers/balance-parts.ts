@@ -13,6 +13,16 @@ export function clampTo(torque: number, limit: number): number {
   return Math.max(-limit, Math.min(limit, torque));
 }
 
+/** A PD's torque on the state at the step's end, N·m (in the manner of Tan, Liu & Turk 2011's
+ *  stable PD): τ = kp·(e − Δt·ω′) − kd·ω′ with ω′ = ω + Δt·τ/I, solved for τ; `error` is the target
+ *  less the angle, `rate` the angle's rate as the step of `dt` s begins, `inertia` the load the
+ *  torque turns, kg·m². Integrated as Bullet does (the rate first, then the angle), a lone load
+ *  settles for any kp > 0 and kd ≥ 0 at any step, where the explicit PD diverges once kd·Δt/I > 2. */
+export function stablePd(kp: number, kd: number, error: number, rate: number, dt: number, inertia: number): number {
+  const damping = kp * dt + kd;
+  return (kp * error - damping * rate) / (1 + (damping * dt) / inertia);
+}
+
 /** The swing thigh's target pitch in the world, rad: `target` moved by the root's distance ahead of
  *  the stance foot (m) and its forward speed (m/s), times the feedback gains. */
 export function swingThighTarget(

@@ -12,7 +12,7 @@ import { PELVIS_INERTIA } from '../constants.ts';
 import type { PelvisPdMode } from '../modes.ts';
 import type { SegmentTorques, TraceSample } from '../types.ts';
 import type { GeneSpec, WalkerController } from './controller.ts';
-import { clampTo, hipTorques, LegAngles, swingThighTarget } from './balance-parts.ts';
+import { clampTo, hipTorques, LegAngles, stablePd, swingThighTarget } from './balance-parts.ts';
 import { createStanceSwitch, type StancePhase } from './stance-switch.ts';
 
 /** Largest torque at any joint, N·m: the thesis's largest actuator torque (its Table 4, 50 + 30). */
@@ -221,16 +221,12 @@ export function decodeBalance(genes: readonly number[]): BalanceParams {
 /**
  * The torque that turns the pelvis towards its target pitch (rad), N·m before the cap, from its
  * pitch and rate as the step of `dt` s begins. "explicit": kp·e − kd·ω. "stable": the same gains on the state
- * at the step's end, as the torque itself makes it (in the manner of Tan, Liu & Turk 2011's stable
- * PD): τ = kp·(e − Δt·ω′) − kd·ω′ with ω′ = ω + Δt·τ/I, solved for τ, I the pelvis's own inertia.
- * Integrated as Bullet does (the rate first, then the pitch), the pelvis then settles for any
- * kp > 0 and kd ≥ 0 at any step, where the explicit PD diverges once kd·Δt/I > 2.
+ * at the step's end, as the torque itself makes it (stablePd), I the pelvis's own inertia.
  */
 export function pelvisPdTorque(params: BalanceParams, mode: PelvisPdMode, pitch: number, pitchRate: number, dt: number): number {
   const error = params.pelvisTarget - pitch;
   if (mode === 'explicit') return params.pelvisKp * error - params.pelvisKd * pitchRate;
-  const damping = params.pelvisKp * dt + params.pelvisKd;
-  return (params.pelvisKp * error - damping * pitchRate) / (1 + (damping * dt) / PELVIS_INERTIA);
+  return stablePd(params.pelvisKp, params.pelvisKd, error, pitchRate, dt, PELVIS_INERTIA);
 }
 
 const clamp = (torque: number) => clampTo(torque, BALANCE_TORQUE_LIMIT);

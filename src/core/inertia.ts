@@ -1,7 +1,7 @@
 // Mass properties of capsules and of the rigid shin+foot body, computed exactly (uniform density).
 // Pure math: no ammo.js, so it is tested on its own.
 
-import { atan2, cos, pow, sin } from '../core/math.ts';
+import { atan2, cos, pow, sin } from './math.ts';
 
 /** Principal moments of a solid capsule, kg·m²: about its long axis and about a transverse axis
  *  through its centre. `segment` is the distance between the hemisphere centres, m. */
