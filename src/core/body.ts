@@ -104,6 +104,14 @@ export function actuatorChannels(body: BodyDescription): string[] {
   return body.joints.flatMap((joint) => joint.axes.flatMap((axis) => (axis.actuator === null ? [] : [axis.actuator])));
 }
 
+/** The left hip's height at the start pose, m: the leg's length as gait figures scale by it
+ *  (NaN for a body without a "leftHip" joint). */
+export function legLengthOf(body: BodyDescription): number {
+  const hip = body.joints.find((j) => j.name === 'leftHip');
+  const thigh = hip ? body.segments.find((s) => s.name === hip.child) : undefined;
+  return thigh && hip ? thigh.origin[1] + hip.anchor[1] : Number.NaN;
+}
+
 /** A description's segment by name; @throws Error naming the body and the segment when absent. */
 export function segmentNamed(body: BodyDescription, name: string): SegmentDescription {
   const segment = body.segments.find((s) => s.name === name);

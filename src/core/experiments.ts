@@ -489,6 +489,26 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     }),
     evaluations: 4_800,
   },
+  'walk-person-smooth': {
+    name: 'walk-person-smooth',
+    description:
+      "walk-person with smooth joints: every PD on the state at the step's end, its targets (kept 0.1 rad inside the knees' and ankles' ranges) through the 40 ms lag (jointPd 'stable'), and the smoothness term (s = 1) beside the effort term.",
+    types: [8],
+    seeds: [1, 2, 3],
+    optimizer: 'cmaes',
+    optimizerSettings: {},
+    simulation: settingsForType(8, {
+      stopAtFall: true,
+      gaitReward: true,
+      seconds: 10,
+      alternationWeight: 4,
+      targetSpeed: 1,
+      effortWeight: 1,
+      jointPd: 'stable',
+      smoothnessWeight: 1,
+    }),
+    evaluations: 4_800,
+  },
   'smoke-quick': {
     name: 'smoke-quick',
     description: "smoke in 8 generations (50 evaluations a run), for the unit suite's sharding test.",

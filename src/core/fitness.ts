@@ -206,12 +206,22 @@ export function evaluationFitness(
   diagnostics: GaitDiagnostics,
   settings: Pick<
     SimulationSettings,
-    'seconds' | 'stopAtFall' | 'gaitReward' | 'slipWeight' | 'alternationWeight' | 'effortWeight'
+    'seconds' | 'stopAtFall' | 'gaitReward' | 'slipWeight' | 'alternationWeight' | 'effortWeight' | 'smoothnessWeight'
   >,
 ): number {
   const gait = settings.gaitReward ? gaitTerm(diagnostics, settings.seconds, settings.slipWeight, settings.alternationWeight) : 1;
   const effort = settings.effortWeight > 0 ? effortTerm(diagnostics.costOfTransport ?? 0, settings.effortWeight) : 1;
-  return thesisFitness * (settings.stopAtFall ? survived : 1) * gait * effort;
+  const smoothness =
+    settings.smoothnessWeight > 0 ? smoothnessTerm(diagnostics.relativeTorqueRate ?? 0, settings.smoothnessWeight) : 1;
+  return thesisFitness * (settings.stopAtFall ? survived : 1) * gait * effort * smoothness;
+}
+
+/** The smoothness term (beyond the thesis, docs/MODEL.md §6): exp(−s · R), R the joints' RMS rate
+ *  of torque change over m·g·ℓ per second (dimensionless). People move so as to change their joint
+ *  torques least (Uno, Kawato & Suzuki 1989's minimum torque-change model); a PD that reverses its
+ *  torque each step pays the most. */
+export function smoothnessTerm(relativeTorqueRate: number, weight: number): number {
+  return exp(-weight * relativeTorqueRate);
 }
 
 /** The effort term (beyond the thesis, docs/MODEL.md §6): exp(−w · CoT), CoT the positive mechanical

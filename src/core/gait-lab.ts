@@ -4,7 +4,7 @@
 // torques' smoothness and time at their caps, the cost of transport, and each joint's angle over the
 // normalised gait cycle against a published adult curve. Pure: data in, figures out.
 import { CONTACT_POINTS, FLIGHT_TOLERANCE, GRAVITY } from './constants.ts';
-import type { BodyDescription } from './body.ts';
+import { legLengthOf, type BodyDescription } from './body.ts';
 import type { FootContact, TraceSample, Vec3 } from './types.ts';
 
 /** What the lab reads of one leg: its joints' names in the trace's `joints` and `torques`. */
@@ -337,9 +337,7 @@ export function gaitLabInput(
   caps: Readonly<Record<string, number>> = {},
 ): GaitLabInput {
   const mass = body.segments.reduce((total, s) => total + s.parts.reduce((m, p) => m + p.mass, 0), 0);
-  const hip = body.joints.find((j) => j.name === 'leftHip');
-  const thigh = hip ? body.segments.find((s) => s.name === hip.child) : undefined;
-  const legLength = thigh && hip ? thigh.origin[1] + hip.anchor[1] : Number.NaN;
+  const legLength = legLengthOf(body);
   const actuators = body.joints.flatMap((joint) =>
     joint.axes.flatMap((axis) =>
       axis.actuator === null ? [] : [{ channel: axis.actuator, joint: joint.name, cap: caps[axis.actuator] ?? Infinity }],

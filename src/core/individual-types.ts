@@ -17,7 +17,7 @@ import {
   STATE_MACHINE_TORQUE_LIMIT,
 } from './controllers/state-machine.ts';
 import type { OptimizerKind } from './optimizers/optimizer.ts';
-import type { PelvisPdMode, PhaseMode } from './modes.ts';
+import type { JointPdMode, PelvisPdMode, PhaseMode } from './modes.ts';
 import { NEW_RUN_SETTINGS, resolveSettings, type SimulationSettings } from './settings.ts';
 import type { ActuatorKind, ControllerKind, IndividualType } from './types.ts';
 
@@ -25,6 +25,7 @@ import type { ActuatorKind, ControllerKind, IndividualType } from './types.ts';
 export interface ControllerSettings {
   phaseMode: PhaseMode;
   pelvisPd: PelvisPdMode;
+  jointPd: JointPdMode;
 }
 
 export interface IndividualTypeSpec {
@@ -158,8 +159,8 @@ export const INDIVIDUAL_TYPE_TABLE: Readonly<Record<IndividualType, IndividualTy
     simulation: { dt: 1 / 120, torqueMode: 'joint', pelvis: 'free', knee: 'anatomical', contactForces: 'touching' },
     body: personBody,
     torqueCaps: capsOf(PERSON.torqueLimits.hip, PERSON.torqueLimits.knee, PERSON.torqueLimits.ankle),
-    createController: (genes) => {
-      const controller = createPersonController(decodePerson(genes));
+    createController: (genes, settings) => {
+      const controller = createPersonController(decodePerson(genes), settings.jointPd);
       return Object.assign(controller, { retune: (next: readonly number[]) => controller.setParams(decodePerson(next)) });
     },
   }),

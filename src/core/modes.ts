@@ -28,6 +28,9 @@ export type ActuationMode = (typeof ACTUATION_MODES)[number];
 export const PELVIS_PD_MODES = ['explicit', 'stable'] as const;
 export type PelvisPdMode = (typeof PELVIS_PD_MODES)[number];
 
+export const JOINT_PD_MODES = ['activated', 'stable'] as const;
+export type JointPdMode = (typeof JOINT_PD_MODES)[number];
+
 export const TRIAL_SCORE_MODES = ['mean', 'worst', 'mean-worst'] as const;
 export type TrialScoreMode = (typeof TRIAL_SCORE_MODES)[number];
 

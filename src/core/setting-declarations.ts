@@ -16,6 +16,7 @@ import {
   TORQUE_MODES,
   TRIAL_SCORE_MODES,
   CONTACT_FORCE_MODES,
+  JOINT_PD_MODES,
 } from './modes.ts';
 import {
   ALTERNATION_WEIGHT_RANGE,
@@ -23,6 +24,7 @@ import {
   choiceSetting,
   declared,
   EFFORT_WEIGHT_RANGE,
+  SMOOTHNESS_WEIGHT_RANGE,
   exactDecimal,
   MAX_DT,
   numberFromText,
@@ -183,6 +185,20 @@ export const SETTINGS = {
       stable: "a PD on the state at the step's end",
     },
   }),
+  // "activated": the explicit PD's torque through a 40 ms activation, which with the gains the search
+  // finds rings at about 10 Hz after every touch-down; "stable": the PD on the state at the step's end
+  // with the load its joint turns, its targets moving through the 40 ms lag (docs/MODEL.md §8.1).
+  jointPd: choiceSetting(JOINT_PD_MODES, {
+    help: "how type 8's joints follow their targets",
+    label: 'joint PD',
+    newRun: 'activated',
+    flag: 'joint-pd',
+    linkKey: 'jp',
+    words: {
+      activated: "an explicit PD's torque through a 40 ms activation (old walks)",
+      stable: "a PD on the state at the step's end, its targets through the 40 ms lag",
+    },
+  }),
   pushes: declared<Push[]>({
     namesItself: true,
     help: "pushes on the pelvis, 'T:F:D,…' (start s, force N along the walk, duration s)",
@@ -297,5 +313,17 @@ export const SETTINGS = {
       placeholder: 'W',
     },
     { expects: `a number in ${EFFORT_WEIGHT_RANGE.min}..${EFFORT_WEIGHT_RANGE.max}`, ...EFFORT_WEIGHT_RANGE },
+  ),
+  // Uno, Kawato & Suzuki (1989): people move so as to change their joint torques least.
+  smoothnessWeight: numberSetting(
+    {
+      help: "the smoothness term's weight s: F × exp(−s · the joints' RMS torque rate over m·g·leg length per second)",
+      label: 'smoothness weight',
+      newRun: 0,
+      flag: 'smoothness-weight',
+      linkKey: 'sm',
+      placeholder: 'S',
+    },
+    { expects: `a number in ${SMOOTHNESS_WEIGHT_RANGE.min}..${SMOOTHNESS_WEIGHT_RANGE.max}`, ...SMOOTHNESS_WEIGHT_RANGE },
   ),
 } as const;

@@ -31,6 +31,8 @@ export const SLIP_WEIGHT_RANGE = { min: 0, max: 100 } as const;
 export const ALTERNATION_WEIGHT_RANGE = { min: 0, max: 10 } as const;
 /** The effort term's weight a run may have (chosen: at 10 a cost of transport of 0.1 costs a factor e). */
 export const EFFORT_WEIGHT_RANGE = { min: 0, max: 10 } as const;
+/** The smoothness term's weight a run may have (chosen: as the effort term's). */
+export const SMOOTHNESS_WEIGHT_RANGE = { min: 0, max: 10 } as const;
 /** The steepest slope a run may have, degrees (chosen: steeper than any walker here manages). */
 export const MAX_SLOPE_DEGREES = 30;
 /** The largest push force, N (chosen: ten times the body's weight). */

@@ -151,6 +151,10 @@ export interface GaitDiagnostics {
    *  m·g·max(1 m, |distance|) (the cost of transport). */
   positiveWork?: number;
   costOfTransport?: number;
+  /** With a smoothness weight: the actuated joints' RMS rate of torque change, N·m/s (every
+   *  channel, every step after the first), and that over m·g·leg length per second. */
+  torqueRateRms?: number;
+  relativeTorqueRate?: number;
   /** First time the pelvis was below FALL_HEIGHT_FRACTION·h0, s; null if never. */
   fallTime: number | null;
   minPelvisHeight: number;

@@ -15,7 +15,7 @@ import type {
   TraceReference,
   TraceSample,
 } from '../core/types.ts';
-import type { BodyDescription } from '../core/body.ts';
+import { legLengthOf, type BodyDescription } from '../core/body.ts';
 import type { AmmoModule } from './ammo.ts';
 import { POSE_BODIES, POSE_STRIDE } from './body-layout.ts';
 import { HumanoidWorld } from './humanoid.ts';
@@ -112,6 +112,8 @@ function simulateOnce(
     let channels: string[] | undefined;
     // With an effort weight, each actuated joint's positive work, τ·Δθ a step when it is positive.
     const work = settings.effortWeight > 0 ? new WorkMeter(body ?? thesisHumanoid(settings), sample) : null;
+    // With a smoothness weight, the torques' change from step to step.
+    const torqueRate = settings.smoothnessWeight > 0 ? new TorqueRateMeter(dt) : null;
     for (let step = 0; step < steps; step++) {
       // Torques are evaluated at the step's start, from the state then, and act over the step;
       // the sample is the state at its end.
@@ -124,6 +126,7 @@ function simulateOnce(
       channels ??= Object.keys(torques);
       copyTorques(channels, torques, sample.torques);
       work?.add(sample);
+      torqueRate?.add(channels, sample.torques);
       const finite = sampleIsFinite(sample);
       fitness.add(sample, finite);
       gait.add(sample, finite);
@@ -141,6 +144,11 @@ function simulateOnce(
     if (work) {
       diagnostics.positiveWork = work.total;
       diagnostics.costOfTransport = work.total / (world.totalMass * GRAVITY * Math.max(1, Math.abs(diagnostics.distance)));
+    }
+    if (torqueRate) {
+      diagnostics.torqueRateRms = torqueRate.rms();
+      diagnostics.relativeTorqueRate =
+        diagnostics.torqueRateRms / (world.totalMass * GRAVITY * legLengthOf(body ?? thesisHumanoid(settings)));
     }
     const result: SimulationResult = {
       type,
@@ -166,6 +174,34 @@ function copyTorques(channels: readonly string[], from: SegmentTorques, to: Segm
   const source = from as unknown as Record<string, number>;
   const target = to as unknown as Record<string, number>;
   for (const channel of channels) target[channel] = source[channel]!;
+}
+
+/** The RMS rate of change of every torque channel, N·m/s, over the steps after the first. */
+class TorqueRateMeter {
+  private sumOfSquares = 0;
+  private count = 0;
+  private last: number[] | null = null;
+
+  constructor(private readonly dt: number) {}
+
+  add(channels: readonly string[], torques: SegmentTorques): void {
+    const values = torques as unknown as Record<string, number>;
+    if (this.last === null) {
+      this.last = channels.map((c) => values[c]!);
+      return;
+    }
+    for (let i = 0; i < channels.length; i++) {
+      const value = values[channels[i]!]!;
+      const rate = (value - this.last[i]!) / this.dt;
+      this.sumOfSquares += rate * rate;
+      this.count++;
+      this.last[i] = value;
+    }
+  }
+
+  rms(): number {
+    return this.count > 0 ? Math.sqrt(this.sumOfSquares / this.count) : 0;
+  }
 }
 
 /** The joints' positive mechanical work: for each actuated axis, its channel's torque times its

@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest';
 import {
   directionTerm,
   effortTerm,
+  smoothnessTerm,
   evaluationFitness,
   feetDownTerm,
   FitnessAccumulator,
@@ -212,7 +213,15 @@ describe('F beyond the thesis', () => {
     expect(gaitTerm(diagnostics(15, 2, 8), 10, 0)).toBe(1);
     expect(gaitTerm(diagnostics(6, 2, 8), 10, 4)).toBeCloseTo(0.4 * Math.exp(-1), 14);
     const gait = diagnostics(15, 2, 8);
-    const settings = { seconds: 10, stopAtFall: false, gaitReward: true, slipWeight: 10, alternationWeight: 0, effortWeight: 0 };
+    const settings = {
+      seconds: 10,
+      stopAtFall: false,
+      gaitReward: true,
+      slipWeight: 10,
+      alternationWeight: 0,
+      effortWeight: 0,
+      smoothnessWeight: 0,
+    };
     expect(evaluationFitness(0.5, 1, gait, settings)).toBeCloseTo(0.5 * Math.exp(-2.5), 14);
     // Without the gait term the weight does nothing.
     expect(evaluationFitness(0.5, 1, gait, { ...settings, gaitReward: false })).toBe(0.5);
@@ -231,13 +240,29 @@ describe('F beyond the thesis', () => {
     // Fewer than two touch-downs: nothing to alternate yet; the cadence is what is missing.
     expect(alternatingShare({ ...emptyGaitDiagnostics(), steps: 1 })).toBe(1);
     expect(alternatingShare(emptyGaitDiagnostics())).toBe(1);
-    const settings = { seconds: 10, stopAtFall: false, gaitReward: true, slipWeight: 0, alternationWeight: 3, effortWeight: 0 };
+    const settings = {
+      seconds: 10,
+      stopAtFall: false,
+      gaitReward: true,
+      slipWeight: 0,
+      alternationWeight: 3,
+      effortWeight: 0,
+      smoothnessWeight: 0,
+    };
     expect(evaluationFitness(0.5, 1, skipping, settings)).toBeCloseTo(0.5 * 0.512, 14);
   });
 
   it('scales the thesis F by the fraction survived and by the gait term only when asked', () => {
     const gait = diagnostics(6, 0, 8);
-    const settings = { seconds: 10, stopAtFall: false, gaitReward: false, slipWeight: 1, alternationWeight: 0, effortWeight: 0 };
+    const settings = {
+      seconds: 10,
+      stopAtFall: false,
+      gaitReward: false,
+      slipWeight: 1,
+      alternationWeight: 0,
+      effortWeight: 0,
+      smoothnessWeight: 0,
+    };
     expect(evaluationFitness(0.5, 0.25, gait, settings)).toBe(0.5);
     expect(evaluationFitness(0.5, 0.25, gait, { ...settings, stopAtFall: true })).toBe(0.125);
     expect(evaluationFitness(0.5, 0.25, gait, { ...settings, gaitReward: true })).toBeCloseTo(0.2, 14);
@@ -248,8 +273,29 @@ describe('F beyond the thesis', () => {
     expect(effortTerm(0, 5)).toBe(1);
     expect(effortTerm(0.2, 5)).toBeCloseTo(Math.exp(-1), 14);
     const walk = { ...diagnostics(6, 0, 8), costOfTransport: 0.3 };
-    const settings = { seconds: 10, stopAtFall: false, gaitReward: false, slipWeight: 1, alternationWeight: 0, effortWeight: 2 };
+    const settings = {
+      seconds: 10,
+      stopAtFall: false,
+      gaitReward: false,
+      slipWeight: 1,
+      alternationWeight: 0,
+      effortWeight: 2,
+      smoothnessWeight: 0,
+    };
     expect(evaluationFitness(0.5, 1, walk, settings)).toBeCloseTo(0.5 * Math.exp(-0.6), 14);
     expect(evaluationFitness(0.5, 1, walk, { ...settings, effortWeight: 0 })).toBe(0.5);
+  });
+
+  it('smoothness term: F × exp(−s · relative torque rate), only with a weight, beside the effort term', () => {
+    expect(smoothnessTerm(0, 3)).toBe(1);
+    expect(smoothnessTerm(0.5, 2)).toBeCloseTo(Math.exp(-1), 14);
+    const walk = { ...diagnostics(6, 0, 8), costOfTransport: 0.3, relativeTorqueRate: 0.8 };
+    const settings = { seconds: 10, stopAtFall: false, gaitReward: false, slipWeight: 1, alternationWeight: 0, effortWeight: 0 };
+    expect(evaluationFitness(0.5, 1, walk, { ...settings, smoothnessWeight: 0.5 })).toBeCloseTo(0.5 * Math.exp(-0.4), 14);
+    expect(evaluationFitness(0.5, 1, walk, { ...settings, smoothnessWeight: 0 })).toBe(0.5);
+    expect(evaluationFitness(0.5, 1, walk, { ...settings, effortWeight: 2, smoothnessWeight: 0.5 })).toBeCloseTo(
+      0.5 * Math.exp(-0.6) * Math.exp(-0.4),
+      14,
+    );
   });
 });

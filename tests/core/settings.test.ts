@@ -35,6 +35,14 @@ describe('settings', () => {
     expect(settingsForType(3, { dt: undefined })).toMatchObject({ dt: typeInfo(3).simulation.dt });
   });
 
+  it('each have a flag and a link key of their own', () => {
+    for (const field of ['flag', 'linkKey'] as const) {
+      const values = SETTING_NAMES.map((name) => declarationOf(name)[field]);
+      const repeated = values.filter((value, i) => values.indexOf(value) !== i);
+      expect(repeated, field).toEqual([]);
+    }
+  });
+
   it('reject an unknown limit mode with a one-line message', () => {
     expect(() => resolveSettings({ limits: 'soft' })).toThrow(SettingsError);
     expect(() => resolveSettings({ limits: 'soft' })).toThrow("limits must be one of motor, speculative, near, got 'soft'");

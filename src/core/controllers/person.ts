@@ -8,12 +8,17 @@
 //    swing foot goes further forward);
 //  - the knees bend one way; the swing ankle lifts the toe for the heel to land, the stance ankle
 //    holds the shin early and pushes off late;
-//  - every torque reaches its joint through a first-order activation (ACTIVATION_TIME), as a muscle's
-//    force follows its excitation, within the joint's own strength (PERSON.torqueLimits).
+//  - jointPd "activated": every torque reaches its joint through a first-order activation
+//    (ACTIVATION_TIME), as a muscle's force follows its excitation; "stable": each PD acts on the
+//    state at the step's end (stablePd, with the load its joint turns) and its target, not its
+//    torque, moves through that lag; either within the joint's own strength (PERSON.torqueLimits).
+import { personBody } from '../bodies.ts';
 import { PERSON } from '../constants.ts';
+import { jointCentre, jointPitchLoads, pitchInertiaAbout } from '../joint-inertia.ts';
+import type { JointPdMode } from '../modes.ts';
 import type { SegmentTorques, TraceSample } from '../types.ts';
 import type { GeneSpec, WalkerController } from './controller.ts';
-import { clampTo, hipTorques, LegAngles, swingThighTarget } from './balance-parts.ts';
+import { clampTo, hipTorques, LegAngles, stablePd, swingThighTarget } from './balance-parts.ts';
 import { createStanceSwitch, type StancePhase } from './stance-switch.ts';
 
 /** How fast a torque follows what the controller asks, s (chosen: a muscle's activation, 30–50 ms). */
@@ -139,6 +144,30 @@ export function decodePerson(genes: readonly number[]): PersonParams {
   };
 }
 
+/** In the stable mode, the knees' and ankles' targets stay this far inside their joints' ranges, rad
+ *  (chosen): a target on the limit leans the joint on it. */
+export const TARGET_MARGIN = 0.1;
+const within = (target: number, limits: { low: number; high: number }) =>
+  Math.max(limits.low + TARGET_MARGIN, Math.min(limits.high - TARGET_MARGIN, target));
+/** The knee's range as the joint reads it: 0 straight, − flexed. */
+const KNEE_RANGE = { low: -PERSON.kneeLimits.high, high: -PERSON.kneeLimits.low };
+
+/** The loads the stable PDs divide by, kg·m², from the body (src/core/joint-inertia.ts): a
+ *  swinging leg's joints turn what hangs below them, a stance leg's the body above; the trunk turns
+ *  about the hips. */
+const PERSON_LOADS = (() => {
+  const body = personBody();
+  const loads = jointPitchLoads(body);
+  return {
+    trunk: pitchInertiaAbout(body, body.root, jointCentre(body, 'leftHip')),
+    swingHip: loads.leftHip!.child,
+    swingKnee: loads.leftKnee!.child,
+    stanceKnee: loads.leftKnee!.parent,
+    swingAnkle: loads.leftAnkle!.child,
+    stanceAnkle: loads.leftAnkle!.parent,
+  };
+})();
+
 type Channel = 'leftThigh' | 'rightThigh' | 'leftShin' | 'rightShin' | 'leftFoot' | 'rightFoot';
 const CHANNELS: readonly Channel[] = ['leftThigh', 'rightThigh', 'leftShin', 'rightShin', 'leftFoot', 'rightFoot'];
 
@@ -150,6 +179,7 @@ const CHANNELS: readonly Channel[] = ['leftThigh', 'rightThigh', 'leftShin', 'ri
  */
 export function createPersonController(
   params: PersonParams,
+  jointPd: JointPdMode = 'activated',
 ): WalkerController & { readonly phase: StancePhase; setParams(next: PersonParams): void } {
   const torques: Required<SegmentTorques> = { leftThigh: 0, rightThigh: 0, leftShin: 0, rightShin: 0, leftFoot: 0, rightFoot: 0 };
   const wanted: Required<SegmentTorques> = { ...torques };
@@ -161,6 +191,9 @@ export function createPersonController(
     clampTo(params.kneeKp * (target - angle) - params.kneeKd * kneeRate, kneeLimit);
   const ankle = (target: number, angle: number, ankleRate: number) =>
     clampTo(params.ankleKp * (target - angle) - params.ankleKd * ankleRate, ankleLimit);
+  // The stable mode's targets as they move through the lag (rad), per leg; set from the pose at the first step.
+  const targets = { leftThigh: 0, rightThigh: 0, leftKnee: 0, rightKnee: 0, leftAnkle: 0, rightAnkle: 0 };
+  let lastStance: StancePhase['stance'] | null = null;
 
   return {
     phase,
@@ -175,6 +208,7 @@ export function createPersonController(
       const j = state.joints;
 
       const k = stanceSwitch.update(dt, state);
+      if (jointPd === 'stable') return stableTorques(k, dt, state);
       const left = phase.stance === 'left';
       const swingTarget = swingThighTarget(params.swingThigh[k], params.feedbackDistance, params.feedbackVelocity, state, left);
       const trunkTorque = clampTo(params.trunkKp * (params.trunkTarget - trunk) - params.trunkKd * rates.root, hipLimit);
@@ -194,4 +228,58 @@ export function createPersonController(
       return torques;
     },
   };
+
+  function stableTorques(k: 0 | 1, dt: number, state: TraceSample): SegmentTorques {
+    const { root: trunk, leftThigh, rightThigh, rates } = angles;
+    const j = state.joints;
+    const left = phase.stance === 'left';
+    // A leg that has just begun to swing aims from where its thigh is; the first step starts from the pose.
+    if (lastStance === null) {
+      Object.assign(targets, { leftThigh, rightThigh, leftKnee: j.leftKnee, rightKnee: j.rightKnee });
+      Object.assign(targets, { leftAnkle: j.leftAnkle, rightAnkle: j.rightAnkle });
+    } else if (lastStance !== phase.stance) {
+      if (left) targets.rightThigh = rightThigh;
+      else targets.leftThigh = leftThigh;
+    }
+    lastStance = phase.stance;
+    const follow = dt / (ACTIVATION_TIME + dt);
+    const ease = (channel: keyof typeof targets, target: number) => {
+      targets[channel] += follow * (target - targets[channel]);
+      return targets[channel];
+    };
+    const swingTarget = ease(
+      left ? 'rightThigh' : 'leftThigh',
+      swingThighTarget(params.swingThigh[k], params.feedbackDistance, params.feedbackVelocity, state, left),
+    );
+    const kneeTarget = (leg: 'left' | 'right', stance: boolean) =>
+      ease(leg === 'left' ? 'leftKnee' : 'rightKnee', within(stance ? params.stanceKnee : params.swingKnee[k], KNEE_RANGE));
+    const ankleTarget = (leg: 'left' | 'right', stance: boolean) =>
+      ease(
+        leg === 'left' ? 'leftAnkle' : 'rightAnkle',
+        within(stance ? params.stanceAnkle[k] : params.swingAnkle, PERSON.ankleLimits),
+      );
+    const L = PERSON_LOADS;
+    const trunkTorque = clampTo(
+      stablePd(params.trunkKp, params.trunkKd, params.trunkTarget - trunk, rates.root, dt, L.trunk),
+      hipLimit,
+    );
+    const swingAngle = left ? rightThigh : leftThigh;
+    const swingRate = left ? rates.rightThigh : rates.leftThigh;
+    const swingWanted = stablePd(params.hipKp, params.hipKd, swingTarget - swingAngle, swingRate, dt, L.swingHip);
+    const hips = hipTorques(trunkTorque, swingWanted, hipLimit);
+    torques.leftThigh = left ? hips.stance : hips.swing;
+    torques.rightThigh = left ? hips.swing : hips.stance;
+    const kneePd = (target: number, angle: number, rate: number, stance: boolean) =>
+      clampTo(stablePd(params.kneeKp, params.kneeKd, target - angle, rate, dt, stance ? L.stanceKnee : L.swingKnee), kneeLimit);
+    const anklePd = (target: number, angle: number, rate: number, stance: boolean) =>
+      clampTo(
+        stablePd(params.ankleKp, params.ankleKd, target - angle, rate, dt, stance ? L.stanceAnkle : L.swingAnkle),
+        ankleLimit,
+      );
+    torques.leftShin = kneePd(kneeTarget('left', left), j.leftKnee, rates.leftKnee, left);
+    torques.rightShin = kneePd(kneeTarget('right', !left), j.rightKnee, rates.rightKnee, !left);
+    torques.leftFoot = anklePd(ankleTarget('left', left), j.leftAnkle, rates.leftAnkle, left);
+    torques.rightFoot = anklePd(ankleTarget('right', !left), j.rightAnkle, rates.rightAnkle, !left);
+    return torques;
+  }
 }
