@@ -1,8 +1,8 @@
 // The bodies as descriptions (src/core/body.ts): the thesis's humanoid (docs/MODEL.md §2), from
 // BODY and JOINT_LIMITS, and a variant of it with the knees welded straight.
-import type { BodyDescription, JointDescription, PartDescription, SegmentDescription } from './body.ts';
+import type { AngleLimits, BodyDescription, JointDescription, PartDescription, SegmentDescription } from './body.ts';
 import { PITCH_AXIS } from './body.ts';
-import { BODY, JOINT_LIMITS, PELVIS_INERTIA, PERSON } from './constants.ts';
+import { BODY, JOINT_LIMITS, PELVIS_INERTIA, PERSON, PERSON_3D } from './constants.ts';
 import type { KneeMode, PelvisMode } from './modes.ts';
 import type { Vec3 } from './types.ts';
 
@@ -193,11 +193,77 @@ export function personBody(): BodyDescription {
   };
 }
 
+/** One axis of a joint of the 3D person: its angle and its torque channel share the name. */
+function axis(name: string, direction: Vec3, limits: AngleLimits): JointDescription['axes'][0] {
+  return { name, axis: direction, limits, actuator: name };
+}
+
+/** The person body in 3D (docs/MODEL.md §2.6): type 8's trunk, thighs, shins and feet, the hips
+ *  0.18 m apart (PERSON_3D), free of the sagittal plane. Hips of 3 axes — flexion (about −X, as the
+ *  planar hip), ab/adduction, rotation about the thigh — hinge knees, ankles of 2 — flexion, then
+ *  inversion about the foot's long axis — each axis with a human range and a torque channel of its
+ *  own name (leftHipFlexion, …, leftKnee, …, leftAnkleInversion). Positive abduction takes each
+ *  thigh out to its own side, internal rotation and inversion turn the toe and the sole in. */
+export function personBody3d(): BodyDescription {
+  const planar = personBody();
+  const side = PERSON_3D.hipHalfWidth;
+  // Left is +X: its thigh swings out about +Z, turns in about −Y, its sole turns in about −Z.
+  const leg = (prefix: 'left' | 'right', out: 1 | -1): JointDescription[] => [
+    {
+      name: `${prefix}Hip`,
+      kind: 'ball',
+      parent: 'pelvis',
+      child: `${prefix}Thigh`,
+      anchor: [0, 0, 0],
+      axes: [
+        axis(`${prefix}HipFlexion`, PITCH_AXIS, PERSON.hipLimits),
+        axis(`${prefix}HipAbduction`, [0, 0, out], PERSON_3D.hipAbduction),
+        axis(`${prefix}HipRotation`, [0, -out, 0], PERSON_3D.hipRotation),
+      ],
+    },
+    {
+      name: `${prefix}Knee`,
+      kind: 'hinge',
+      parent: `${prefix}Thigh`,
+      child: `${prefix}Shin`,
+      anchor: [0, shin.length, 0],
+      axes: [
+        { axis: PITCH_AXIS, limits: { low: -PERSON.kneeLimits.high, high: -PERSON.kneeLimits.low }, actuator: `${prefix}Knee` },
+      ],
+    },
+    {
+      name: `${prefix}Ankle`,
+      kind: 'universal',
+      parent: `${prefix}Shin`,
+      child: `${prefix}Foot`,
+      anchor: [0, 0, 0],
+      axes: [
+        axis(`${prefix}AnkleFlexion`, PITCH_AXIS, PERSON.ankleLimits),
+        axis(`${prefix}AnkleInversion`, [0, 0, -out], PERSON_3D.ankleInversion),
+      ],
+    },
+  ];
+  const sideways = (segment: SegmentDescription): SegmentDescription => {
+    const x = segment.origin[0];
+    return x === 0 ? segment : { ...segment, origin: [Math.sign(x) * side, segment.origin[1], segment.origin[2]] };
+  };
+  const [left, right] = [leg('left', 1), leg('right', -1)];
+  return {
+    ...planar,
+    name: 'person-3d',
+    segments: planar.segments.map(sideways),
+    // The planar body's order: hips, knees, ankles.
+    joints: [left[0]!, right[0]!, left[1]!, right[1]!, left[2]!, right[2]!],
+    plane: 'none',
+  };
+}
+
 /** The bodies by name (the page's ?body= option, tests). */
 export const BODY_DESCRIPTIONS = {
   thesis: thesisHumanoid,
   'fixed-knee': fixedKneeHumanoid,
   person: personBody,
+  'person-3d': personBody3d,
 } as const satisfies Record<string, (options: ThesisBodyOptions) => BodyDescription>;
 
 export type BodyDescriptionName = keyof typeof BODY_DESCRIPTIONS;

@@ -43,6 +43,9 @@ export interface AngleLimits {
 
 /** One rotational degree of freedom of a joint. */
 export interface JointAxisDescription {
+  /** The axis's angle in the trace (TraceSample.joints), e.g. "leftHipAbduction": needed by every
+   *  axis of a universal or ball joint; a hinge's angle is named by its joint. */
+  name?: string;
   /** Unit axis in world at the start pose; a positive angle turns the child about it. */
   axis: Vec3;
   /** null: no limit (the whole circle). */
@@ -53,9 +56,12 @@ export interface JointAxisDescription {
 }
 
 /** "hinge": one axis (Bullet's btHingeConstraint); "fixed": no axis, the child welded to the parent
- *  (a btGeneric6DofConstraint with every axis locked). Joints of 2 or 3 axes (3D hips, 2-DoF ankles) are descriptions the
- *  builder does not build yet: it says so by name. */
-export type JointKind = 'hinge' | 'fixed';
+ *  (a btGeneric6DofConstraint with every axis locked); "universal" (2 axes) and "ball" (3 axes): a
+ *  btGeneric6DofConstraint whose angles are a chain of rotations in the axes' order — the first
+ *  turns with the parent, the last with the child, each axis by its own angle (docs/MODEL.md §2.6).
+ *  The axes are orthogonal at the start pose; a ball's third is ±(first × second), and its middle
+ *  one's limits lie within ±π/2 (Bullet's Euler angles). */
+export type JointKind = 'hinge' | 'fixed' | 'universal' | 'ball';
 
 export interface JointDescription {
   /** The joint angle's name in the trace (TraceSample.joints), e.g. "leftKnee". */
@@ -65,7 +71,7 @@ export interface JointDescription {
   child: string;
   /** The joint's centre relative to the child segment's `origin`, in world axes at the start pose, m. */
   anchor: Vec3;
-  /** A hinge's one axis; none for a fixed joint. */
+  /** A hinge's one axis, a universal's two, a ball's three, in order; none for a fixed joint. */
   axes: readonly JointAxisDescription[];
 }
 
@@ -76,7 +82,8 @@ export interface FootDescription {
 }
 
 /** "sagittal": every body held in the Y–Z plane by Bullet's per-body factors (no sideways motion,
- *  no roll or yaw); "none": free in 3D. */
+ *  no roll or yaw); "none": free in 3D (only the joints hold it; a body whose joints all turn about
+ *  the pitch axis stays planar through them, as the thesis's locked pelvis does). */
 export type PlaneConstraint = 'sagittal' | 'none';
 
 export interface BodyDescription {
@@ -98,6 +105,24 @@ export interface BodyDescription {
 /** The pitch axis in world: −X, so that a positive angle or torque swings a child segment forward
  *  (+Z; docs/MODEL.md §1). Planar bodies' hinges turn about it. */
 export const PITCH_AXIS: Vec3 = [-1, 0, 0];
+
+/** Whether a description's joints leave the pitch axis (a universal or ball joint, or a hinge about
+ *  another axis): its torques act about each joint axis as it turns in the world and its sample
+ *  reads each axis's angle (docs/MODEL.md §2.6). Otherwise every torque and angle is about −X. */
+export function isSpatial(body: BodyDescription): boolean {
+  return body.joints.some(
+    (joint) =>
+      joint.kind === 'universal' ||
+      joint.kind === 'ball' ||
+      joint.axes.some((a) => a.axis[0] !== PITCH_AXIS[0] || a.axis[1] !== PITCH_AXIS[1] || a.axis[2] !== PITCH_AXIS[2]),
+  );
+}
+
+/** The trace's angle names of a joint: a hinge's is the joint's, a universal's or ball's its axes'. */
+export function axisNames(joint: JointDescription): string[] {
+  if (joint.kind === 'hinge') return [joint.name];
+  return joint.axes.map((axis, i) => axis.name ?? `${joint.name}${i}`);
+}
 
 /** The torque channels of a description: each actuated axis's, in joint order. */
 export function actuatorChannels(body: BodyDescription): string[] {

@@ -214,3 +214,19 @@ export const PERSON = (() => {
     torqueLimits: { hip: 250, knee: 200, ankle: 150 },
   } as const;
 })();
+
+/** The person body in 3D (docs/MODEL.md §2.6): where its hips sit and the ranges of the axes the
+ *  planar body does not have, rad. Ranges: the American Academy of Orthopaedic Surgeons' averages
+ *  (Joint Motion: Method of Measuring and Recording, 1965) — hip abduction 45°, adduction 30°,
+ *  internal and external rotation 45° each; ankle (subtalar) inversion 35°, eversion 15°. */
+export const PERSON_3D = {
+  /** Each hip joint's centre from the midline, m: 0.36 of an inter-ASIS width of 0.25 m (Bell,
+   *  Pedersen & Brand 1990, J. Biomech. 23:617: the centre 14 % of that width medial to the ASIS). */
+  hipHalfWidth: 0.09,
+  /** Abduction + (the thigh out to its own side), adduction −. */
+  hipAbduction: { low: -0.52, high: 0.79 },
+  /** Internal rotation + (toe in), external −. */
+  hipRotation: { low: -0.79, high: 0.79 },
+  /** Inversion + (the sole turned in), eversion −. */
+  ankleInversion: { low: -0.26, high: 0.61 },
+} as const;

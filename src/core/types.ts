@@ -86,10 +86,13 @@ export interface TraceSample {
   torques: SegmentTorques;
   /** In a recorded trace: each segment's centre of mass, m, and pitch in the world, rad (+ forward,
    *  0 at the start pose), by the body's segment names; and each foot's ankle (its segment's origin
-   *  in the body description), m. */
-  segments?: Record<string, { position: Vec3; pitch: number }>;
+   *  in the body description), m. A spatial body's (src/core/body.ts isSpatial) also carry each
+   *  segment's rotation in the world [x, y, z, w] (its pitch is then that of a planar reading). */
+  segments?: Record<string, { position: Vec3; pitch: number; rotation?: [number, number, number, number] }>;
   leftAnklePosition?: Vec3;
   rightAnklePosition?: Vec3;
+  /** By the body's angle names: a planar body's joints' (JointAngles), a spatial body's every
+   *  axis's (e.g. leftHipAbduction), rad. */
   joints: JointAngles;
 }
 

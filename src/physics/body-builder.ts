@@ -2,13 +2,14 @@
 // segment, one constraint per joint, in the description's order. The order of additions and every
 // float are those of the thesis humanoid's hand-written build, so that it replays bit for bit.
 import { CONTACT } from '../core/constants.ts';
-import { PITCH_AXIS, type BodyDescription, type JointDescription } from '../core/body.ts';
+import { PITCH_AXIS, axisNames, isSpatial, type BodyDescription, type JointDescription } from '../core/body.ts';
 import type { Vec3 } from '../core/types.ts';
 import type { AmmoModule } from './ammo.ts';
 import type { AmmoOwner } from './ammo-owner.ts';
 import { bodyStateView, bodyTorqueView, rotationOf, type BodyStateView, type BodyTorqueView } from './body-state.ts';
 import type { BodyLayout, SegmentLayout } from './body-layout.ts';
 import { axisAngle, conjugate, multiply, pitchOf, rotate, type Point, type Quat } from './rotation.ts';
+import { sixDofLimits, spatialAxesProblem, worldJointFrame, type SpatialJoint } from './spatial-joints.ts';
 
 type Ammo = AmmoModule;
 type RigidBody = InstanceType<Ammo['btRigidBody']>;
@@ -59,6 +60,8 @@ export interface Segment {
   /** kg, and the moment of inertia about the pitch axis through its centre of mass, kg·m² (0 when locked). */
   mass: number;
   pitchInertia: number;
+  /** Principal moments about its body axes, kg·m² (zero when locked). */
+  inertia: Vec3;
   rotationLocked: boolean;
 }
 
@@ -75,6 +78,8 @@ export interface Joint {
   channel: number;
   /** The child's inertia about the joint's axis through its anchor, kg·m². */
   childInertia: number;
+  /** In a spatial body (isSpatial): its frames and per axis its channel and angle name; else null. */
+  spatial: SpatialJoint | null;
 }
 
 /** Reads the segments' rotations and pitches once per world state. */
@@ -192,6 +197,7 @@ export function buildSegments(ctx: BuildContext, layout: BodyLayout): Segment[] 
       actuatorTorque: 0,
       mass,
       pitchInertia: locked ? 0 : inertia[0],
+      inertia: locked ? [0, 0, 0] : inertia,
       rotationLocked: locked,
     };
   });
@@ -209,14 +215,11 @@ export function keepInSagittalPlane(ctx: BuildContext, segments: readonly Segmen
   }
 }
 
-function sameAxis(a: Vec3, b: Vec3): boolean {
-  return a[0] === b[0] && a[1] === b[1] && a[2] === b[2];
-}
-
 /** Why the builder cannot build a description (naming the joint or segment), or null: checked
  *  before any ammo object is made. */
 export function unbuildable(description: BodyDescription): string | null {
   const names = new Set(description.segments.map((s) => s.name));
+  const angleNames = new Set<string>();
   for (const joint of description.joints) {
     const where = `body '${description.name}': joint '${joint.name}'`;
     for (const end of [joint.parent, joint.child]) if (!names.has(end)) return `${where} names no segment '${end}'`;
@@ -224,11 +227,14 @@ export function unbuildable(description: BodyDescription): string | null {
       if (joint.axes.length !== 0) return `${where} is fixed but has axes`;
       continue;
     }
-    const axis = joint.axes[0];
-    if (joint.axes.length !== 1 || !axis)
-      return `${where} has ${joint.axes.length} axes; only hinges (1) and fixed joints (0) are built so far`;
-    if (!sameAxis(axis.axis, PITCH_AXIS))
-      return `body '${description.name}': hinge '${joint.name}' turns about [${axis.axis.join(', ')}]; only the pitch axis [-1, 0, 0] is built so far`;
+    if (joint.kind === 'hinge' && joint.axes.length !== 1)
+      return `${where} is a hinge with ${joint.axes.length} axes; it needs 1`;
+    const problem = spatialAxesProblem(joint);
+    if (problem) return `${where} ${problem}`;
+    for (const name of axisNames(joint)) {
+      if (angleNames.has(name)) return `${where}: the angle name '${name}' is used twice`;
+      angleNames.add(name);
+    }
   }
   if (!names.has(description.root)) return `body '${description.name}': no root segment '${description.root}'`;
   return null;
@@ -242,6 +248,7 @@ export function buildJoints(
   channels: readonly string[],
 ): Joint[] {
   const A = ctx.ammo;
+  const spatial = isSpatial(layout.description);
   const byName = (name: string): [Segment, SegmentLayout] => {
     const i = segments.findIndex((s) => s.name === name);
     return [segments[i]!, layout.segments[i]!];
@@ -252,6 +259,13 @@ export function buildJoints(
     const origin = childLayout.description.origin;
     const anchor = joint.anchor;
     const jointWorld: Point = [origin[0] + anchor[0], origin[1] + anchor[1], origin[2] + anchor[2]];
+    // The joint frame in world at the start pose: a pitch hinge's as the thesis's build made it.
+    const pitchHinge = joint.kind !== 'hinge' || sameAxis(joint.axes[0]!.axis, PITCH_AXIS);
+    const { frame: worldFrame, thirdSign } =
+      joint.kind === 'fixed' || (joint.kind === 'hinge' && pitchHinge)
+        ? { frame: JOINT_FRAME, thirdSign: 1 }
+        : worldJointFrame(joint);
+    const localFrames: Quat[] = [];
     const frameIn = (segment: Segment): InstanceType<Ammo['btTransform']> => {
       const t = segment.body.getWorldTransform();
       const o = t.getOrigin();
@@ -259,7 +273,9 @@ export function buildJoints(
       const inverse = conjugate([r.x(), r.y(), r.z(), r.w()]);
       const local = rotate(inverse, [jointWorld[0] - o.x(), jointWorld[1] - o.y(), jointWorld[2] - o.z()]);
       const frame = ctx.owner.own(new A.btTransform());
-      const q = ctx.owner.own(new A.btQuaternion(...multiply(inverse, JOINT_FRAME)));
+      const rotation = multiply(inverse, worldFrame);
+      localFrames.push(rotation);
+      const q = ctx.owner.own(new A.btQuaternion(...rotation));
       frame.setRotation(q);
       ctx.scratch.setValue(...local);
       frame.setOrigin(ctx.scratch);
@@ -282,14 +298,84 @@ export function buildJoints(
       constraint.setAngularLowerLimit(ctx.scratch);
       constraint.setAngularUpperLimit(ctx.scratch);
       ctx.world.addConstraint(constraint, true);
-      return { description: joint, hinge: null, constraint, parent, child, limits: null, channel: -1, childInertia };
+      return {
+        description: joint,
+        hinge: null,
+        constraint,
+        parent,
+        child,
+        limits: null,
+        channel: -1,
+        childInertia,
+        spatial: null,
+      };
+    }
+    const channelOf = (actuator: string | null): number => (actuator === null ? -1 : channels.indexOf(actuator));
+    const spatialJoint = (): SpatialJoint => ({
+      kind: joint.kind as SpatialJoint['kind'],
+      parentFrame: localFrames[0]!,
+      childFrame: localFrames[1]!,
+      thirdSign,
+      channels: joint.axes.map((a) => channelOf(a.actuator)),
+      names: axisNames(joint),
+    });
+    if (joint.kind !== 'hinge') {
+      // A universal or ball joint: a 6-DoF constraint, its pivot locked, its angles limited per axis.
+      const constraint = ctx.owner.own(
+        new A.btGeneric6DofConstraint(parent.body, child.body, frameIn(parent), frameIn(child), true),
+      );
+      ctx.scratch.setValue(0, 0, 0);
+      constraint.setLinearLowerLimit(ctx.scratch);
+      constraint.setLinearUpperLimit(ctx.scratch);
+      const { lower, upper } = sixDofLimits(joint, thirdSign);
+      ctx.scratch.setValue(...lower);
+      constraint.setAngularLowerLimit(ctx.scratch);
+      ctx.scratch.setValue(...upper);
+      constraint.setAngularUpperLimit(ctx.scratch);
+      ctx.world.addConstraint(constraint, true);
+      return {
+        description: joint,
+        hinge: null,
+        constraint,
+        parent,
+        child,
+        limits: null,
+        channel: -1,
+        childInertia,
+        spatial: spatialJoint(),
+      };
     }
     const axis = joint.axes[0]!;
     const hinge = ctx.owner.own(new A.btHingeConstraint(parent.body, child.body, frameIn(parent), frameIn(child), true));
     const limits = axis.limits;
     if (limits) hinge.setLimit(limits.low, limits.high, LIMIT_SOFTNESS, LIMIT_BIAS, LIMIT_RELAXATION);
     ctx.world.addConstraint(hinge, true);
-    const channel = axis.actuator === null ? -1 : channels.indexOf(axis.actuator);
-    return { description: joint, hinge, constraint: hinge, parent, child, limits, channel, childInertia };
+    const channel = channelOf(axis.actuator);
+    return {
+      description: joint,
+      hinge,
+      constraint: hinge,
+      parent,
+      child,
+      limits,
+      channel,
+      childInertia,
+      spatial: spatial ? spatialJoint() : null,
+    };
   });
+}
+
+/** Bullet 2.82's BT_ENABLE_GYROPSCOPIC_FORCE: the rigid-body flag that adds ω × Iω (explicitly). */
+const GYROSCOPIC_FORCE = 2;
+
+/** A spatial body's segments feel the gyroscopic term: without it Bullet keeps each body's ω
+ *  fixed in the world while its inertia turns, and a free 3D body's angular momentum drifts by a
+ *  part in a few whatever the step (docs/MODEL.md §2.6). A planar body spins about a principal
+ *  axis, where the term is 0, and keeps Bullet's default. */
+export function enableGyroscopicForce(segments: readonly Segment[]): void {
+  for (const segment of segments) segment.body.setFlags(GYROSCOPIC_FORCE);
+}
+
+function sameAxis(a: Vec3, b: Vec3): boolean {
+  return a[0] === b[0] && a[1] === b[1] && a[2] === b[2];
 }

@@ -114,3 +114,13 @@ export function bodyTorqueView(ammo: AmmoModule, body: RigidBody, probe: Instanc
 export function addTorqueX(heap: Float32Array, view: BodyTorqueView, torque: number): void {
   heap[view.totalTorque] = heap[view.totalTorque]! + f(f(torque) * heap[view.angularFactor]!);
 }
+
+/** What body.applyTorque((x, y, z)) does, bit for bit, without the calls into wasm (as addTorqueX
+ *  for each component). */
+export function addTorqueVector(heap: Float32Array, view: BodyTorqueView, x: number, y: number, z: number): void {
+  const t = view.totalTorque;
+  const a = view.angularFactor;
+  heap[t] = heap[t]! + f(f(x) * heap[a]!);
+  heap[t + 1] = heap[t + 1]! + f(f(y) * heap[a + 1]!);
+  heap[t + 2] = heap[t + 2]! + f(f(z) * heap[a + 2]!);
+}

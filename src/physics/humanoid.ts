@@ -3,17 +3,18 @@
 // foot as one compound body), laid out by body-layout.ts and built by body-builder.ts; the joint
 // limits (joint-limits.ts), the ground (ground.ts) and the sample (trace-sampler.ts) are their own.
 import type { BodyDescription } from '../core/body.ts';
-import { PITCH_AXIS, actuatorChannels, segmentNamed } from '../core/body.ts';
+import { PITCH_AXIS, actuatorChannels, isSpatial, segmentNamed } from '../core/body.ts';
 import { thesisHumanoid } from '../core/bodies.ts';
 import { GRAVITY } from '../core/constants.ts';
 import type { ActuationMode, KneeMode, LimitMode, PelvisMode, Push, ContactForceMode } from '../core/settings.ts';
 import type { SegmentTorques, TorqueMode, TraceReference, TraceSample } from '../core/types.ts';
 import type { AmmoModule } from './ammo.ts';
 import { AmmoOwner } from './ammo-owner.ts';
-import { addTorqueX, originOf } from './body-state.ts';
+import { addTorqueVector, addTorqueX, originOf } from './body-state.ts';
 import {
   buildJoints,
   buildSegments,
+  enableGyroscopicForce,
   keepInSagittalPlane,
   SegmentReader,
   unbuildable,
@@ -28,6 +29,7 @@ import { JointLimits } from './joint-limits.ts';
 import * as momentum from './momentum.ts';
 import { conjugate, rotate, type Point } from './rotation.ts';
 import { TraceSampler, type SampledFoot } from './trace-sampler.ts';
+import { addTorque as addSpatialTorque } from './spatial-joints.ts';
 
 type Ammo = AmmoModule;
 type RigidBody = InstanceType<Ammo['btRigidBody']>;
@@ -98,8 +100,12 @@ export class HumanoidWorld {
   /** The torque channels' names (the description's actuators, in joint order) and values for the coming step. */
   private readonly channels: string[];
   private readonly channelValues: Float64Array;
-  /** The segments the actuators turn, in the order their torques are applied. */
+  /** The segments the actuators turn, in the order their torques are applied (a planar body's). */
   private readonly driven: DrivenSegment[];
+  /** A spatial body's actuated joints (isSpatial), and each segment's torque for the coming
+   *  (sub)step as a world vector, N·m (x, y, z per segment, in pose order). */
+  private readonly spatialJoints: Joint[] = [];
+  private readonly spatialTorques: Float64Array;
   private readonly jointLimits: JointLimits;
   private readonly terrain: Ground;
   private readonly sampler: TraceSampler;
@@ -156,12 +162,16 @@ export class HumanoidWorld {
     this.feet = [foot(0), foot(1)];
     this.channels = actuatorChannels(description);
     this.channelValues = new Float64Array(this.channels.length);
-    this.driven = this.drivenSegments(description);
+    const spatial = isSpatial(description);
+    this.driven = spatial ? [] : this.drivenSegments(description);
+    this.spatialTorques = new Float64Array(spatial ? 3 * this.segments.length : 0);
+    if (spatial) enableGyroscopicForce(this.segments);
     if (description.plane === 'sagittal') keepInSagittalPlane(this.context, this.segments);
     // In a shared world (a race) the ground is the race's: contacts are not read there.
     if (options.readContacts && !shared) this.contacts = this.contactReader();
 
     this.joints = buildJoints(this.context, this.layout, this.segments, this.channels);
+    for (const joint of this.joints) if (joint.spatial?.channels.some((c) => c >= 0)) this.spatialJoints.push(joint);
     this.jointLimits = new JointLimits(this.joints, options.limits, options.dt, this.reader);
     if (shared) this.translate(shared.offset);
     this.sampler = new TraceSampler(
@@ -276,6 +286,7 @@ export class HumanoidWorld {
    *  plain ammo.js loop applies them, or (the same numbers) written to the heap. */
   private applyActuatorTorques(dt: number, throughBindings = false): void {
     for (const d of this.driven) this.torque(d.segment, dt, throughBindings);
+    if (this.spatialJoints.length > 0) this.applySpatialTorques(dt);
     for (const push of this.pushList) {
       // A (sub)step that starts within the push feels it for its whole length.
       if (this.elapsed >= push.time - 1e-9 && this.elapsed < push.time + push.duration - 1e-9) {
@@ -299,6 +310,43 @@ export class HumanoidWorld {
       this.scratch.setValue(PITCH_AXIS[0] * torque, 0, 0);
       body.applyTorque(this.scratch);
     } else addTorqueX(this.ammo.HEAPF32, segment.torqueView, PITCH_AXIS[0] * torque);
+  }
+
+  /** A spatial body's actuator torques over the coming (sub)step of `dt` s: each joint's about its
+   *  axes as they lie now, on the child and (in joint mode) the opposite on the parent, so that
+   *  they are internal (docs/MODEL.md §2.6). */
+  private applySpatialTorques(dt: number): void {
+    const heap = this.ammo.HEAPF32;
+    const out = this.spatialTorques;
+    out.fill(0);
+    const jointMode = this.options.torqueMode === 'joint';
+    const vector: Point = [0, 0, 0];
+    for (const joint of this.spatialJoints) {
+      vector[0] = 0;
+      vector[1] = 0;
+      vector[2] = 0;
+      const parentRotation = this.reader.rotation(heap, joint.parent);
+      const childRotation = this.reader.rotation(heap, joint.child);
+      addSpatialTorque(joint.spatial!, parentRotation, childRotation, this.channelValues, vector);
+      const c = 3 * this.segments.indexOf(joint.child);
+      for (let i = 0; i < 3; i++) out[c + i]! += vector[i]!;
+      if (jointMode && !joint.parent.rotationLocked) {
+        const p = 3 * this.segments.indexOf(joint.parent);
+        for (let i = 0; i < 3; i++) out[p + i]! -= vector[i]!;
+      }
+    }
+    const impulse = this.options.actuation === 'impulse';
+    for (let s = 0; s < this.segments.length; s++) {
+      const x = out[3 * s]!;
+      const y = out[3 * s + 1]!;
+      const z = out[3 * s + 2]!;
+      if (x === 0 && y === 0 && z === 0) continue;
+      const segment = this.segments[s]!;
+      if (impulse) {
+        this.scratch.setValue(x * dt, y * dt, z * dt);
+        segment.body.applyTorqueImpulse(this.scratch);
+      } else addTorqueVector(heap, segment.torqueView, x, y, z);
+    }
   }
 
   /** Simulated time, s (the substeps' sum). */
@@ -385,6 +433,11 @@ export class HumanoidWorld {
    *  humanoid's centre of mass, kg·m²/s (momentum.ts). */
   pitchAngularMomentum(): number {
     return momentum.pitchAngularMomentum(this.segments);
+  }
+
+  /** Linear momentum, kg·m/s, and angular momentum about the centre of mass, kg·m²/s, in 3D. */
+  momenta(): { linear: Point; angular: Point } {
+    return momentum.momenta(this.segments);
   }
 
   /** The humanoid's mass, kg. */

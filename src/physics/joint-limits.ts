@@ -68,7 +68,8 @@ export class JointLimits {
     private readonly reader: SegmentReader,
   ) {
     for (const joint of joints) {
-      if (!joint.hinge || !joint.limits) continue;
+      // A spatial body's joints keep Bullet's own limits (docs/MODEL.md §2.6): the guards read pitch.
+      if (!joint.hinge || !joint.limits || joint.spatial) continue;
       this.limited.push({
         hinge: joint.hinge,
         parent: joint.parent,

@@ -4,6 +4,7 @@
 import { PITCH_AXIS } from '../core/body.ts';
 import type { AmmoModule } from './ammo.ts';
 import type { Segment } from './body-builder.ts';
+import { rotate, type Point, type Quat } from './rotation.ts';
 
 type Vector = InstanceType<AmmoModule['btVector3']>;
 
@@ -59,4 +60,49 @@ export function setRigidPitchRate(segments: readonly Segment[], rate: number, sc
     scratch.setValue(0, -wx * (o.z() - cz), wx * (o.y() - cy));
     body.setLinearVelocity(scratch);
   }
+}
+
+/** The whole body's linear momentum, kg·m/s, and its angular momentum about its centre of mass,
+ *  kg·m²/s, in 3D: Σ m·v and Σ R·I·Rᵀ·ω + m·(r − c) × (v − v_c), each body's inertia its principal
+ *  moments in its own axes (for tests of conservation laws in 3D). */
+export function momenta(segments: readonly Segment[]): { linear: Point; angular: Point } {
+  let mass = 0;
+  const c: Point = [0, 0, 0];
+  const linear: Point = [0, 0, 0];
+  const read = segments.map(({ body, mass: m }) => {
+    const t = body.getWorldTransform();
+    const o = t.getOrigin();
+    const r = t.getRotation();
+    const v = body.getLinearVelocity();
+    const w = body.getAngularVelocity();
+    return {
+      m,
+      r: [o.x(), o.y(), o.z()] as Point,
+      q: [r.x(), r.y(), r.z(), r.w()] as Quat,
+      v: [v.x(), v.y(), v.z()] as Point,
+      w: [w.x(), w.y(), w.z()] as Point,
+    };
+  });
+  for (const { m, r, v } of read) {
+    mass += m;
+    for (let i = 0; i < 3; i++) {
+      c[i] = c[i]! + m * r[i]!;
+      linear[i] = linear[i]! + m * v[i]!;
+    }
+  }
+  const centre = c.map((x) => x / mass) as Point;
+  const velocity = linear.map((x) => x / mass) as Point;
+  const angular: Point = [0, 0, 0];
+  segments.forEach((segment, k) => {
+    const { m, r, q, v, w } = read[k]!;
+    // Spin: ω into the body's axes, times its principal moments, back to the world.
+    const local = rotate([-q[0], -q[1], -q[2], q[3]], w);
+    const spin = rotate(q, [segment.inertia[0] * local[0], segment.inertia[1] * local[1], segment.inertia[2] * local[2]]);
+    const d = [r[0] - centre[0], r[1] - centre[1], r[2] - centre[2]];
+    const u = [v[0] - velocity[0], v[1] - velocity[1], v[2] - velocity[2]];
+    angular[0] += spin[0] + m * (d[1]! * u[2]! - d[2]! * u[1]!);
+    angular[1] += spin[1] + m * (d[2]! * u[0]! - d[0]! * u[2]!);
+    angular[2] += spin[2] + m * (d[0]! * u[1]! - d[1]! * u[0]!);
+  });
+  return { linear, angular };
 }

@@ -1,12 +1,13 @@
 // One step's state read into a TraceSample (what fitness and diagnostics read): the root segment
 // ("pelvis"), the feet, the joint angles by the description's joint names. Reads only.
-import type { BodyDescription } from '../core/body.ts';
+import { axisNames, isSpatial, type BodyDescription } from '../core/body.ts';
 import type { JointAngles, SegmentTorques, TraceSample, Vec3 } from '../core/types.ts';
 import type { Joint, Segment, SegmentReader } from './body-builder.ts';
 import { originOf } from './body-state.ts';
 import { emptyFootContact, type FootContactReader } from './foot-contact.ts';
 import type { Ground } from './ground.ts';
 import { rotateInto, wrapAngle, type Point } from './rotation.ts';
+import { readAngles } from './spatial-joints.ts';
 
 const AXES = [0, 1, 2] as const;
 
@@ -27,6 +28,9 @@ export class TraceSampler {
   /** The trace's joint angle names: the joints', then the rigid joints' (always 0). */
   private readonly angleNames: string[];
   private readonly rigidJoints: readonly string[];
+  /** A spatial body's joints with axes (their angles by axis name), and scratch for one joint's. */
+  private readonly spatial: boolean;
+  private readonly axisAngles = [0, 0, 0];
 
   constructor(
     description: BodyDescription,
@@ -40,8 +44,13 @@ export class TraceSampler {
     /** Every segment, in the description's order (for the trace's poses). */
     private readonly allSegments: readonly Segment[] = [],
   ) {
-    this.rigidJoints = description.rigidJoints;
-    this.angleNames = [...joints.map((j) => j.description.name), ...description.rigidJoints];
+    this.spatial = isSpatial(description);
+    // A spatial body's fixed joints are reported with its rigid ones (0): their angle has no axis.
+    const fixed = joints.filter((j) => j.spatial === null).map((j) => j.description.name);
+    this.rigidJoints = this.spatial ? [...fixed, ...description.rigidJoints] : description.rigidJoints;
+    this.angleNames = this.spatial
+      ? [...joints.flatMap((j) => (j.spatial ? axisNames(j.description) : [])), ...this.rigidJoints]
+      : [...joints.map((j) => j.description.name), ...description.rigidJoints];
   }
 
   /** Fills `out` with the state now at time t (reuses its arrays: no allocation). */
@@ -58,8 +67,10 @@ export class TraceSampler {
     out.pelvisPitch = this.reader.pitch(heap, this.root);
     // The description's joint names (the thesis's: JointAngles); a rigid joint stays at 0.
     const angles = out.joints as unknown as Record<string, number>;
-    for (const joint of this.joints)
-      angles[joint.description.name] = wrapAngle(this.reader.pitch(heap, joint.child) - this.reader.pitch(heap, joint.parent));
+    if (this.spatial) this.sampleAxes(heap, angles);
+    else
+      for (const joint of this.joints)
+        angles[joint.description.name] = wrapAngle(this.reader.pitch(heap, joint.child) - this.reader.pitch(heap, joint.parent));
     for (const name of this.rigidJoints) angles[name] = 0;
     if (out.segments) this.sampleSegments(heap, out.segments);
     if (out.leftAnklePosition) this.readAnkle(heap, this.feet[0], out.leftAnklePosition);
@@ -71,12 +82,27 @@ export class TraceSampler {
     }
   }
 
-  /** Each segment's centre of mass and pitch into `out`. */
+  /** A spatial body's every joint axis's angle, by its name. */
+  private sampleAxes(heap: Float32Array, angles: Record<string, number>): void {
+    const read = this.axisAngles;
+    for (const joint of this.joints) {
+      const spatial = joint.spatial;
+      if (!spatial) continue;
+      readAngles(spatial, this.reader.rotation(heap, joint.parent), this.reader.rotation(heap, joint.child), read);
+      for (let i = 0; i < spatial.names.length; i++) angles[spatial.names[i]!] = read[i]!;
+    }
+  }
+
+  /** Each segment's centre of mass and pitch into `out` (a spatial body's rotation too). */
   private sampleSegments(heap: Float32Array, out: NonNullable<TraceSample['segments']>): void {
     for (const segment of this.allSegments) {
       const entry = out[segment.name]!;
       for (const axis of AXES) entry.position[axis] = originOf(heap, segment.state, axis);
       entry.pitch = this.reader.pitch(heap, segment);
+      if (entry.rotation) {
+        const q = this.reader.rotation(heap, segment);
+        for (let c = 0; c < 4; c++) entry.rotation[c] = q[c]!;
+      }
     }
   }
 
@@ -105,7 +131,14 @@ export class TraceSampler {
       sample.rightContact = emptyFootContact();
     }
     if (withSegments) {
-      sample.segments = Object.fromEntries(this.allSegments.map((s) => [s.name, { position: [0, 0, 0] as Vec3, pitch: 0 }]));
+      sample.segments = Object.fromEntries(
+        this.allSegments.map((s) => [
+          s.name,
+          this.spatial
+            ? { position: [0, 0, 0] as Vec3, pitch: 0, rotation: [0, 0, 0, 1] as [number, number, number, number] }
+            : { position: [0, 0, 0] as Vec3, pitch: 0 },
+        ]),
+      );
       sample.leftAnklePosition = [0, 0, 0];
       sample.rightAnklePosition = [0, 0, 0];
     }

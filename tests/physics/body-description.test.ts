@@ -131,15 +131,54 @@ describe('a body description', () => {
   it('names the joint it cannot build', () => {
     const thesis = thesisHumanoid(FREE);
     const hip = thesis.joints[0]!;
-    const ball: BodyDescription = {
+    const threeAxes: BodyDescription = {
       ...thesis,
       joints: [
         { ...hip, axes: [hip.axes[0]!, { ...hip.axes[0]!, axis: [0, 0, 1] }, { ...hip.axes[0]!, axis: [0, 1, 0] }] },
         ...thesis.joints.slice(1),
       ],
     };
-    expect(() => new HumanoidWorld(ammo, { ...FREE, body: ball })).toThrow(/joint 'leftHip' has 3 axes/);
-    const tilted: BodyDescription = { ...thesis, joints: [{ ...hip, axes: [{ ...hip.axes[0]!, axis: [0, 0, 1] }] }] };
-    expect(() => new HumanoidWorld(ammo, { ...FREE, body: tilted })).toThrow(/hinge 'leftHip' turns about \[0, 0, 1\]/);
+    expect(() => new HumanoidWorld(ammo, { ...FREE, body: threeAxes })).toThrow(/joint 'leftHip' is a hinge with 3 axes/);
+    const limits = { low: -0.5, high: 0.5 };
+    const ball = (axes: [number, number, number][]): BodyDescription => ({
+      ...thesis,
+      joints: [
+        { ...hip, kind: 'ball', axes: axes.map((axis, i) => ({ name: `a${i}`, axis, limits, actuator: null })) },
+        ...thesis.joints.slice(1),
+      ],
+    });
+    expect(
+      () =>
+        new HumanoidWorld(ammo, {
+          ...FREE,
+          body: ball([
+            [-1, 0, 0],
+            [0.6, 0, 0.8],
+            [0, 1, 0],
+          ]),
+        }),
+    ).toThrow(/joint 'leftHip' has axes 1 and 2 not orthogonal/);
+    expect(
+      () =>
+        new HumanoidWorld(ammo, {
+          ...FREE,
+          body: ball([
+            [-1, 0, 0],
+            [0, 0, 1],
+            [0, 0, 1],
+          ]),
+        }),
+    ).toThrow(/joint 'leftHip' has an axis 3 that is not ±\(axis 1 × axis 2\)/);
+    expect(
+      () =>
+        new HumanoidWorld(ammo, {
+          ...FREE,
+          body: ball([
+            [-1, 0, 0],
+            [0, 0, 2],
+            [0, 1, 0],
+          ]),
+        }),
+    ).toThrow(/joint 'leftHip' axis 2 \[0, 0, 2\] is not a unit vector/);
   });
 });
