@@ -373,7 +373,8 @@ const GYROSCOPIC_FORCE = 2;
  *  part in a few whatever the step (docs/MODEL.md §2.6). A planar body spins about a principal
  *  axis, where the term is 0, and keeps Bullet's default. */
 export function enableGyroscopicForce(segments: readonly Segment[]): void {
-  for (const segment of segments) segment.body.setFlags(GYROSCOPIC_FORCE);
+  // Bullet computes it from the inverse inertia's reciprocal: a locked body's would be NaN.
+  for (const segment of segments) if (!segment.rotationLocked) segment.body.setFlags(GYROSCOPIC_FORCE);
 }
 
 function sameAxis(a: Vec3, b: Vec3): boolean {

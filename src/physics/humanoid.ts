@@ -30,6 +30,7 @@ import * as momentum from './momentum.ts';
 import { conjugate, rotate, type Point } from './rotation.ts';
 import { TraceSampler, type SampledFoot } from './trace-sampler.ts';
 import { addTorque as addSpatialTorque } from './spatial-joints.ts';
+import { SpatialLimits } from './spatial-limits.ts';
 
 type Ammo = AmmoModule;
 type RigidBody = InstanceType<Ammo['btRigidBody']>;
@@ -107,6 +108,8 @@ export class HumanoidWorld {
   private readonly spatialJoints: Joint[] = [];
   private readonly spatialTorques: Float64Array;
   private readonly jointLimits: JointLimits;
+  /** A spatial body's limits, armed before every (sub)step; null for a planar body. */
+  private readonly spatialLimits: SpatialLimits | null = null;
   private readonly terrain: Ground;
   private readonly sampler: TraceSampler;
   private readonly reader = new SegmentReader();
@@ -173,6 +176,14 @@ export class HumanoidWorld {
     this.joints = buildJoints(this.context, this.layout, this.segments, this.channels);
     for (const joint of this.joints) if (joint.spatial?.channels.some((c) => c >= 0)) this.spatialJoints.push(joint);
     this.jointLimits = new JointLimits(this.joints, options.limits, options.dt, this.reader);
+    if (spatial)
+      this.spatialLimits = new SpatialLimits(
+        ammo,
+        this.joints,
+        this.reader,
+        [owner.own(new A.btVector3(0, 0, 0)), owner.own(new A.btVector3(0, 0, 0))],
+        (joint, axis) => this.startAxisInertia(joint, axis),
+      );
     if (shared) this.translate(shared.offset);
     this.sampler = new TraceSampler(
       description,
@@ -193,6 +204,21 @@ export class HumanoidWorld {
       rightFootHeight: start.rightFoot[1],
       pelvisStartZ: start.pelvis[2],
     };
+  }
+
+  /** The child's moment of inertia about a joint's axis through the joint at the start pose,
+   *  kg·m²: its own about its centre (its principal moments turned into the world) plus m·r². */
+  private startAxisInertia(joint: Joint, axis: number): number {
+    const a = joint.description.axes[axis]!.axis;
+    const child = this.layout.segments[this.segments.indexOf(joint.child)]!;
+    const local = rotate(conjugate(child.rotation), [a[0], a[1], a[2]]);
+    const own = child.inertia[0] * local[0] ** 2 + child.inertia[1] * local[1] ** 2 + child.inertia[2] * local[2] ** 2;
+    const origin = child.description.origin;
+    const anchor = joint.description.anchor;
+    const d = [0, 1, 2].map((i) => child.position[i]! - origin[i]! - anchor[i]!);
+    const along = d[0]! * a[0] + d[1]! * a[1] + d[2]! * a[2];
+    const squared = d[0]! ** 2 + d[1]! ** 2 + d[2]! ** 2 - along * along;
+    return own + child.mass * squared;
   }
 
   /** Which segments the actuators turn: each joint's child by its channel, and in joint mode each
@@ -272,6 +298,7 @@ export class HumanoidWorld {
   beforeSubstep(k: number, subDt: number): void {
     this.applyActuatorTorques(subDt);
     this.jointLimits.beforeSubstep(k, subDt, this.ammo.HEAPF32, this.elapsed, this.channelValues);
+    this.spatialLimits?.beforeSubstep(this.ammo.HEAPF32, this.elapsed, subDt, this.channelValues);
   }
 
   /** After the world stepped substep k of `substeps` of `subDt` s: the clock, the state's version,
@@ -435,8 +462,9 @@ export class HumanoidWorld {
     return momentum.pitchAngularMomentum(this.segments);
   }
 
-  /** Linear momentum, kg·m/s, and angular momentum about the centre of mass, kg·m²/s, in 3D. */
-  momenta(): { linear: Point; angular: Point } {
+  /** Linear momentum, kg·m/s, and angular momentum about the centre of mass, kg·m²/s, in 3D, and
+   *  the latter's scale (momentum.ts momenta). */
+  momenta(): { linear: Point; angular: Point; angularScale: number } {
     return momentum.momenta(this.segments);
   }
 

@@ -64,8 +64,9 @@ export function setRigidPitchRate(segments: readonly Segment[], rate: number, sc
 
 /** The whole body's linear momentum, kg·m/s, and its angular momentum about its centre of mass,
  *  kg·m²/s, in 3D: Σ m·v and Σ R·I·Rᵀ·ω + m·(r − c) × (v − v_c), each body's inertia its principal
- *  moments in its own axes (for tests of conservation laws in 3D). */
-export function momenta(segments: readonly Segment[]): { linear: Point; angular: Point } {
+ *  moments in its own axes (for tests of conservation laws in 3D); and the scale of the latter,
+ *  Σ |each body's own part of it|. */
+export function momenta(segments: readonly Segment[]): { linear: Point; angular: Point; angularScale: number } {
   let mass = 0;
   const c: Point = [0, 0, 0];
   const linear: Point = [0, 0, 0];
@@ -93,6 +94,7 @@ export function momenta(segments: readonly Segment[]): { linear: Point; angular:
   const centre = c.map((x) => x / mass) as Point;
   const velocity = linear.map((x) => x / mass) as Point;
   const angular: Point = [0, 0, 0];
+  let angularScale = 0;
   segments.forEach((segment, k) => {
     const { m, r, q, v, w } = read[k]!;
     // Spin: ω into the body's axes, times its principal moments, back to the world.
@@ -100,9 +102,13 @@ export function momenta(segments: readonly Segment[]): { linear: Point; angular:
     const spin = rotate(q, [segment.inertia[0] * local[0], segment.inertia[1] * local[1], segment.inertia[2] * local[2]]);
     const d = [r[0] - centre[0], r[1] - centre[1], r[2] - centre[2]];
     const u = [v[0] - velocity[0], v[1] - velocity[1], v[2] - velocity[2]];
-    angular[0] += spin[0] + m * (d[1]! * u[2]! - d[2]! * u[1]!);
-    angular[1] += spin[1] + m * (d[2]! * u[0]! - d[0]! * u[2]!);
-    angular[2] += spin[2] + m * (d[0]! * u[1]! - d[1]! * u[0]!);
+    const own = [
+      spin[0] + m * (d[1]! * u[2]! - d[2]! * u[1]!),
+      spin[1] + m * (d[2]! * u[0]! - d[0]! * u[2]!),
+      spin[2] + m * (d[0]! * u[1]! - d[1]! * u[0]!),
+    ] as const;
+    for (let i = 0; i < 3; i++) angular[i] = angular[i]! + own[i]!;
+    angularScale += Math.hypot(...own);
   });
-  return { linear, angular };
+  return { linear, angular, angularScale };
 }
