@@ -3,7 +3,8 @@
 // single-thread evaluations/s and µs per physics step per type at its default step, in the thread's CPU time,
 // beside a bare ammo.js loop of the same world (bare · project · bare in each repeat), driven by
 // sines and by the evaluations' own torques, the cost of reading the contact manifolds, the saving
-// of arming the limits only near them, the worst joint-limit overrun, the cost of building and
+// of arming the limits only near them, the person body in 3D beside the planar one (simulated
+// seconds per CPU second, both held by a PD), the worst joint-limit overrun, the cost of building and
 // freeing one world, evaluations/s with 1 worker and with all workers with the parallel efficiency,
 // and the wall time of a thesis-sized run.
 import { FALL_HEIGHT_FRACTION, JOINT_LIMITS } from '../core/constants.ts';
@@ -12,6 +13,8 @@ import { Random } from '../core/random.ts';
 import { type SimulationSettings, stepsPerRun } from '../core/settings.ts';
 import type { BodyDescription } from '../core/body.ts';
 import { ownBody, settingsForType } from '../core/individual-types.ts';
+import { personBody, personBody3d } from '../core/bodies.ts';
+import { createHoldPoseController, personHoldGains } from '../core/controllers/hold-pose.ts';
 import type { IndividualType } from '../core/types.ts';
 import { INDIVIDUAL_TYPES } from '../core/types.ts';
 import { loadAmmoNode } from '../physics/ammo-node.ts';
@@ -264,6 +267,55 @@ runMain('bench', async () => {
       `anatomical knee ${kneeOverrun.toFixed(3)} rad; ankles rigid (one body)`,
   );
 
+  // The person body in 3D against type 8's planar one (issue 32's speed): each held at its start
+  // pose by the same PD for a 4 s run at type 8's step, standing and then toppling onto the ground.
+  const holdRun = (body: BodyDescription, settings: SimulationSettings): void => {
+    const world = new HumanoidWorld(ammo, { ...settings, body });
+    try {
+      const controller = createHoldPoseController(body, personHoldGains, settings.dt);
+      const sample = world.emptySample();
+      world.sample(sample, 0);
+      const steps = stepsPerRun(settings);
+      for (let k = 0; k < steps; k++) {
+        world.applyTorques(controller.torquesAt(k * settings.dt, sample));
+        world.step();
+        world.sample(sample, (k + 1) * settings.dt);
+      }
+    } finally {
+      world.destroy();
+    }
+  };
+  const personSettings = settingsForType(8);
+  const bodies3d = { planar: personBody(), spatial: personBody3d() };
+  const holdMs = { planar: [] as number[], spatial: [] as number[] };
+  const spatialRatios: number[] = [];
+  holdRun(bodies3d.spatial, personSettings);
+  for (let r = 0; r < repeats; r++) {
+    // planar · 3D · planar, as the bare loops around the project's.
+    const batch = (which: 'planar' | 'spatial') =>
+      timed(() => {
+        for (let i = 0; i < perRepeat; i++) holdRun(bodies3d[which], personSettings);
+      }).ms / perRepeat;
+    const before = batch('planar');
+    const spatialMs = batch('spatial');
+    const after = batch('planar');
+    holdMs.planar.push(before, after);
+    holdMs.spatial.push(spatialMs);
+    spatialRatios.push((before + after) / 2 / spatialMs);
+  }
+  const simulatedPerCpu = (ms: number) => personSettings.seconds / (ms / 1000);
+  const hold3d = {
+    dt: personSettings.dt,
+    planarSimulatedPerCpuSecond: simulatedPerCpu(median(holdMs.planar)),
+    spatialSimulatedPerCpuSecond: simulatedPerCpu(median(holdMs.spatial)),
+    ratioToPlanar: median(spatialRatios),
+  };
+  log(
+    `person body held by a PD at dt 1/${Math.round(1 / personSettings.dt)} s: planar ${hold3d.planarSimulatedPerCpuSecond.toFixed(0)} simulated s per CPU s, ` +
+      `3D ${hold3d.spatialSimulatedPerCpuSecond.toFixed(0)}; ratio 3D to planar ${hold3d.ratioToPlanar.toFixed(2)} ` +
+      `(repeats ${Math.min(...spatialRatios).toFixed(2)}–${Math.max(...spatialRatios).toFixed(2)})`,
+  );
+
   const worldTimes: number[] = [];
   for (let r = 0; r < repeats; r++) {
     const start = performance.now();
@@ -311,6 +363,7 @@ runMain('bench', async () => {
         repeats,
         clock: clock.name,
         single,
+        hold3d,
         contact,
         limitModes,
         limits: { hipOverrun, hipOverrunFallen, kneeOverrun },
