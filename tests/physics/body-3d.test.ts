@@ -3,7 +3,7 @@
 // every axis, and the body dropped on the ground with its joints held stands or falls cleanly.
 import { beforeAll, describe, expect, it } from 'vitest';
 import { axisNames, type BodyDescription } from '../../src/core/body.ts';
-import { personBody3d } from '../../src/core/bodies.ts';
+import { personBody, personBody3d } from '../../src/core/bodies.ts';
 import { PERSON, PERSON_3D } from '../../src/core/constants.ts';
 import { createHoldPoseController, personHoldGains } from '../../src/core/controllers/hold-pose.ts';
 import { settingsForType } from '../../src/core/individual-types.ts';
@@ -190,6 +190,63 @@ describe('the person body in 3D', () => {
       }
     } finally {
       world.destroy();
+    }
+  });
+
+  it('driven in the sagittal plane alone, in the air, moves as the planar person body does', () => {
+    /** Measured over 1 s: the pelvis 2·10⁻⁴ m apart, the hips and knees 2·10⁻³ rad, the ankles 0.014
+     *  rad (their limits held another way), 4·10⁻⁵ m sideways (the solver's order breaks the
+     *  symmetry). On the ground the two depart within 0.25 s (2.8 cm, the extra axes held by a PD):
+     *  a foot in 3D rolls and slides sideways at its contacts, which the plane forbids. */
+    const air = { ...SETTINGS, ground: false, gravity: 0 };
+    const planar = new HumanoidWorld(ammo, { ...air, body: personBody() });
+    const spatial = new HumanoidWorld(ammo, { ...air, body: BODY });
+    try {
+      const a = planar.emptySample();
+      const b = spatial.emptySample();
+      const torques3d = zeroTorques();
+      let apart = 0;
+      let angles = 0;
+      let sideways = 0;
+      for (let k = 0; k < Math.round(1 / SETTINGS.dt); k++) {
+        const t = k * SETTINGS.dt;
+        const hip = 40 * Math.sin(4 * t);
+        const knee = -30 * (1 - Math.cos(4 * t));
+        const ankle = 5 * Math.sin(6 * t);
+        planar.applyTorques({
+          leftThigh: hip,
+          rightThigh: hip,
+          leftShin: knee,
+          rightShin: knee,
+          leftFoot: ankle,
+          rightFoot: ankle,
+        });
+        for (const side of ['left', 'right']) {
+          torques3d[`${side}HipFlexion`] = hip;
+          torques3d[`${side}Knee`] = knee;
+          torques3d[`${side}AnkleFlexion`] = ankle;
+        }
+        spatial.applyTorques(torques3d);
+        planar.step();
+        spatial.step();
+        planar.sample(a, t);
+        spatial.sample(b, t);
+        const j = b.joints as unknown as Record<string, number>;
+        apart = Math.max(apart, Math.hypot(a.pelvis[1] - b.pelvis[1], a.pelvis[2] - b.pelvis[2]));
+        angles = Math.max(
+          angles,
+          Math.abs(a.joints.leftHip - j.leftHipFlexion!),
+          Math.abs(a.joints.rightKnee - j.rightKnee!),
+          Math.abs(a.joints.leftAnkle - j.leftAnkleFlexion!),
+        );
+        sideways = Math.max(sideways, Math.abs(b.pelvis[0]));
+      }
+      expect(apart).toBeLessThan(2e-3);
+      expect(angles).toBeLessThan(0.02);
+      expect(sideways).toBeLessThan(1e-3);
+    } finally {
+      planar.destroy();
+      spatial.destroy();
     }
   });
 });
