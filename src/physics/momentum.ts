@@ -4,6 +4,7 @@
 import { PITCH_AXIS } from '../core/body.ts';
 import type { AmmoModule } from './ammo.ts';
 import type { Segment } from './body-builder.ts';
+import { hypot3 } from '../core/math.ts';
 import { rotate, type Point, type Quat } from './rotation.ts';
 
 type Vector = InstanceType<AmmoModule['btVector3']>;
@@ -108,7 +109,7 @@ export function momenta(segments: readonly Segment[]): { linear: Point; angular:
       spin[2] + m * (d[0]! * u[1]! - d[1]! * u[0]!),
     ] as const;
     for (let i = 0; i < 3; i++) angular[i] = angular[i]! + own[i]!;
-    angularScale += Math.hypot(...own);
+    angularScale += hypot3(own[0], own[1], own[2]);
   });
   return { linear, angular, angularScale };
 }
