@@ -105,8 +105,9 @@ export class HumanoidWorld {
   private readonly driven: DrivenSegment[];
   /** A spatial body's actuated joints (isSpatial), and each segment's torque for the coming
    *  (sub)step as a world vector, N·m (x, y, z per segment, in pose order). */
-  private readonly spatialJoints: Joint[] = [];
+  private readonly spatialJoints: { joint: Joint; child: number; parent: number }[] = [];
   private readonly spatialTorques: Float64Array;
+  private readonly spatialTorque: Point = [0, 0, 0];
   private readonly jointLimits: JointLimits;
   /** A spatial body's limits, armed before every (sub)step; null for a planar body. */
   private readonly spatialLimits: SpatialLimits | null = null;
@@ -174,7 +175,12 @@ export class HumanoidWorld {
     if (options.readContacts && !shared) this.contacts = this.contactReader();
 
     this.joints = buildJoints(this.context, this.layout, this.segments, this.channels);
-    for (const joint of this.joints) if (joint.spatial?.channels.some((c) => c >= 0)) this.spatialJoints.push(joint);
+    for (const joint of this.joints)
+      if (joint.spatial?.channels.some((c) => c >= 0)) {
+        // Where each end's torque goes in spatialTorques; a locked parent takes none.
+        const parent = joint.parent.rotationLocked ? -1 : 3 * this.segments.indexOf(joint.parent);
+        this.spatialJoints.push({ joint, child: 3 * this.segments.indexOf(joint.child), parent });
+      }
     this.jointLimits = new JointLimits(this.joints, options.limits, options.dt, this.reader);
     if (spatial)
       this.spatialLimits = new SpatialLimits(
@@ -347,20 +353,16 @@ export class HumanoidWorld {
     const out = this.spatialTorques;
     out.fill(0);
     const jointMode = this.options.torqueMode === 'joint';
-    const vector: Point = [0, 0, 0];
-    for (const joint of this.spatialJoints) {
+    const vector = this.spatialTorque;
+    for (const { joint, child, parent } of this.spatialJoints) {
       vector[0] = 0;
       vector[1] = 0;
       vector[2] = 0;
       const parentRotation = this.reader.rotation(heap, joint.parent);
       const childRotation = this.reader.rotation(heap, joint.child);
       addSpatialTorque(joint.spatial!, parentRotation, childRotation, this.channelValues, vector);
-      const c = 3 * this.segments.indexOf(joint.child);
-      for (let i = 0; i < 3; i++) out[c + i]! += vector[i]!;
-      if (jointMode && !joint.parent.rotationLocked) {
-        const p = 3 * this.segments.indexOf(joint.parent);
-        for (let i = 0; i < 3; i++) out[p + i]! -= vector[i]!;
-      }
+      for (let i = 0; i < 3; i++) out[child + i]! += vector[i]!;
+      if (jointMode && parent >= 0) for (let i = 0; i < 3; i++) out[parent + i]! -= vector[i]!;
     }
     const impulse = this.options.actuation === 'impulse';
     for (let s = 0; s < this.segments.length; s++) {

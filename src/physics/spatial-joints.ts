@@ -4,7 +4,7 @@
 // axis's angle read from the bodies' rotations, and each axis's torque as a world vector.
 import type { AngleLimits, JointDescription } from '../core/body.ts';
 import { atan2 } from '../core/math.ts';
-import { type Point, type Quat, conjugate, multiply, rotateInto } from './rotation.ts';
+import { type Point, type Quat, rotateInto } from './rotation.ts';
 
 /** A joint of a spatial body as built: its frame in each body, and per axis the torque channel
  *  (−1: passive) and the trace's angle name. */
@@ -118,6 +118,8 @@ function scaled(v: Point, s: number): Point {
 /** Scratch for the readings (one thread). */
 const frameA: Quat = [0, 0, 0, 1];
 const frameB: Quat = [0, 0, 0, 1];
+const relative: Quat = [0, 0, 0, 1];
+const inverseA: Quat = [0, 0, 0, 1];
 
 function composeInto(a: Quat, b: Quat, out: Quat): Quat {
   const [ax, ay, az, aw] = a;
@@ -135,7 +137,11 @@ export function readAngles(joint: SpatialJoint, parent: Quat, child: Quat, out: 
   composeInto(parent, joint.parentFrame, frameA);
   composeInto(child, joint.childFrame, frameB);
   // The relative rotation M = A⁻¹·B.
-  const [x, y, z, w] = multiply(conjugate(frameA), frameB);
+  inverseA[0] = -frameA[0];
+  inverseA[1] = -frameA[1];
+  inverseA[2] = -frameA[2];
+  inverseA[3] = frameA[3];
+  const [x, y, z, w] = composeInto(inverseA, frameB, relative);
   if (joint.kind === 'hinge') {
     const angle = 2 * atan2(z, w);
     out[0] = angle > Math.PI ? angle - 2 * Math.PI : angle < -Math.PI ? angle + 2 * Math.PI : angle;
