@@ -37,6 +37,9 @@ export class SpatialLimits {
   private readonly hinges: { joint: Joint; inertia: number; last: number }[] = [];
   private readonly angles = [0, 0, 0];
   private readonly bullet = [0, 0, 0];
+  /** The limits as armed for the coming step, per Bullet axis. */
+  private readonly armedLow = [0, 0, 0];
+  private readonly armedHigh = [0, 0, 0];
   private readonly low: Vector;
   private readonly high: Vector;
   private readonly stopErp: number;
@@ -108,8 +111,12 @@ export class SpatialLimits {
     b[0] = spatial.kind === 'ball' ? spatial.thirdSign * this.angles[2]! : 0;
     b[1] = this.angles[1]!;
     b[2] = this.angles[0]!;
-    const low = [lower[0], lower[1], lower[2]];
-    const high = [upper[0], upper[1], upper[2]];
+    const low = this.armedLow;
+    const high = this.armedHigh;
+    for (let i = 0; i < 3; i++) {
+      low[i] = lower[i]!;
+      high[i] = upper[i]!;
+    }
     for (let axis = 0; axis < 3; axis++) {
       const lo = lower[axis]!;
       const hi = upper[axis]!;
