@@ -1,0 +1,45 @@
+// The first standing controller of the 3D person body (src/core/controllers/stand-3d.ts): how long
+// it stands on level ground at 1/240 s, the step it needs (docs/MODEL.md §2.6).
+import { beforeAll, describe, expect, it } from 'vitest';
+import { personBody3d } from '../../src/core/bodies.ts';
+import { createStand3dController } from '../../src/core/controllers/stand-3d.ts';
+import { settingsForType } from '../../src/core/individual-types.ts';
+import type { AmmoModule } from '../../src/physics/ammo.ts';
+import { HumanoidWorld } from '../../src/physics/humanoid.ts';
+import { ammoPromise } from './ammo.ts';
+
+let ammo: AmmoModule;
+beforeAll(async () => {
+  ammo = await ammoPromise;
+});
+
+/** Seconds until the pelvis is below 0.8 of its start height (Infinity if not within `seconds`). */
+function standingTime(dt: number, seconds: number): number {
+  const body = personBody3d();
+  const settings = settingsForType(8, { dt });
+  const world = new HumanoidWorld(ammo, { ...settings, body });
+  try {
+    const controller = createStand3dController(body, dt);
+    const sample = world.emptySample(true);
+    world.sample(sample, 0);
+    const standing = sample.pelvisHeight;
+    for (let k = 0; k < Math.round(seconds / dt); k++) {
+      world.applyTorques(controller.torquesAt(k * dt, sample));
+      world.step();
+      world.sample(sample, (k + 1) * dt);
+      if (!(sample.pelvisHeight > 0.8 * standing)) return (k + 1) * dt;
+    }
+    return Number.POSITIVE_INFINITY;
+  } finally {
+    world.destroy();
+  }
+}
+
+describe('the 3D person standing', () => {
+  it('stands at 1/240 s for seconds, and at 1/120 s falls within one', () => {
+    // Measured: 11.2 s, then it topples sideways (its capsule feet roll); at 1/120 s 0.74 s, the
+    // stiff ankles' explicit PD kicking the light feet.
+    expect(standingTime(1 / 240, 12)).toBeGreaterThan(6);
+    expect(standingTime(1 / 120, 2)).toBeLessThan(1.5);
+  });
+});
