@@ -492,7 +492,7 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
   'walk-person-smooth': {
     name: 'walk-person-smooth',
     description:
-      "walk-person with smooth joints: every PD on the state at the step's end, its targets (kept 0.1 rad inside the knees' and ankles' ranges) through the 40 ms lag (jointPd 'stable'), and the smoothness term (s = 1) beside the effort term.",
+      "walk-person with smooth joints: every PD on the state at the step's end, its targets (kept 0.1 rad inside the knees' and ankles' ranges) through the 40 ms lag (jointPd 'stable'); the smoothness term (s = 1) and the joint-limit term (l = 5) beside the effort term.",
     types: [8],
     seeds: [1, 2, 3],
     optimizer: 'cmaes',
@@ -506,6 +506,7 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
       effortWeight: 1,
       jointPd: 'stable',
       smoothnessWeight: 1,
+      limitWeight: 5,
     }),
     evaluations: 4_800,
   },

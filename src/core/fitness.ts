@@ -206,14 +206,22 @@ export function evaluationFitness(
   diagnostics: GaitDiagnostics,
   settings: Pick<
     SimulationSettings,
-    'seconds' | 'stopAtFall' | 'gaitReward' | 'slipWeight' | 'alternationWeight' | 'effortWeight' | 'smoothnessWeight'
+    | 'seconds'
+    | 'stopAtFall'
+    | 'gaitReward'
+    | 'slipWeight'
+    | 'alternationWeight'
+    | 'effortWeight'
+    | 'smoothnessWeight'
+    | 'limitWeight'
   >,
 ): number {
   const gait = settings.gaitReward ? gaitTerm(diagnostics, settings.seconds, settings.slipWeight, settings.alternationWeight) : 1;
   const effort = settings.effortWeight > 0 ? effortTerm(diagnostics.costOfTransport ?? 0, settings.effortWeight) : 1;
   const smoothness =
     settings.smoothnessWeight > 0 ? smoothnessTerm(diagnostics.relativeTorqueRate ?? 0, settings.smoothnessWeight) : 1;
-  return thesisFitness * (settings.stopAtFall ? survived : 1) * gait * effort * smoothness;
+  const limits = settings.limitWeight > 0 ? exp(-settings.limitWeight * (diagnostics.timeAtJointLimit ?? 0)) : 1;
+  return thesisFitness * (settings.stopAtFall ? survived : 1) * gait * effort * smoothness * limits;
 }
 
 /** The smoothness term (beyond the thesis, docs/MODEL.md §6): exp(−s · R), R the joints' RMS rate

@@ -25,6 +25,7 @@ import {
   declared,
   EFFORT_WEIGHT_RANGE,
   SMOOTHNESS_WEIGHT_RANGE,
+  LIMIT_WEIGHT_RANGE,
   exactDecimal,
   MAX_DT,
   numberFromText,
@@ -325,5 +326,18 @@ export const SETTINGS = {
       placeholder: 'S',
     },
     { expects: `a number in ${SMOOTHNESS_WEIGHT_RANGE.min}..${SMOOTHNESS_WEIGHT_RANGE.max}`, ...SMOOTHNESS_WEIGHT_RANGE },
+  ),
+  // A joint on its end stop bears the body on what stops it (in a person, ligaments and bone);
+  // legged robots' searches charge it too (legged_gym's joint-limit penalty, Rudin et al. 2022).
+  limitWeight: numberSetting(
+    {
+      help: "the joint-limit term's weight l: F × exp(−l · the largest share of the time any joint spends on a limit)",
+      label: 'joint-limit weight',
+      newRun: 0,
+      flag: 'limit-weight',
+      linkKey: 'lw',
+      placeholder: 'L',
+    },
+    { expects: `a number in ${LIMIT_WEIGHT_RANGE.min}..${LIMIT_WEIGHT_RANGE.max}`, ...LIMIT_WEIGHT_RANGE },
   ),
 } as const;

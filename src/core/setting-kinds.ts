@@ -33,6 +33,8 @@ export const ALTERNATION_WEIGHT_RANGE = { min: 0, max: 10 } as const;
 export const EFFORT_WEIGHT_RANGE = { min: 0, max: 10 } as const;
 /** The smoothness term's weight a run may have (chosen: as the effort term's). */
 export const SMOOTHNESS_WEIGHT_RANGE = { min: 0, max: 10 } as const;
+/** The joint-limit term's weight a run may have (chosen: at 20 a tenth of the time on a limit costs a factor e²). */
+export const LIMIT_WEIGHT_RANGE = { min: 0, max: 20 } as const;
 /** The steepest slope a run may have, degrees (chosen: steeper than any walker here manages). */
 export const MAX_SLOPE_DEGREES = 30;
 /** The largest push force, N (chosen: ten times the body's weight). */

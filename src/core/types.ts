@@ -158,6 +158,9 @@ export interface GaitDiagnostics {
    *  channel, every step after the first), and that over m·g·leg length per second. */
   torqueRateRms?: number;
   relativeTorqueRate?: number;
+  /** With a joint-limit weight: the largest share of the steps any limited joint spent within
+   *  LIMIT_TOLERANCE of a limit (the gait lab's "time at a joint limit"). */
+  timeAtJointLimit?: number;
   /** First time the pelvis was below FALL_HEIGHT_FRACTION·h0, s; null if never. */
   fallTime: number | null;
   minPelvisHeight: number;

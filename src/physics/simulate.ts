@@ -4,6 +4,7 @@ import { ownBody } from '../core/individual-types.ts';
 import { FALL_HEIGHT_FRACTION, GRAVITY } from '../core/constants.ts';
 import { thesisHumanoid } from '../core/bodies.ts';
 import { GaitAccumulator } from '../core/diagnostics.ts';
+import { LIMIT_TOLERANCE } from '../core/gait-lab.ts';
 import { FitnessAccumulator, evaluationFitness, sampleIsFinite } from '../core/fitness.ts';
 import { createWalkerController } from '../core/genome.ts';
 import { type SimulationSettings, stepsPerRun } from '../core/settings.ts';
@@ -114,6 +115,8 @@ function simulateOnce(
     const work = settings.effortWeight > 0 ? new WorkMeter(body ?? thesisHumanoid(settings), sample) : null;
     // With a smoothness weight, the torques' change from step to step.
     const torqueRate = settings.smoothnessWeight > 0 ? new TorqueRateMeter(dt) : null;
+    // With a joint-limit weight, the time each limited joint spends on a limit.
+    const limits = settings.limitWeight > 0 ? new LimitMeter(body ?? thesisHumanoid(settings)) : null;
     for (let step = 0; step < steps; step++) {
       // Torques are evaluated at the step's start, from the state then, and act over the step;
       // the sample is the state at its end.
@@ -127,6 +130,7 @@ function simulateOnce(
       copyTorques(channels, torques, sample.torques);
       work?.add(sample);
       torqueRate?.add(channels, sample.torques);
+      limits?.add(sample);
       const finite = sampleIsFinite(sample);
       fitness.add(sample, finite);
       gait.add(sample, finite);
@@ -145,6 +149,7 @@ function simulateOnce(
       diagnostics.positiveWork = work.total;
       diagnostics.costOfTransport = work.total / (world.totalMass * GRAVITY * Math.max(1, Math.abs(diagnostics.distance)));
     }
+    if (limits) diagnostics.timeAtJointLimit = limits.largestShare();
     if (torqueRate) {
       diagnostics.torqueRateRms = torqueRate.rms();
       diagnostics.relativeTorqueRate =
@@ -201,6 +206,35 @@ class TorqueRateMeter {
 
   rms(): number {
     return this.count > 0 ? Math.sqrt(this.sumOfSquares / this.count) : 0;
+  }
+}
+
+/** Per hinge with limits, the steps it spends within LIMIT_TOLERANCE of one (as the gait lab reads it). */
+class LimitMeter {
+  private readonly joints: { name: string; low: number; high: number }[];
+  private readonly atLimit: number[];
+  private steps = 0;
+
+  constructor(body: BodyDescription) {
+    this.joints = body.joints.flatMap((joint) => {
+      const limits = joint.axes.length === 1 ? joint.axes[0]!.limits : null;
+      return limits ? [{ name: joint.name, low: limits.low, high: limits.high }] : [];
+    });
+    this.atLimit = this.joints.map(() => 0);
+  }
+
+  add(sample: TraceSample): void {
+    const angles = sample.joints as unknown as Record<string, number>;
+    for (let i = 0; i < this.joints.length; i++) {
+      const { name, low, high } = this.joints[i]!;
+      const angle = angles[name]!;
+      if (angle <= low + LIMIT_TOLERANCE || angle >= high - LIMIT_TOLERANCE) this.atLimit[i]!++;
+    }
+    this.steps++;
+  }
+
+  largestShare(): number {
+    return this.steps > 0 ? Math.max(0, ...this.atLimit) / this.steps : 0;
   }
 }
 

@@ -221,6 +221,7 @@ describe('F beyond the thesis', () => {
       alternationWeight: 0,
       effortWeight: 0,
       smoothnessWeight: 0,
+      limitWeight: 0,
     };
     expect(evaluationFitness(0.5, 1, gait, settings)).toBeCloseTo(0.5 * Math.exp(-2.5), 14);
     // Without the gait term the weight does nothing.
@@ -248,6 +249,7 @@ describe('F beyond the thesis', () => {
       alternationWeight: 3,
       effortWeight: 0,
       smoothnessWeight: 0,
+      limitWeight: 0,
     };
     expect(evaluationFitness(0.5, 1, skipping, settings)).toBeCloseTo(0.5 * 0.512, 14);
   });
@@ -262,6 +264,7 @@ describe('F beyond the thesis', () => {
       alternationWeight: 0,
       effortWeight: 0,
       smoothnessWeight: 0,
+      limitWeight: 0,
     };
     expect(evaluationFitness(0.5, 0.25, gait, settings)).toBe(0.5);
     expect(evaluationFitness(0.5, 0.25, gait, { ...settings, stopAtFall: true })).toBe(0.125);
@@ -281,6 +284,7 @@ describe('F beyond the thesis', () => {
       alternationWeight: 0,
       effortWeight: 2,
       smoothnessWeight: 0,
+      limitWeight: 0,
     };
     expect(evaluationFitness(0.5, 1, walk, settings)).toBeCloseTo(0.5 * Math.exp(-0.6), 14);
     expect(evaluationFitness(0.5, 1, walk, { ...settings, effortWeight: 0 })).toBe(0.5);
@@ -290,12 +294,36 @@ describe('F beyond the thesis', () => {
     expect(smoothnessTerm(0, 3)).toBe(1);
     expect(smoothnessTerm(0.5, 2)).toBeCloseTo(Math.exp(-1), 14);
     const walk = { ...diagnostics(6, 0, 8), costOfTransport: 0.3, relativeTorqueRate: 0.8 };
-    const settings = { seconds: 10, stopAtFall: false, gaitReward: false, slipWeight: 1, alternationWeight: 0, effortWeight: 0 };
+    const settings = {
+      seconds: 10,
+      stopAtFall: false,
+      gaitReward: false,
+      slipWeight: 1,
+      alternationWeight: 0,
+      effortWeight: 0,
+      limitWeight: 0,
+    };
     expect(evaluationFitness(0.5, 1, walk, { ...settings, smoothnessWeight: 0.5 })).toBeCloseTo(0.5 * Math.exp(-0.4), 14);
     expect(evaluationFitness(0.5, 1, walk, { ...settings, smoothnessWeight: 0 })).toBe(0.5);
     expect(evaluationFitness(0.5, 1, walk, { ...settings, effortWeight: 2, smoothnessWeight: 0.5 })).toBeCloseTo(
       0.5 * Math.exp(-0.6) * Math.exp(-0.4),
       14,
     );
+  });
+
+  it('joint-limit term: F × exp(−l · the largest share of the time on a limit), only with a weight', () => {
+    const walk = { ...diagnostics(6, 0, 8), timeAtJointLimit: 0.2 };
+    const settings = {
+      seconds: 10,
+      stopAtFall: false,
+      gaitReward: false,
+      slipWeight: 1,
+      alternationWeight: 0,
+      effortWeight: 0,
+      smoothnessWeight: 0,
+      limitWeight: 0,
+    };
+    expect(evaluationFitness(0.5, 1, walk, { ...settings, limitWeight: 5 })).toBeCloseTo(0.5 * Math.exp(-1), 14);
+    expect(evaluationFitness(0.5, 1, walk, { ...settings, limitWeight: 0 })).toBe(0.5);
   });
 });

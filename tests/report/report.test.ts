@@ -85,6 +85,7 @@ function runFile(
         contactForces: 'bullet',
         effortWeight: 0,
         smoothnessWeight: 0,
+        limitWeight: 0,
       },
       workers: 2,
     },
