@@ -492,7 +492,27 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
   'walk-person-smooth': {
     name: 'walk-person-smooth',
     description:
-      "walk-person with smooth joints: every PD on the state at the step's end, its targets (kept 0.1 rad inside the knees' and ankles' ranges) through the 40 ms lag (jointPd 'stable'); the smoothness term (s = 1) and the joint-limit term (l = 5) beside the effort term.",
+      "walk-person with smooth joints: every PD on the state at the step's end, its targets (kept 0.1 rad inside the knees' and ankles' ranges) through the 40 ms lag (jointPd 'stable'); the smoothness term (s = 1) beside the effort term.",
+    types: [8],
+    seeds: [1, 2, 3],
+    optimizer: 'cmaes',
+    optimizerSettings: {},
+    simulation: settingsForType(8, {
+      stopAtFall: true,
+      gaitReward: true,
+      seconds: 10,
+      alternationWeight: 4,
+      targetSpeed: 1,
+      effortWeight: 1,
+      jointPd: 'stable',
+      smoothnessWeight: 1,
+    }),
+    evaluations: 4_800,
+  },
+  'walk-person-smooth-limits': {
+    name: 'walk-person-smooth-limits',
+    description:
+      'walk-person-smooth with the joint-limit term (l = 5): its walkers rest their ankles on the dorsiflexion stop 19–42 % of the time.',
     types: [8],
     seeds: [1, 2, 3],
     optimizer: 'cmaes',
