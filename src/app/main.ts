@@ -5,6 +5,8 @@
 import './page.css';
 import { INDIVIDUAL_TYPES } from '../core/types.ts';
 import { createBrowserPool, poolSizeFrom } from './browser-pool.ts';
+import { GaitLabPanel } from './gait-lab-panel.ts';
+import { replaySettings } from '../physics/replay.ts';
 import { PageCharts } from './charts.ts';
 import { byId, element } from './controls.ts';
 import { EvolutionPanel } from './evolution-panel.ts';
@@ -119,6 +121,12 @@ const live = new LivePanel({
     if (walker.hasShown) walker.refresh();
   },
 });
+// The gait lab measures the walker on screen in a worker, with its contacts recorded.
+const gaitLabPanel = new GaitLabPanel({
+  simulate: (walk) =>
+    pool.simulate(walk.type, walk.genes, { ...replaySettings(walk.settings), contact: 'manifold' }, { trace: true }),
+  onScreen: () => (walker.hasWalker ? walker.screen.walk : null),
+});
 const walker: WalkerPanel = new WalkerPanel({
   pool,
   view,
@@ -129,7 +137,10 @@ const walker: WalkerPanel = new WalkerPanel({
   bestAvailable: (walk) => evolution.bestWalk() !== null && walk.type === evolution.activeType,
   shown: (screen) =>
     storage.savePage({ activeType: evolution.activeType, onScreen: screen.source !== 'best' ? screen.walk : null }),
-  gaitShown: () => status.schedule(),
+  gaitShown: () => {
+    status.schedule();
+    gaitLabPanel.walkerShown();
+  },
 });
 const chooser = new WalkChooser({ walker, evolution, notices, download });
 // The race (several walkers in one world) and the video recorder; a race and the population take turns.

@@ -1,8 +1,8 @@
 // npm run gait -- --from FILE.json [--json]
 // The gait lab (src/core/gait-lab.ts): a walker's 30 s replay judged as a biomechanist would, and
 // its hip, knee and ankle over the gait cycle against a published curve (src/core/gait-reference.ts).
-import { correlation, gaitLab, gaitLabInput, type CycleCurve } from '../core/gait-lab.ts';
-import { REFERENCE_CURVES, REFERENCE_SOURCE } from '../core/gait-reference.ts';
+import { gaitLab, gaitLabInput } from '../core/gait-lab.ts';
+import { REFERENCE_SOURCE, referenceCorrelations } from '../core/gait-reference.ts';
 import { bodyOf, INDIVIDUAL_TYPE_TABLE } from '../core/individual-types.ts';
 import { resolveSettings } from '../core/settings.ts';
 import { loadAmmoNode } from '../physics/ammo-node.ts';
@@ -30,12 +30,7 @@ runMain('gait', async () => {
   const { result } = replayWalker(ammo, walk.type, walk.genes, { ...settings, contact: 'manifold' }, { trace: true });
   const body = bodyOf(walk.type, settings);
   const report = gaitLab({ ...gaitLabInput(body, result.trace!, INDIVIDUAL_TYPE_TABLE[walk.type].torqueCaps), from });
-  const r = (curve: CycleCurve | null, reference: readonly number[]) => (curve ? correlation(curve, reference) : null);
-  const correlations = {
-    hip: r(report.curves.hip, REFERENCE_CURVES.hip.mean),
-    knee: r(report.curves.knee, REFERENCE_CURVES.knee.mean),
-    ankle: r(report.curves.ankle, REFERENCE_CURVES.ankle.mean),
-  };
+  const correlations = referenceCorrelations(report.curves);
   const fell = result.diagnostics.fallTime;
   if (args.json) {
     process.stdout.write(

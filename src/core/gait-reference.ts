@@ -7,6 +7,8 @@
 // project (Schwartz2008.json, "Free" speed, the sagittal component), which stores each
 // point as [mean − SD, mean + SD]; mean and SD here are their midpoint and half-difference.
 
+import { correlation, type GaitLabReport } from './gait-lab.ts';
+
 export interface ReferenceCurve {
   /** Degrees at 0, 2, …, 100 % of the gait cycle. */
   mean: readonly number[];
@@ -54,3 +56,18 @@ export const REFERENCE_CURVES: { readonly hip: ReferenceCurve; readonly knee: Re
     ],
   },
 };
+
+/** Pearson's r of each of a report's joint curves with the reference mean (null where the body has
+ *  no such joint). */
+export function referenceCorrelations(curves: GaitLabReport['curves']): {
+  hip: number | null;
+  knee: number | null;
+  ankle: number | null;
+} {
+  const r = (curve: readonly number[] | null, reference: ReferenceCurve) => (curve ? correlation(curve, reference.mean) : null);
+  return {
+    hip: r(curves.hip, REFERENCE_CURVES.hip),
+    knee: r(curves.knee, REFERENCE_CURVES.knee),
+    ankle: r(curves.ankle, REFERENCE_CURVES.ankle),
+  };
+}

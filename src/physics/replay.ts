@@ -12,6 +12,12 @@ export const REPLAY_SECONDS = 30;
 
 export type { ReplaySummary };
 
+/** The judging replay's settings: REPLAY_SECONDS, stopAtFall off, and the walker's own walk (the
+ *  trials it was optimised under are for its F, not for its replay). */
+export function replaySettings(settings: SimulationSettings): SimulationSettings {
+  return { ...settings, seconds: REPLAY_SECONDS, stopAtFall: false, trials: [] };
+}
+
 /** Replays a genome for REPLAY_SECONDS under `settings` with stopAtFall off. */
 export function replayWalker(
   ammo: AmmoModule,
@@ -20,8 +26,7 @@ export function replayWalker(
   settings: SimulationSettings,
   options: { trace?: boolean } = {},
 ): { result: SimulationResult; summary: ReplaySummary } {
-  // The walker's own walk: the trials it was optimised under are for its F, not for its replay.
-  const result = simulate(ammo, type, genes, { ...settings, seconds: REPLAY_SECONDS, stopAtFall: false, trials: [] }, options);
+  const result = simulate(ammo, type, genes, replaySettings(settings), options);
   const d = result.diagnostics;
   return {
     result,
