@@ -247,10 +247,14 @@ describe('the evaluator pool', () => {
   it('retries a request that takes far too long on a fresh worker', async () => {
     let spawnedCount = 0;
     const failures: string[] = [];
-    // The first worker never answers.
+    // The first worker never answers. Its replacement starts loading now, while the first hangs, so
+    // that on a loaded machine its start-up (the TypeScript loader, ammo.js) is not charged to its
+    // own answer's time limit.
+    const replacement = spawnNodeWorker();
     const spawnHanging = (): WorkerHandle => {
       spawnedCount++;
-      if (spawnedCount > 1) return spawnNodeWorker();
+      if (spawnedCount === 2) return replacement;
+      if (spawnedCount > 2) return spawnNodeWorker();
       return { post: () => {}, onResponse: () => {}, onFailure: () => {}, terminate: () => {} };
     };
     const p = pool(1, spawnHanging, {
