@@ -5,6 +5,15 @@ import { defineConfig } from 'vitest/config';
 const UNIT_EXCLUDE = ['tests/e2e/**', 'tests/**/*.slow.test.ts'];
 /** Test files that measure their own process (its CPU clock). */
 const OWN_PROCESS = ['tests/cli/thread-clock.test.ts'];
+/** Test files that only call pure code and the physics in their own thread. */
+const SHARED_MODULES = [
+  'tests/core/**/*.test.ts',
+  'tests/physics/**/*.test.ts',
+  'tests/app/**/*.test.ts',
+  'tests/report/**/*.test.ts',
+];
+/** Of those, the ones that mock a module, which must not leak into another file. */
+const OWN_MODULES = ['tests/core/new-setting.test.ts'];
 
 // base './' so that the static build works from any server and under any sub-path.
 export default defineConfig({
@@ -27,11 +36,29 @@ export default defineConfig({
     maxWorkers: 2,
     // Threads start faster than processes; the files that read the process's own CPU clock run
     // in a process of their own, where no other file's thread adds to it.
+    // The files that neither mock a module nor start processes or workers share their modules
+    // within a thread (isolate false: each file's imports, ammo.js among them, load once a thread).
     projects: [
       {
         extends: true,
-        test: { name: 'unit', pool: 'threads', include: ['tests/**/*.test.ts'], exclude: [...UNIT_EXCLUDE, ...OWN_PROCESS] },
+        test: {
+          name: 'shared',
+          pool: 'threads',
+          isolate: false,
+          include: SHARED_MODULES,
+          exclude: [...UNIT_EXCLUDE, ...OWN_MODULES],
+        },
       },
+      {
+        extends: true,
+        test: {
+          name: 'unit',
+          pool: 'threads',
+          include: ['tests/**/*.test.ts'],
+          exclude: [...UNIT_EXCLUDE, ...SHARED_MODULES, ...OWN_PROCESS],
+        },
+      },
+      { extends: true, test: { name: 'mocking', pool: 'threads', include: OWN_MODULES } },
       { extends: true, test: { name: 'own-process', pool: 'forks', include: OWN_PROCESS } },
     ],
     testTimeout: 60_000,
