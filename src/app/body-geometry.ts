@@ -20,14 +20,41 @@ export interface BodyGeometry {
   bodies: readonly { name: string; shapes: readonly ShapePlacement[] }[];
   /** Which body and where in it each foot's centre is (the trace's leftFoot, rightFoot). */
   feet: readonly { body: number; centre: Point }[];
+  /** The description's name (two bodies of one name draw alike). */
+  name: string;
+  /** The root body's index in a pose frame (the trace's "pelvis": the camera frames it). */
+  root: number;
+  /** At the start pose, how far the body reaches from the root's centre, m: down to the soles, up
+   *  to the root's top. */
+  extent: { down: number; up: number };
 }
 
 /** The drawing of a laid-out body. */
 export function geometryOf(layout: BodyLayout): BodyGeometry {
+  const root = layout.segments.findIndex((s) => s.name === layout.description.root);
+  const rootHeight = layout.segments[root]!.position[1];
+  const top = Math.max(...layout.segments[root]!.shapes.map(shapeTop));
+  // The soles: every foot capsule's lowest point at the start pose (its ends turned into world).
+  const sole = Math.min(
+    ...layout.feet.map((foot) => {
+      const segment = layout.segments[foot.segment]!;
+      return Math.min(...foot.ends.map((end) => toWorld(segment.position, segment.rotation, end)[1] - foot.radius));
+    }),
+  );
   return {
     bodies: layout.segments.map((s) => ({ name: s.name, shapes: s.shapes })),
     feet: layout.feet.map((f) => ({ body: f.segment, centre: f.centre })),
+    name: layout.description.name,
+    root,
+    extent: { down: rootHeight - sole, up: top },
   };
+}
+
+/** How high a shape reaches above its body's centre, at the body frame's start rotation, m (a
+ *  capsule along Y reaches half its segment and its radius). */
+function shapeTop(shape: ShapePlacement): number {
+  const along = shape.kind === 'capsuleY' ? shape.segment / 2 : 0;
+  return shape.offset[1] + along + shape.radius;
 }
 
 /** The drawing of a description. @throws Error naming what cannot be laid out. */
@@ -37,11 +64,6 @@ export function bodyGeometry(description: BodyDescription): BodyGeometry {
 
 /** The thesis humanoid's drawing. */
 export const THESIS_GEOMETRY: BodyGeometry = geometryOf(THESIS_LAYOUT);
-
-/** The shapes of each of the thesis humanoid's bodies, in its frame. */
-export const BODY_SHAPES: Readonly<Record<BodyName, readonly ShapePlacement[]>> = Object.fromEntries(
-  THESIS_GEOMETRY.bodies.map((b) => [b.name, b.shapes]),
-) as Record<BodyName, readonly ShapePlacement[]>;
 
 /** Position and rotation of body `body` in pose frame `frame` of a poses array (`bodies` per frame). */
 export function bodyPose(

@@ -1,6 +1,7 @@
-// Many walkers drawn at once (the population's ghosts, a race's runners): one instanced mesh per
-// shape of the body (BODY_SHAPES), an instance per walker, so a crowd of 50 costs a handful of draw
-// calls. Rendering only; poses come as the physics' frames (POSE_BODIES × POSE_STRIDE floats).
+// Many walkers of one body drawn at once (the population's ghosts, a race's runners): one instanced
+// mesh per shape of the body's drawing (body-geometry.ts, from the description the physics builds),
+// an instance per walker, so a crowd of 50 costs a handful of draw calls. Rendering only; poses come
+// as the physics' frames (the body's bodies × POSE_STRIDE floats).
 import {
   CapsuleGeometry,
   MeshBasicMaterial,
@@ -15,7 +16,7 @@ import {
   Vector3,
   type BufferGeometry,
 } from 'three';
-import { BODY_SHAPES, POSE_BODIES, POSE_BODY_ORDER, POSE_STRIDE, type ShapePlacement } from './body-geometry.ts';
+import { POSE_STRIDE, THESIS_GEOMETRY, type BodyGeometry, type ShapePlacement } from './body-geometry.ts';
 import { disposeSceneResources } from './scene-resources.ts';
 
 export interface FigureStyle {
@@ -35,7 +36,7 @@ interface ShapeSlot {
   mesh: InstancedMesh;
   /** The shape's placement in its body's frame. */
   local: Matrix4;
-  side: 'left' | 'right' | 'pelvis';
+  side: 'left' | 'right' | 'middle';
 }
 
 export class WalkerFigures {
@@ -48,16 +49,20 @@ export class WalkerFigures {
   private readonly unit = new Vector3(1, 1, 1);
   private readonly colour = new Color();
   private shown = 0;
+  /** Floats in one walker's pose frame of this body. */
+  readonly frameFloats: number;
 
   constructor(
     readonly capacity: number,
     style: FigureStyle,
+    readonly geometry: BodyGeometry = THESIS_GEOMETRY,
   ) {
+    this.frameFloats = geometry.bodies.length * POSE_STRIDE;
     const look = { color: 0xffffff, transparent: style.opacity < 1, opacity: style.opacity, depthWrite: style.opacity >= 1 };
     const material = style.light ? new MeshBasicMaterial(look) : new MeshStandardMaterial({ ...look, roughness: 0.55 });
     const detail = style.light ? 0.5 : 1;
-    POSE_BODY_ORDER.forEach((name, body) => {
-      for (const shape of BODY_SHAPES[name]) {
+    geometry.bodies.forEach(({ name, shapes }, body) => {
+      for (const shape of shapes) {
         const mesh = new InstancedMesh(shapeGeometry(shape, detail), material, capacity);
         mesh.instanceMatrix.setUsage(DynamicDrawUsage);
         mesh.castShadow = style.shadows;
@@ -67,7 +72,8 @@ export class WalkerFigures {
         const rotation = new Quaternion(...shape.rotation);
         if (shape.kind === 'capsuleZ') rotation.multiply(new Quaternion().setFromAxisAngle(new Vector3(1, 0, 0), Math.PI / 2));
         const local = new Matrix4().compose(new Vector3(...shape.offset), rotation, this.unit);
-        const side = name === 'pelvis' ? 'pelvis' : name.startsWith('left') ? 'left' : 'right';
+        // What is of neither side (the thesis's pelvis, the person's trunk) takes the walker's own colour.
+        const side = name.startsWith('left') ? 'left' : name.startsWith('right') ? 'right' : 'middle';
         this.slots.push({ body, mesh, local, side });
         this.object.add(mesh);
       }
@@ -84,10 +90,11 @@ export class WalkerFigures {
     for (const slot of this.slots) slot.mesh.count = this.shown;
   }
 
-  /** Walker i's colours: its pelvis (telling walkers apart), its legs as the view's walker's. */
-  setColours(i: number, pelvis: number): void {
+  /** Walker i's colours: its middle (the pelvis or trunk: telling walkers apart) `own`, its legs as
+   *  the view's walker's. */
+  setColours(i: number, own: number): void {
     for (const slot of this.slots) {
-      this.colour.setHex(slot.side === 'pelvis' ? pelvis : SIDE_COLOURS[slot.side]);
+      this.colour.setHex(slot.side === 'middle' ? own : SIDE_COLOURS[slot.side]);
       slot.mesh.setColorAt(i, this.colour);
       if (slot.mesh.instanceColor) slot.mesh.instanceColor.needsUpdate = true;
     }
@@ -104,6 +111,12 @@ export class WalkerFigures {
     }
   }
 
+  /** The root body's position (the camera frames it) in a pose frame starting at `at`, into `out`. */
+  rootOf(poses: ArrayLike<number>, at: number, out: Vector3, shiftX = 0): Vector3 {
+    const b = at + this.geometry.root * POSE_STRIDE;
+    return out.set(poses[b]! + shiftX, poses[b + 1]!, poses[b + 2]!);
+  }
+
   /** Hands the placed instances to the GPU (once per frame, after place()). */
   commit(): void {
     for (const slot of this.slots) slot.mesh.instanceMatrix.needsUpdate = true;
@@ -114,9 +127,6 @@ export class WalkerFigures {
     this.object.removeFromParent();
   }
 }
-
-/** Floats in one walker's pose frame. */
-export const FRAME_FLOATS = POSE_BODIES * POSE_STRIDE;
 
 /** A shape's mesh; `detail` scales its segments (1: as the view's own walker's, a little coarser). */
 function shapeGeometry(shape: ShapePlacement, detail: number): BufferGeometry {

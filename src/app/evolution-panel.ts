@@ -1,7 +1,6 @@
 // The evolution panel: one run per individual type (kept in the page's storage), the form that sets
 // a run up, Start/Pause, Reset, the history charts and the CSV. The loop drives the active run.
 import { createRun, type EvolutionRun, type GenerationEvaluator } from '../core/evolution.ts';
-import { ownBody } from '../core/individual-types.ts';
 import type { Evaluation, IndividualType } from '../core/types.ts';
 import type { EvaluatorPool } from '../../workers/pool.ts';
 import type { PageCharts } from './charts.ts';
@@ -75,8 +74,7 @@ export class EvolutionPanel {
     ...[genomes, simulation, part]: Parameters<GenerationEvaluator>
   ): Promise<Evaluation[]> {
     const { type } = run.settings;
-    // The population's figures are the thesis's humanoid's (crowd-figures.ts): a type with a body of its own is not shown.
-    const population = part === 'generation' && ownBody(type) === undefined ? this.parts.population : undefined;
+    const population = part === 'generation' ? this.parts.population : undefined;
     const posesEvery = population?.posesEvery(simulation) ?? null;
     if (!population || posesEvery === null) return this.parts.pool.evaluate(type, simulation, genomes);
     const { evaluations, poses } = await this.parts.pool.evaluateWithPoses(type, simulation, genomes, posesEvery);

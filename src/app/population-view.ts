@@ -2,12 +2,14 @@
 // lane, translucent, the generation's best opaque. The poses are the evaluations' own, recorded by
 // the workers while they evaluate (workers/evaluator.ts), so nothing is simulated twice.
 import type { EvolutionRun } from '../core/evolution.ts';
+import { bodyOf } from '../core/individual-types.ts';
 import type { SimulationSettings } from '../core/settings.ts';
 import type { Evaluation } from '../core/types.ts';
 
 import { Group, Vector3 } from 'three';
-import { FRAME_FLOATS, WalkerFigures } from './crowd-figures.ts';
-import type { ViewLayer } from './view3d.ts';
+import { bodyGeometry, THESIS_GEOMETRY, type BodyGeometry } from './body-geometry.ts';
+import { WalkerFigures, type FigureStyle } from './crowd-figures.ts';
+import { crowdReach, type Reach, type ViewLayer } from './view3d.ts';
 
 /** Recorded frames per second of each evaluation (chosen: smooth enough for ghosts, 1/4 of the
  *  physics steps at 1/120 s). */
@@ -17,6 +19,8 @@ export const MAX_GHOSTS = 120;
 const GHOST_OPACITY = 0.22;
 const GHOST_PELVIS = 0x9aa3ad;
 const BEST_PELVIS = 0x3b4250;
+const GHOST_STYLE: FigureStyle = { opacity: GHOST_OPACITY, shadows: false, light: true };
+const BEST_STYLE: FigureStyle = { opacity: 1, shadows: true };
 
 interface Shown {
   poses: Float32Array[];
@@ -39,8 +43,10 @@ export interface PopulationSink {
 export class PopulationView implements ViewLayer, PopulationSink {
   readonly object = new Group();
   readonly sparing = true;
-  private ghosts = new WalkerFigures(0, { opacity: GHOST_OPACITY, shadows: false, light: true });
-  private readonly best = new WalkerFigures(1, { opacity: 1, shadows: true });
+  private ghosts = new WalkerFigures(0, GHOST_STYLE);
+  private best = new WalkerFigures(1, BEST_STYLE);
+  /** Around each walker's root, what the camera frames (a body with a trunk reaches further). */
+  reach: Reach = crowdReach([THESIS_GEOMETRY]);
   private shown: Shown | null = null;
   /** Walk time into the generation shown, s (runs on a second past its end). */
   private clock = 0;
@@ -93,6 +99,9 @@ export class PopulationView implements ViewLayer, PopulationSink {
     poses: readonly Float32Array[],
   ): void {
     if (!this.on || poses.length === 0) return;
+    // A generation is of one type, so of one body: the figures are that body's, drawn from its description.
+    const body = bodyOf(run.settings.type, run.settings.simulation);
+    if (body.name !== this.best.geometry.name) this.drawBody(bodyGeometry(body));
     const members = genomes.map((genes, i) => ({ key: genes.join(','), poses: poses[i]!, fitness: evaluations[i]!.fitness }));
     // The GA's elites: the rest of the generation, evaluated before.
     const carried = run.state.kind === 'ga' ? run.state.population.filter((m) => m.fitness !== null) : [];
@@ -111,11 +120,11 @@ export class PopulationView implements ViewLayer, PopulationSink {
     const ghosts = [...members.keys()].filter((i) => i !== best && members[i]!.poses.length > 0).slice(0, MAX_GHOSTS);
     if (ghosts.length > this.ghosts.capacity) {
       this.ghosts.dispose();
-      this.ghosts = new WalkerFigures(Math.min(MAX_GHOSTS, Math.max(ghosts.length, 2 * this.ghosts.capacity)), {
-        opacity: GHOST_OPACITY,
-        shadows: false,
-        light: true,
-      });
+      this.ghosts = new WalkerFigures(
+        Math.min(MAX_GHOSTS, Math.max(ghosts.length, 2 * this.ghosts.capacity)),
+        GHOST_STYLE,
+        this.best.geometry,
+      );
       this.object.add(this.ghosts.object);
     }
     for (let i = 0; i < ghosts.length; i++) this.ghosts.setColours(i, GHOST_PELVIS);
@@ -123,7 +132,7 @@ export class PopulationView implements ViewLayer, PopulationSink {
     this.best.count = 1;
     const settings = run.settings.simulation;
     const frameDt = (this.posesEvery(settings) ?? 1) * settings.dt;
-    const frames = Math.max(...members.map((m) => m.poses.length / FRAME_FLOATS));
+    const frames = Math.max(...members.map((m) => m.poses.length / this.best.frameFloats));
     this.shown = { poses: members.map((m) => m.poses), best, ghosts, frameDt, duration: (frames - 1) * frameDt };
     this.clock = 0;
     const generation = run.history.length + 1;
@@ -154,7 +163,8 @@ export class PopulationView implements ViewLayer, PopulationSink {
     // Hold the end a moment, then the generation walks again.
     if (this.clock > shown.duration + 1) this.clock = 0;
     const frame = Math.floor(this.time / shown.frameDt);
-    const at = (poses: Float32Array) => Math.min(frame, poses.length / FRAME_FLOATS - 1) * FRAME_FLOATS;
+    const floats = this.best.frameFloats;
+    const at = (poses: Float32Array) => Math.min(frame, poses.length / floats - 1) * floats;
     shown.ghosts.forEach((index, i) => {
       const poses = shown.poses[index]!;
       this.ghosts.place(i, poses, at(poses));
@@ -164,16 +174,28 @@ export class PopulationView implements ViewLayer, PopulationSink {
     this.best.place(0, best, bestAt);
     this.ghosts.commit();
     this.best.commit();
-    // Every walker drawn is framed: the ghosts' pelvises and the best's.
+    // Every walker drawn is framed: the ghosts' roots (pelvis or trunk) and the best's.
     const drawn = [...shown.ghosts, shown.best];
     while (this.pelvises.length < drawn.length) this.pelvises.push(new Vector3());
     this.pelvises.length = drawn.length;
     drawn.forEach((index, i) => {
       const poses = shown.poses[index]!;
-      const k = at(poses);
-      this.pelvises[i]!.set(poses[k]!, poses[k + 1]!, poses[k + 2]!);
+      this.best.rootOf(poses, at(poses), this.pelvises[i]!);
     });
     return this.pelvises;
+  }
+
+  /** From now on the figures are of this body (the ghosts' and the best's meshes made anew). */
+  private drawBody(geometry: BodyGeometry): void {
+    const capacity = this.ghosts.capacity;
+    this.ghosts.dispose();
+    this.best.dispose();
+    this.ghosts = new WalkerFigures(capacity, GHOST_STYLE, geometry);
+    this.best = new WalkerFigures(1, BEST_STYLE, geometry);
+    this.best.setColours(0, BEST_PELVIS);
+    this.object.add(this.ghosts.object, this.best.object);
+    this.reach = crowdReach([geometry]);
+    this.recorded.clear();
   }
 
   private describe(): void {

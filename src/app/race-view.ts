@@ -7,12 +7,12 @@ import { loadAmmoBrowser } from '../physics/ammo-browser.ts';
 import type { AmmoModule } from '../physics/ammo.ts';
 import { MAX_RACERS, RaceWorld, type LaneMode, type RaceEntrant } from '../physics/race.ts';
 import { byId, element } from './controls.ts';
-import { ownBody } from '../core/individual-types.ts';
-import { FRAME_FLOATS, WalkerFigures } from './crowd-figures.ts';
+import { bodyGeometry, type BodyGeometry } from './body-geometry.ts';
+import { WalkerFigures } from './crowd-figures.ts';
 import { parsePresets } from './files.ts';
 import type { Notices } from './notices.ts';
 import type { Walk } from './share.ts';
-import type { ViewLayer } from './view3d.ts';
+import { crowdReach, type Reach, type ViewLayer } from './view3d.ts';
 
 /** Longest race, simulated s (then it holds its last state until stopped). */
 export const RACE_SECONDS = 60;
@@ -33,6 +33,12 @@ export interface RaceParts {
   starting(): void;
 }
 
+/** The runners of one body: their figures, and for each, its index in the race. */
+interface BodyFigures {
+  figures: WalkerFigures;
+  runners: number[];
+}
+
 interface Candidate {
   name: string;
   walk: () => Walk | null;
@@ -41,15 +47,19 @@ interface Candidate {
 
 export class RaceView implements ViewLayer {
   readonly object = new Group();
-  private readonly figures = new WalkerFigures(MAX_RACERS, { opacity: 1, shadows: true });
+  /** One set of figures per body in the race (a race may mix the thesis's humanoid and the person). */
+  private figures: BodyFigures[] = [];
   private race: RaceWorld | null = null;
   private ammo: Promise<AmmoModule> | null = null;
   private candidates: Candidate[] = [];
   private listed = false;
   private accumulator = 0;
   private lastStandings = 0;
-  private readonly poses = new Float64Array(MAX_RACERS * FRAME_FLOATS);
+  private poses = new Float64Array(0);
+  /** Where each runner's poses start in `poses`, and which figures (and instance) draw it. */
+  private drawnBy: { at: number; figures: WalkerFigures; instance: number }[] = [];
   private readonly pelvises: Vector3[] = Array.from({ length: MAX_RACERS }, () => new Vector3());
+  reach: Reach | undefined;
   /** Side by side, the lanes are seen from behind and above, across the view; in one lane, from the side. */
   viewFrom: Vector3 | null = null;
   private readonly button = byId<HTMLButtonElement>('race-start');
@@ -57,8 +67,6 @@ export class RaceView implements ViewLayer {
   private readonly standings = byId('race-standings');
 
   constructor(private readonly parts: RaceParts) {
-    this.object.add(this.figures.object);
-    RACE_COLOURS.forEach((colour, i) => this.figures.setColours(i, colour));
     const panel = byId<HTMLDetailsElement>('race-panel');
     panel.addEventListener('toggle', () => {
       if (panel.open) void this.listWalkers();
@@ -119,12 +127,6 @@ export class RaceView implements ViewLayer {
       const walk = c.walk();
       if (walk) entrants.push({ name: c.name, type: walk.type, genes: walk.genes, settings: walk.settings });
     }
-    // The race's figures are the thesis's humanoid's (crowd-figures.ts): a body of its own is not drawn there yet.
-    const undrawable = entrants.find((e) => ownBody(e.type) !== undefined);
-    if (undrawable) {
-      this.status.textContent = `${undrawable.name} has a body of its own (type ${undrawable.type}), which the race cannot draw yet: untick it.`;
-      return;
-    }
     this.button.disabled = true;
     this.status.textContent = 'Loading the physics…';
     try {
@@ -146,7 +148,7 @@ export class RaceView implements ViewLayer {
       this.button.disabled = false;
     }
     this.parts.notices.clear('race');
-    this.figures.count = entrants.length;
+    this.drawRunners(this.race);
     this.accumulator = 0;
     this.lastStandings = 0;
     this.button.textContent = 'Stop the race';
@@ -160,7 +162,7 @@ export class RaceView implements ViewLayer {
     if (this.race) byId('race-clock').textContent += ` Stopped at ${this.race.time.toFixed(1)} s.`;
     this.race?.destroy();
     this.race = null;
-    this.figures.count = 0;
+    this.dropFigures();
     this.button.textContent = 'Start the race';
     delete this.parts.host.dataset.raceWalkers;
   }
@@ -176,18 +178,49 @@ export class RaceView implements ViewLayer {
     if (race.time >= RACE_SECONDS) this.accumulator = 0;
     race.bodyPoses(this.poses);
     // The camera keeps every runner in frame, the leader and the last.
-    for (let i = 0; i < race.size; i++) {
-      const at = i * FRAME_FLOATS;
-      this.figures.place(i, this.poses, at);
-      this.pelvises[i]!.set(this.poses[at]!, this.poses[at + 1]!, this.poses[at + 2]!);
-    }
-    this.figures.commit();
+    this.drawnBy.forEach(({ at, figures, instance }, i) => {
+      figures.place(instance, this.poses, at);
+      figures.rootOf(this.poses, at, this.pelvises[i]!);
+    });
+    for (const { figures } of this.figures) figures.commit();
     const now = performance.now();
     if (now - this.lastStandings > STANDINGS_MS) {
       this.lastStandings = now;
       this.showStandings();
     }
     return this.pelvises.slice(0, race.size);
+  }
+
+  /** Figures for the race's runners, each drawn from its own body: one set per body, an instance
+   *  per runner of it, in the runner's colour. */
+  private drawRunners(race: RaceWorld): void {
+    this.dropFigures();
+    const byBody = new Map<string, { geometry: BodyGeometry; runners: number[] }>();
+    for (let i = 0; i < race.size; i++) {
+      const body = race.bodyOf(i);
+      const group = byBody.get(body.name);
+      if (group) group.runners.push(i);
+      else byBody.set(body.name, { geometry: bodyGeometry(body), runners: [i] });
+    }
+    this.poses = new Float64Array(race.poseFloats);
+    this.drawnBy = new Array(race.size);
+    for (const group of byBody.values()) {
+      const figures = new WalkerFigures(group.runners.length, { opacity: 1, shadows: true }, group.geometry);
+      figures.count = group.runners.length;
+      group.runners.forEach((runner, instance) => {
+        figures.setColours(instance, RACE_COLOURS[runner % RACE_COLOURS.length]!);
+        this.drawnBy[runner] = { at: race.poseOffset(runner), figures, instance };
+      });
+      this.object.add(figures.object);
+      this.figures.push({ figures, runners: group.runners });
+    }
+    this.reach = crowdReach([...byBody.values()].map((g) => g.geometry));
+  }
+
+  private dropFigures(): void {
+    for (const { figures } of this.figures) figures.dispose();
+    this.figures = [];
+    this.drawnBy = [];
   }
 
   /** The runners by distance walked, and the test hooks. */

@@ -97,6 +97,8 @@ export interface ViewLayer {
   /** Where the camera looks from when the layer comes on (a direction from what it frames), if
    *  it has a view of its own (side-by-side lanes are seen from behind, across the view). */
   readonly viewFrom?: Vector3 | null;
+  /** Around each point update() returns, what the camera keeps in frame (the thesis's reach if absent). */
+  readonly reach?: Reach;
   /** Called on every frame while active, with the walk time to advance by, s (the replay bar's
    *  pause and speed applied; 0 while paused); returns the pelvis of each of its walkers, which
    *  the camera keeps in frame. */
@@ -105,8 +107,23 @@ export interface ViewLayer {
   seek?(seconds: number): void;
 }
 
-/** Around each framed pelvis, the body's reach, m: ±sideways and along, down to the feet, up to the head. */
-const BODY_REACH = { side: 0.45, down: 1.0, up: 0.35 } as const;
+/** Around a framed point, what the camera keeps in frame, m: ±sideways and along, down, up. */
+export interface Reach {
+  side: number;
+  down: number;
+  up: number;
+}
+/** Around each framed pelvis of the thesis's humanoid, the body's reach, m: ±sideways and along,
+ *  down to the feet, up to the head. */
+const BODY_REACH: Reach = { side: 0.45, down: 1.0, up: 0.35 };
+
+/** Around each framed root of these bodies, their reach: the thesis's, grown by as much as a body
+ *  reaches further from its root (the person's trunk sits higher above its soles). */
+export function crowdReach(geometries: readonly BodyGeometry[]): Reach {
+  const thesis = THESIS_GEOMETRY.extent;
+  const further = (side: 'down' | 'up') => Math.max(0, ...geometries.map((g) => g.extent[side] - thesis[side]));
+  return { side: BODY_REACH.side, down: BODY_REACH.down + further('down'), up: BODY_REACH.up + further('up') };
+}
 /** Around each of the walker's own bodies' centres, m (the bodies themselves are framed). */
 const PART_REACH = { side: 0.25, down: 0.15, up: 0.25 } as const;
 /** Share of the way the camera moves to its aim each frame (smooth), unless something is out of frame. */
@@ -464,7 +481,7 @@ export class WalkerView {
     }
     // A layer on screen has the replay bar (its pause, speed and clock); the hidden walker waits.
     if (layer) {
-      this.follow(layer.update(walkSeconds));
+      this.follow(layer.update(walkSeconds), layer.reach ?? BODY_REACH);
       clock.time = layer.time;
       clock.duration = layer.duration;
     } else if (live) {
@@ -541,7 +558,7 @@ export class WalkerView {
 
   /** Lays marks ahead of what is shown and moves the camera (when following) so that all of
    *  `points` (the walkers' pelvises, or the walker's bodies) stay in frame, and the sun with them. */
-  private follow(points: readonly Vector3[], reach: typeof BODY_REACH | typeof PART_REACH = BODY_REACH): void {
+  private follow(points: readonly Vector3[], reach: Reach = BODY_REACH): void {
     if (points.length === 0) return;
     this.framedPoints = points;
     const box = this.frameBox(points, reach);

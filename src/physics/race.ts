@@ -3,7 +3,7 @@
 // torques, pushes) and its bodies collide with every other humanoid's and with the ground. One
 // world has one step, one solver and one ground, so the race takes the smallest Δt of its walkers,
 // the most solver iterations, and level ground (`RaceWorld.notes` says what it changed).
-import { ownBody } from '../core/individual-types.ts';
+import { bodyOf, ownBody } from '../core/individual-types.ts';
 import { GRAVITY, CONTACT } from '../core/constants.ts';
 import { createWalkerController, type WalkerController } from '../core/genome.ts';
 import type { ContactForceMode, SimulationSettings } from '../core/settings.ts';
@@ -48,7 +48,11 @@ const ALL_GROUPS = 0xffff;
 
 interface Runner {
   entrant: RaceEntrant;
+  /** The body it walks (the thesis's humanoid of its settings, or its type's or entrant's own). */
+  body: BodyDescription;
   world: HumanoidWorld;
+  /** Its bodies' poses, filled by bodyPoses(). */
+  frame: Float64Array;
   controller: WalkerController;
   sample: TraceSample;
 }
@@ -119,7 +123,9 @@ export class RaceWorld {
       humanoid.sample(sample, 0);
       this.runners.push({
         entrant,
+        body: body ?? bodyOf(entrant.type, settings),
         world: humanoid,
+        frame: new Float64Array(humanoid.bodyCount * POSE_STRIDE),
         controller: createWalkerController(entrant.type, entrant.genes, settings),
         sample,
       });
@@ -186,15 +192,32 @@ export class RaceWorld {
     });
   }
 
+  /** Walker i's body: what its poses are frames of. */
+  bodyOf(i: number): BodyDescription {
+    return this.runners[i]!.body;
+  }
+
+  /** Where walker i's poses start in what bodyPoses() writes: the floats of the walkers before it
+   *  (each its bodies × POSE_STRIDE). */
+  poseOffset(i: number): number {
+    let at = 0;
+    for (let k = 0; k < i; k++) at += this.runners[k]!.frame.length;
+    return at;
+  }
+
+  /** Floats bodyPoses() writes: every walker's bodies × POSE_STRIDE. */
+  get poseFloats(): number {
+    return this.poseOffset(this.runners.length);
+  }
+
   /** Every walker's body poses, walker after walker (its bodyCount × POSE_STRIDE floats each:
-   *  POSE_BODIES for the thesis's humanoid). */
+   *  POSE_BODIES for the thesis's humanoid, 7 bodies for the person's). */
   bodyPoses(out: Float64Array | Float32Array): void {
     let at = 0;
     for (const r of this.runners) {
-      const frame = new Float64Array(r.world.bodyCount * POSE_STRIDE);
-      r.world.bodyPoses(frame);
-      out.set(frame, at);
-      at += frame.length;
+      r.world.bodyPoses(r.frame);
+      out.set(r.frame, at);
+      at += r.frame.length;
     }
   }
 

@@ -7,7 +7,14 @@ import {
   POSE_STRIDE as SIMULATED_POSE_STRIDE,
   simulate,
 } from '../../src/physics/simulate.ts';
-import { BODY_SHAPES, bodyPose, footCentre, POSE_BODY_ORDER, POSE_STRIDE, poseFrameCount } from '../../src/app/body-geometry.ts';
+import {
+  bodyPose,
+  footCentre,
+  POSE_BODY_ORDER,
+  POSE_STRIDE,
+  poseFrameCount,
+  THESIS_GEOMETRY,
+} from '../../src/app/body-geometry.ts';
 import { BODY } from '../../src/core/constants.ts';
 import { ammoPromise } from '../physics/ammo.ts';
 
@@ -58,6 +65,6 @@ describe('the drawn body geometry', () => {
     const foot = footCentre(position, rotation);
     expect(foot[1]).toBeCloseTo(BODY.foot.radius, 6);
     expect(foot[0]).toBeCloseTo(BODY.pelvis.hipHalfWidth, 6);
-    expect(BODY_SHAPES.leftShin).toHaveLength(2);
+    expect(THESIS_GEOMETRY.bodies[POSE_BODY_ORDER.indexOf('leftShin')]!.shapes).toHaveLength(2);
   });
 });

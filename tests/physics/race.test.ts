@@ -59,6 +59,7 @@ describe('a race world of one humanoid', () => {
       () => settingsForType(6, { seconds: 3, knee: 'anatomical', limits: 'speculative' }),
     ],
     ['type 7, free pelvis, internal torques', 7, () => settingsForType(7, { seconds: 3 })],
+    ['type 8, the body with a trunk and ankles', 8, () => settingsForType(8, { seconds: 3 })],
   ];
   for (const [name, type, settingsOf] of cases) {
     it(`moves bit for bit as simulate() does: ${name}`, () => {
@@ -107,5 +108,42 @@ describe('two humanoids in one world', () => {
     );
     expect(result.contacts).toBe(0);
     expect(result.notes).toEqual(['type 6 at 1/100 s steps at 1/120 s here (its own: 1/100 s)']);
+  });
+});
+
+describe('a race of two bodies', () => {
+  // The gallery's type-8 walker (a trunk, feet on ankles) beside its type-7 walker: each walks its
+  // own body, and the poses come walker after walker, each its body's bodies.
+  const person = presets.find((p) => p.type === 8)!;
+  const thesis = presets.find((p) => p.type === 7)!;
+  const SECONDS = 5;
+
+  it("walks each body as its own, and lays out each one's poses", () => {
+    const entrants = [
+      entrant('person', 8, person.genes, resolveSettings(person.settings)),
+      entrant('thesis', 7, thesis.genes, resolveSettings(thesis.settings)),
+    ];
+    const world = new RaceWorld(ammo, entrants, { lanes: 'lanes', collide: true });
+    try {
+      expect([world.bodyOf(0).name, world.bodyOf(1).name]).toEqual(['person', 'thesis']);
+      expect([world.poseOffset(0), world.poseOffset(1), world.poseFloats]).toEqual([0, 7 * 7, 7 * 7 + 5 * 7]);
+      const steps = Math.round(SECONDS / world.dt);
+      for (let step = 0; step < steps; step++) world.step();
+      const poses = new Float64Array(world.poseFloats);
+      world.bodyPoses(poses);
+      // Each walker's root (its first body) is where its sample's pelvis is.
+      for (const i of [0, 1])
+        expect([...poses.subarray(world.poseOffset(i), world.poseOffset(i) + 3)]).toEqual(world.sampleOf(i).pelvis);
+      // Both walk forward and stay up (the person's trunk centre sits higher than the thesis's pelvis).
+      for (const i of [0, 1]) {
+        const sample = world.sampleOf(i);
+        expect(sample.pelvis[2] - (world.referenceOf(i).pelvisStartZ ?? 0)).toBeGreaterThan(2);
+        expect(sample.pelvis[1]).toBeGreaterThan(0.7);
+      }
+      // One ground: the type-7 walker meets the person's (only touching points push), and is told so.
+      expect(world.notes).toEqual(['thesis meets a ground that pushes only where it touches here']);
+    } finally {
+      world.destroy();
+    }
   });
 });
