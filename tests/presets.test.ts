@@ -3,7 +3,9 @@ import { readFileSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { FALL_HEIGHT_FRACTION } from '../src/core/constants.ts';
 import { validateGenes } from '../src/core/genome.ts';
-import { curate, FEATURED, type Preset } from '../src/core/presets.ts';
+import { EXPERIMENTS } from '../src/core/experiments.ts';
+import { presetOptimizer } from '../src/app/files.ts';
+import { curate, FEATURED, featuredInOrder, openingPreset, type Preset } from '../src/core/presets.ts';
 import { replayWalker } from '../src/physics/replay.ts';
 import { resolveSettings } from '../src/core/settings.ts';
 import type { AmmoModule } from '../src/physics/ammo.ts';
@@ -20,10 +22,20 @@ beforeAll(async () => {
 describe('public/presets.json', () => {
   it('is not empty and opens on a walker that walks', () => {
     expect(presets.length).toBeGreaterThan(0);
-    expect(presets[0]!.replay.gait).toBe('walking');
+    expect(openingPreset(presets)!.replay.gait).toBe('walking');
   });
 
-  it("is curated: a handful featured, named for what they do, the page's first walker among them", () => {
+  it('opens on the body with a trunk, set up as walk-person finds it: Start evolves walkers like it', () => {
+    const opener = openingPreset(presets)!;
+    expect(opener.name).toBe('A body with a trunk and ankles (type 8)');
+    expect(featuredInOrder(presets)[0]).toBe(opener);
+    const config = EXPERIMENTS['walk-person']!;
+    expect(config.types).toEqual([opener.type]);
+    expect(resolveSettings(opener.settings)).toEqual(config.simulation);
+    expect(presetOptimizer(opener.type)).toBe(config.optimizer);
+  });
+
+  it("is curated: a handful featured, named for what they do, the file's first walker among them", () => {
     // What npm run presets writes: regenerating applies the curation again and changes nothing.
     expect(curate(presets)).toEqual(presets);
     const featured = presets.filter((p) => p.featured !== undefined);

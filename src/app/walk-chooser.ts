@@ -1,6 +1,7 @@
 // What goes on screen, from where: the run's best, a preset of the gallery, a share link, an
 // imported genome file, a random genome; and the share/export/import buttons. Keeps the gallery.
 import { randomGenes, typeInfo } from '../core/genome.ts';
+import { featuredInOrder, openingPreset } from '../core/presets.ts';
 import { Random } from '../core/random.ts';
 import { parseJsonText } from '../core/schemas.ts';
 import { message } from '../core/walk-files.ts';
@@ -113,7 +114,8 @@ export class WalkChooser {
     }
   }
 
-  /** The first walker on screen: the link's, else the one remembered, else the run's best, else the first preset. */
+  /** The first walker on screen: the link's, else the one remembered, else the run's best, else the
+   *  gallery's opener (its first featured walker: the body with a trunk). */
   async open(memory: PageMemory | null): Promise<void> {
     const { walker, evolution } = this.parts;
     const fallback: Walk = memory?.onScreen ??
@@ -128,11 +130,12 @@ export class WalkChooser {
     this.renderPresets();
     if (this.applyHash(fallback)) return;
     const remembered = memory?.onScreen ? this.presetOf(memory.onScreen) : undefined;
+    const opener = openingPreset(this.presets);
     if (remembered) this.showPreset(remembered);
     else if (memory?.onScreen) walker.show(memory.onScreen, 'edited', '');
     else if (evolution.bestWalk()) this.showBest();
-    else if (this.presets[0])
-      this.showPreset(this.presets[0]); // first open: the evolution panel starts on the preset's type too
+    else if (opener)
+      this.showPreset(opener); // first open: the evolution panel starts on the preset's type and settings too
     else walker.show({ ...fallback, genes: randomGenes(fallback.type, new Random(Date.now() >>> 0)) }, 'random', '');
   }
 
@@ -245,7 +248,7 @@ export class WalkChooser {
       node.addEventListener('click', () => this.showPreset(preset));
       return node;
     };
-    const featured = this.presets.filter((p) => p.featured !== null);
+    const featured = featuredInOrder(this.presets);
     const others = this.presets.filter((p) => p.featured === null);
     byId('presets').replaceChildren(...featured.map((p) => button(p, p.featured!)));
     byId('presets-more-count').textContent = String(others.length);

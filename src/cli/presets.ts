@@ -1,7 +1,8 @@
 // npm run presets [-- --runs runs --out public/presets.json]
 // The gallery: the best genome of each type from the thesis baseline, and the best walker of each
-// walk configuration, each replayed for 30 s; the walker the page opens on first (found by 2 of
-// its configuration's 3 seeds), then walking first, then by distance without a fall. Writes a small
+// walk configuration, each replayed for 30 s; first the walker found by 2 of its configuration's 3
+// seeds (the tests read it first), then walking first, then by distance without a fall (the page
+// opens on FEATURED's first, src/core/presets.ts). Writes a small
 // JSON file that the page and a test read. A configuration with no runs here keeps its presets from
 // the file as they were (the runs of every configuration need not be on one machine).
 import { existsSync, readdirSync } from 'node:fs';
@@ -20,15 +21,15 @@ import { checkOutputPath, readBoundedText, writeAtomically } from './file-io.ts'
 
 /** Configurations whose best walker goes into the gallery, with the name it gets there (of a
  *  configuration's runs, for a walker on a free pelvis the one that misses fewest of its issue's
- *  bars, then the best by rank). The page opens on the one that `opensThePage` (the walker found
- *  by 2 of its configuration's 3 seeds); the rest follow best first. */
-const SOURCES: { config: string; name: (type: number) => string; description: string; opensThePage?: true }[] = [
+ *  bars, then the best by rank). The one that `leadsTheFile` comes first (the walker found by 2 of
+ *  its configuration's 3 seeds); the rest follow best first. */
+const SOURCES: { config: string; name: (type: number) => string; description: string; leadsTheFile?: true }[] = [
   {
     config: 'walk-balance-signed',
     name: () => "Walker that balances on its own, SIMBICON's feedback signs (type 7)",
     description:
       "Free pelvis held by a stable PD, internal torques, anatomical knees, feet that grip; a balancing state machine, CMA-ES, trained pushed (two trials' pushes drawn afresh each generation) and on ±5° slopes, the worst trial counted, its balance feedback searched with SIMBICON's signs (the swing foot placed further ahead the further ahead and faster the pelvis goes).",
-    opensThePage: true,
+    leadsTheFile: true,
   },
   {
     config: 'walk-person',
@@ -119,14 +120,14 @@ runMain('presets', async () => {
     return [...byType.values()].sort((a, b) => a.type - b.type);
   };
   const presets: Preset[] = [];
-  const opening = new Set<Preset>();
+  const leading = new Set<Preset>();
   for (const source of SOURCES) {
     const found = presetsOf(source);
     presets.push(...found);
-    if (source.opensThePage) for (const p of found) opening.add(p);
+    if (source.leadsTheFile) for (const p of found) leading.add(p);
   }
-  // The best walker first, after the one the page opens on.
-  presets.sort((a, b) => Number(opening.has(b)) - Number(opening.has(a)) || rank(b) - rank(a));
+  // The best walker first, after the one that leads the file.
+  presets.sort((a, b) => Number(leading.has(b)) - Number(leading.has(a)) || rank(b) - rank(a));
   const gallery = curate(presets);
   writeAtomically(
     out,

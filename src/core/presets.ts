@@ -35,20 +35,42 @@ export interface Preset {
   replay: ReplaySummary;
 }
 
-/** The gallery's first row: a handful of walkers a visitor would pick, named for what they do
- *  (keyed by their preset's name); every other preset is behind "more". npm run presets applies it
- *  on every regeneration, to the presets it keeps as well. */
+/** The gallery's first row, in this order: a handful of walkers a visitor would pick, named for
+ *  what they do (keyed by their preset's name); every other preset is behind "more". The first is
+ *  the walker the page opens on (openingPreset). npm run presets applies it on every regeneration,
+ *  to the presets it keeps as well. */
 export const FEATURED: readonly { preset: string; title: string }[] = [
+  { preset: 'A body with a trunk and ankles (type 8)', title: 'Has a trunk and feet, and lands on its heels' },
   {
     preset: "Walker that balances on its own, SIMBICON's feedback signs (type 7)",
     title: 'Balances on its own and takes a shove',
   },
-  { preset: 'A body with a trunk and ankles (type 8)', title: 'Has a trunk and feet, and lands on its heels' },
   { preset: "Walker, thesis's knee (type 6)", title: 'Walks by feeling the ground with its feet' },
   { preset: 'Walker on its own (type 7)', title: 'Walks with nothing holding it up' },
   { preset: 'Thesis type 5', title: "The thesis's Fourier walker: lurches 11 m, then falls" },
   { preset: 'Thesis type 3', title: "The thesis's best type 3 (falls within seconds)" },
 ];
+
+/** A gallery entry as far as its place goes (the page's and the file's presets alike). */
+interface Placed {
+  name: string;
+  featured?: string | null;
+}
+
+/** The featured presets of a gallery, in FEATURED's order (one not in FEATURED last, as listed). */
+export function featuredInOrder<T extends Placed>(presets: readonly T[]): T[] {
+  const rank = (p: T) => {
+    const i = FEATURED.findIndex((f) => f.preset === p.name);
+    return i < 0 ? FEATURED.length : i;
+  };
+  return presets.filter((p) => p.featured != null).sort((a, b) => rank(a) - rank(b));
+}
+
+/** The walker the page opens on a first visit: the gallery's first featured one (FEATURED's first,
+ *  the body with a trunk), else its first. */
+export function openingPreset<T extends Placed>(presets: readonly T[]): T | undefined {
+  return featuredInOrder(presets)[0] ?? presets[0];
+}
 
 /** The presets, in their order, each featured one titled from FEATURED and no other. */
 export function curate(presets: readonly Preset[]): Preset[] {

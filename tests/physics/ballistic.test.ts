@@ -20,16 +20,16 @@ interface Entry {
   genes: number[];
   settings: Record<string, unknown>;
 }
-/** The gallery's first walker: the page's opener, which has both feet off the ground 5 % of the time. */
-const OPENER = (JSON.parse(readFileSync(new URL('../../public/presets.json', import.meta.url), 'utf8')) as Entry[])[0]!;
+/** The gallery's first walker (type 7, balancing on its own), which has both feet off the ground 5 % of the time. */
+const FIRST_WALKER = (JSON.parse(readFileSync(new URL('../../public/presets.json', import.meta.url), 'utf8')) as Entry[])[0]!;
 
-/** The opener's walk for `seconds`: over the steps in which no body was within `clearance` m of the
+/** The gallery's first walker's walk for `seconds`: over the steps in which no body was within `clearance` m of the
  *  ground (as the step's collision pass found it), the mean and largest horizontal acceleration of
  *  the centre of mass, m/s². */
 function airborneAcceleration(settings: SimulationSettings, seconds: number, clearance: number) {
   const world = new HumanoidWorld(ammo, { ...settings, readContacts: true });
   try {
-    const controller = createWalkerController(OPENER.type, OPENER.genes, settings);
+    const controller = createWalkerController(FIRST_WALKER.type, FIRST_WALKER.genes, settings);
     const mass = world.totalMass;
     let sample = world.emptySample();
     world.sample(sample, 0);
@@ -56,9 +56,9 @@ function airborneAcceleration(settings: SimulationSettings, seconds: number, cle
 }
 
 describe('while no body touches the ground', () => {
-  const settings = resolveSettings(OPENER.settings);
+  const settings = resolveSettings(FIRST_WALKER.settings);
 
-  it("Bullet's own contacts push the body along from a millimetre away (the opener, as it was made)", () => {
+  it("Bullet's own contacts push the body along from a millimetre away (the gallery's first walker, as it was made)", () => {
     expect(settings.contactForces).toBe('bullet');
     const { mean, steps } = airborneAcceleration(settings, 10, 0.001);
     expect(steps).toBeGreaterThan(20);

@@ -1,4 +1,4 @@
-// The gallery's other balancing walkers meet every bar of their issue, as the opener does (its test
+// The gallery's other balancing walkers meet every bar of their issue, as its first does (its test
 // is in the unit suite, tests/physics/robustness.test.ts): three robustness reports of 6 s each,
 // run on demand (npm run test:slow).
 import { readFileSync } from 'node:fs';

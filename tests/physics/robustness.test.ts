@@ -113,9 +113,9 @@ describe('robustness figures', () => {
     // Within the stated resolution above it, a push it does not survive.
     expect(pushOutcome(ammo, type, genes, settings, LARGEST_PUSH.time, -(force + LARGEST_PUSH.resolution)).survived).toBe(false);
   });
-  // The free-pelvis issue's bars, on the walker the page opens on: nothing external holds it up, and
+  // The free-pelvis issue's bars, on the gallery's first walker: nothing external holds it up, and
   // on its 30 s replay, pushed and on slopes, its body does what the issue asks.
-  it('the gallery opens on a walker that balances on its own and meets every bar of its issue', () => {
+  it("the gallery's first walker balances on its own and meets every bar of its issue", () => {
     const { type, genes, settings: stated, name } = presets[0]!;
     // The walker of the configuration whose seeds meet every bar 2 times in 3 (docs/RESULTS.md §5.11).
     expect(name).toBe("Walker that balances on its own, SIMBICON's feedback signs (type 7)");
