@@ -713,6 +713,8 @@ export class WalkerView {
   }
 
   private addWalker(geometry: BodyGeometry = THESIS_GEOMETRY): void {
+    // For the page's tests: which body the view draws (its name and bodies).
+    this.container.dataset.walkerBody = `${geometry.name}/${geometry.bodies.length}`;
     const materials: Record<string, Material> = {
       pelvis: new MeshStandardMaterial({ color: COLOURS.pelvis, roughness: 0.55 }),
       left: new MeshStandardMaterial({ color: COLOURS.left, roughness: 0.5 }),

@@ -5,7 +5,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { BrowserContext, Page } from 'playwright-core';
 import { readFileSync } from 'node:fs';
 import { encodeShareLink } from '../../src/app/share.ts';
-import type { Preset } from '../../src/core/presets.ts';
+import { openingPreset, type Preset } from '../../src/core/presets.ts';
 import { resolveSettings } from '../../src/core/settings.ts';
 import { canvasColourCount, recordErrors, useThesisGa } from './browser.ts';
 import { useBuiltPage } from './built-page.ts';
@@ -59,6 +59,46 @@ describe('the crowd: population, race, video', () => {
     // Off: the view's own walker again, and no ghosts.
     await page.setChecked('#population-toggle', false);
     expect(await page.getAttribute('#view', 'data-ghosts')).toBeNull();
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
+  it("draws a generation of the body with a trunk (the opener's own run, type 8), every walker in frame", async () => {
+    // A first visit (nothing remembered): the page opens on the type-8 walker, set up to evolve it.
+    const fresh = await built.browser.newContext({ viewport: { width: 1366, height: 768 } });
+    const { page, errors } = await openPage(fresh);
+    expect(await page.inputValue('#type')).toBe('8');
+    await page.fill('#cma-population', '5');
+    await page.fill('#seconds', '1');
+    await page.setChecked('#population-toggle', true);
+    await page.click('#start');
+    await page.waitForFunction(`Number(document.querySelector('#view')?.dataset.populationGeneration) >= 1`, null, WAIT);
+    await page.click('#start'); // pause: the generation shown walks on
+    expect(await page.getAttribute('#view', 'data-ghosts')).toBe('5');
+    expect(await page.textContent('#population-status')).toMatch(
+      /^Generation \d+: 5 walkers, the best opaque \(F \d\.\d{3}\)\.$/,
+    );
+    await page.waitForFunction(`document.querySelector('#view')?.dataset.framed === '5/5'`, null, WAIT);
+    expect(await canvasColourCount(page)).toBeGreaterThan(20);
+    expect(errors).toEqual([]);
+    await fresh.close();
+  });
+
+  it('races the body with a trunk beside the thesis humanoid, each drawn from its own body', async () => {
+    const { page, errors } = await openPage(context);
+    await chooseRacers(page, ['A body with a trunk and ankles (type 8)', "Walker, thesis's knee (type 6)"]);
+    await page.selectOption('#race-lanes', 'lanes');
+    await page.click('#race-start');
+    await page.waitForFunction(`document.querySelector('#view')?.dataset.raceWalkers === '2'`, null, WAIT);
+    await page.waitForFunction(`Number(document.querySelector('#view')?.dataset.raceTime) > 3`, null, WAIT);
+    expect(await page.textContent('#race-status')).toMatch(/^2 walkers in one world at 1\/120 s, side by side/);
+    // Both walk on: each one's distance in the standings is above a metre after 3 s.
+    const standings = await page.locator('#race-standings li').allTextContents();
+    expect(standings).toHaveLength(2);
+    for (const line of standings) expect(Number(line.match(/: (-?\d+\.\d) m$/)![1])).toBeGreaterThan(1);
+    expect(await page.getAttribute('#view', 'data-framed')).toBe('2/2');
+    expect(await canvasColourCount(page)).toBeGreaterThan(20);
+    await page.click('#race-start'); // stop
     expect(errors).toEqual([]);
     await page.close();
   });
@@ -117,8 +157,10 @@ describe('the crowd: population, race, video', () => {
 
   it('records the replay as a 1280×720 WebM file, whatever the window, that is not empty and plays', async () => {
     const { page, errors } = await openPage(context);
-    // The gallery's first walker with a 2 s evaluation, so that a 2 s replay is the walk's whole length.
-    const preset = (JSON.parse(readFileSync(new URL('../../public/presets.json', import.meta.url), 'utf8')) as Preset[])[0]!;
+    // The gallery's opener with a 2 s evaluation, so that a 2 s replay is the walk's whole length.
+    const preset = openingPreset(
+      JSON.parse(readFileSync(new URL('../../public/presets.json', import.meta.url), 'utf8')) as Preset[],
+    )!;
     // Its trials go too: their pushes (from 2.5 s) would start after a 2 s evaluation ends.
     const short = {
       type: preset.type,

@@ -8,6 +8,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { START_FUNCTION_DURATION } from '../../src/core/constants.ts';
 import { createWalkerController } from '../../src/core/genome.ts';
 import { parsePresets } from '../../src/app/files.ts';
+import { openingPreset } from '../../src/core/presets.ts';
 import { resolveSettings } from '../../src/core/settings.ts';
 import type { SegmentTorques } from '../../src/core/types.ts';
 import { decodeShareLink, encodeShareLink } from '../../src/app/share.ts';
@@ -123,7 +124,7 @@ describe('the live walker on the page', () => {
     await page.click('#live-step');
     const stepped = await liveState(page);
     expect(stepped.steps).toBe(paused.steps + 1);
-    const dt = decodeShareLink(new URL(page.url()).hash.slice(1), PRESETS[0]!).walk.settings.dt;
+    const dt = decodeShareLink(new URL(page.url()).hash.slice(1), openingPreset(PRESETS)!).walk.settings.dt;
     expect(stepped.time).toBeCloseTo(paused.time + dt, 12);
     // The scrubber walks the link's walk to the time chosen, ahead or back.
     for (const seconds of [1.5, 0.5]) {
@@ -149,7 +150,9 @@ describe('the live walker on the page', () => {
   });
 
   it("a push changes the walker's speed: 150 N forward for 0.2 s, against the same walk unpushed", async () => {
-    const { page, errors } = await openLive(context);
+    // The 39 kg type-7 walker (the opener, type 8, weighs 90 kg: the same push moves it less).
+    const light = PRESETS.find((p) => p.type === 7)!;
+    const { page, errors } = await openLive(context, `#${encodeShareLink(light)}`);
     await pause(page);
     const speedAfter = async (push: 'push-forward' | 'push-back' | null): Promise<number> => {
       await page.click('#live-restart');

@@ -7,6 +7,7 @@ import { presetOptimizer } from '../../src/app/files.ts';
 import { runKey } from '../../src/app/storage.ts';
 import { evolveTo } from '../../src/cli/run-file.ts';
 import { createRun } from '../../src/core/evolution.ts';
+import { openingPreset } from '../../src/core/presets.ts';
 import { parseRun } from '../../src/core/schemas.ts';
 import { EvaluatorPool } from '../../workers/pool.ts';
 import { spawnNodeWorker } from '../../workers/node/spawn.ts';
@@ -43,12 +44,16 @@ async function currentFitness(page: Page): Promise<string> {
   return (await page.getAttribute('#walker-fitness', 'data-fitness'))!;
 }
 
-/** The first entry of the gallery the page serves, as written. */
-function firstPreset(page: Page): Promise<{
+interface Opener {
+  name: string;
   type: IndividualType;
   settings: { seconds: number; knee: string; torqueMode: string; phaseMode: string; stopAtFall: boolean; gaitReward: boolean };
-}> {
-  return page.evaluate(async () => (await (await fetch('./presets.json')).json())[0]);
+}
+
+/** The entry of the gallery the page serves that a first visit opens on (its first featured), as written. */
+async function openerPreset(page: Page): Promise<Opener> {
+  const gallery = await page.evaluate(async () => (await (await fetch('./presets.json')).json()) as Opener[]);
+  return openingPreset(gallery)!;
 }
 
 function generation(page: Page): Promise<number> {
@@ -62,17 +67,21 @@ describe('the walker page', () => {
   });
   afterAll(() => context?.close());
 
-  it('opens on the first preset of the gallery, when there is one', async () => {
+  it("opens on the gallery's first featured walker, the body with a trunk, when there is a gallery", async () => {
     const { page, errors } = await openPage(context);
     await currentFitness(page);
     const presets = await page.locator('#presets button').count();
     if (presets > 0) {
-      // The gallery's first button is the first preset, named for what it does; its title names it.
+      // The gallery's first button is the walker shown, named for what it does; its title names it.
+      const preset = await openerPreset(page);
+      expect(preset.type).toBe(8);
       const first = (await page.locator('#presets button').first().getAttribute('title'))!;
+      expect(first.split(' — ')[0]).toBe(preset.name);
       expect(first.split(' — ')[0]).toBe((await page.textContent('#walker-source'))!.replace(/^Preset: (.*) — .*$/, '$1'));
       expect(await page.textContent('#walker-source')).toMatch(/^Preset: /);
+      // The view draws its own body: the trunk, thighs, shins and feet, seven bodies.
+      expect(await page.getAttribute('#view', 'data-walker-body')).toBe('person/7');
       // The evolution form is set up as that preset was evolved: Start would evolve the same way.
-      const preset = await firstPreset(page);
       expect(await page.inputValue('#type')).toBe(String(preset.type));
       expect(await page.inputValue('#optimizer')).toBe(presetOptimizer(preset.type));
       expect(Number(await page.inputValue('#seconds'))).toBe(preset.settings.seconds);
@@ -101,7 +110,7 @@ describe('the walker page', () => {
     if ((await page.locator('#presets button').count()) > 0) {
       // Reopened on the preset of the first open: shown as it, the form set up as it was evolved.
       expect(await page.textContent('#walker-source')).toMatch(/^Preset: /);
-      expect(await page.inputValue('#optimizer')).toBe(presetOptimizer((await firstPreset(page)).type));
+      expect(await page.inputValue('#optimizer')).toBe(presetOptimizer((await openerPreset(page)).type));
     }
     await page.selectOption('#type', '3');
     await useThesisGa(page);
@@ -198,7 +207,7 @@ describe('the walker page', () => {
     // A preset shown while the run is paused: the form follows it to its type (whose run, if any,
     // keeps its settings); the type-3 run stays as it was, and is back on picking type 3.
     if ((await page.locator('#presets button').count()) > 0) {
-      const preset = await firstPreset(page);
+      const preset = await openerPreset(page);
       await page.locator('#presets button').first().click();
       await page.waitForFunction(() => /^Preset: /.test(document.querySelector('#walker-source')?.textContent ?? ''), null, WAIT);
       expect(await page.inputValue('#type')).toBe(String(preset.type));
