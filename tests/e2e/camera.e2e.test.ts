@@ -82,20 +82,25 @@ describe('the camera', () => {
       expect(watched.missed).toEqual([]);
     }));
 
+  // The gallery's type-7 walker: the type-8 opener, on this slope, sank only to 0.6 m in one run.
   it("on a −20° slope, keeps the gallery's walker in the view as it falls and slides", () =>
-    onPage(liveStepsOver(10), async (page) => {
-      await page.locator('#live-slope').evaluate((input: HTMLInputElement) => {
-        input.value = '-20';
-        input.dispatchEvent(new Event('input'));
-        input.dispatchEvent(new Event('change'));
-      });
-      await page.waitForFunction(() => /\/sl=-20\//.test(location.hash), null, WAIT);
-      const watched = await watchFraming(page, 20);
-      // It fell: the trunk's centre came within half a metre of the ground (standing, it is at about 1.2 m).
-      expect(watched.lowestPelvis).toBeLessThan(0.5);
-      expect(watched.frames).toBeGreaterThan(20);
-      expect(watched.missed).toEqual([]);
-    }));
+    onPage(
+      liveStepsOver(10),
+      async (page) => {
+        await page.locator('#live-slope').evaluate((input: HTMLInputElement) => {
+          input.value = '-20';
+          input.dispatchEvent(new Event('input'));
+          input.dispatchEvent(new Event('change'));
+        });
+        await page.waitForFunction(() => /\/sl=-20\//.test(location.hash), null, WAIT);
+        const watched = await watchFraming(page, 20);
+        // It fell: the pelvis came within half a metre of the ground (standing, it is at about 0.9 m).
+        expect(watched.lowestPelvis).toBeLessThan(0.5);
+        expect(watched.frames).toBeGreaterThan(20);
+        expect(watched.missed).toEqual([]);
+      },
+      `#${encodeShareLink(THESIS_WALKER)}`,
+    ));
 
   it('shows an arrow at each push, lists every push with its time, and grabs the walker from beside it', () =>
     onPage(
