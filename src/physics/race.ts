@@ -89,8 +89,10 @@ export class RaceWorld {
     }
     // One ground: only touching points push if any walker was made so (no force without contact).
     const forces = entrants.some((e) => e.settings.contactForces === 'touching') ? 'touching' : 'bullet';
-    for (const e of entrants)
-      if (e.settings.contactForces !== forces) this.notes.push(`${e.name} meets a ground that pushes only where it touches here`);
+    // One note for all it changes (a race of type 8 with the gallery's others would repeat it for each).
+    const other = entrants.filter((e) => e.settings.contactForces !== forces);
+    if (other.length === 1) this.notes.push(`${other[0]!.name} meets a ground that pushes only where it touches here`);
+    else if (other.length > 1) this.notes.push(`${other.length} walkers meet a ground that pushes only where it touches here`);
     // A humanoid's own world, shared.
     const owner = new AmmoOwner(ammo);
     this.owner = owner;

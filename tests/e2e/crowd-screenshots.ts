@@ -42,21 +42,37 @@ try {
     await page.click('#start');
     await page.waitForFunction(`Number(document.querySelector('#view')?.dataset.populationGeneration) >= 4`, null, WAIT);
     await page.waitForTimeout(1200);
-    await page.locator('.stage').scrollIntoViewIfNeeded();
+    // On a phone the stage is laid out by its parts (its own box is not visible): the view's top at the top.
+    const stage = suffix ? '#view' : '.stage';
+    await page.locator(stage).scrollIntoViewIfNeeded();
     await page.screenshot({ path: join(OUT, `population${suffix}.png`) });
     console.log(`population${suffix}.png:`, await page.textContent('#population-status'));
     await page.click('#start');
     await page.context().close();
 
-    // The race: the gallery's first three and the thesis's type 3, in one lane.
+    // The population of the opener's own run: type 8 (a trunk, feet on ankles), CMA-ES, 3 s evaluations.
+    const person = await open(browser, url, { width, height });
+    await person.fill('#seconds', '3');
+    await person.setChecked('#population-toggle', true);
+    await person.click('#start');
+    await person.waitForFunction(`Number(document.querySelector('#view')?.dataset.populationGeneration) >= 3`, null, WAIT);
+    await person.waitForTimeout(1500);
+    await person.locator(stage).scrollIntoViewIfNeeded();
+    await person.screenshot({ path: join(OUT, `population-person${suffix}.png`) });
+    console.log(`population-person${suffix}.png:`, await person.textContent('#population-status'));
+    await person.click('#start');
+    await person.context().close();
+
+    // The race: the gallery's first three (among them the type-8 body with a trunk) and the
+    // thesis's type 3, in one lane.
     const race = await open(browser, url, { width, height });
     await race.click('#race-panel summary');
     await race.waitForFunction(`document.querySelectorAll('#race-walkers input').length > 1`, null, WAIT);
     await race.locator('#race-walkers label', { hasText: 'Thesis type 3' }).locator('input').check();
     await race.click('#race-start');
     await race.waitForFunction(`Number(document.querySelector('#view')?.dataset.raceTime) >= 6`, null, WAIT);
-    // On a phone the view and the standings do not fit together: the view's top at the top.
-    await race.evaluate(`document.querySelector(${JSON.stringify(suffix ? '#view' : '.stage')}).scrollIntoView()`);
+    // The view and the standings do not fit together (the gallery lists 14 walkers): the view's top at the top.
+    await race.evaluate(`document.querySelector('#view').scrollIntoView()`);
     await race.screenshot({ path: join(OUT, `race${suffix}.png`) });
     if (suffix === '') await race.screenshot({ path: join(OUT, `race-full-page.png`), fullPage: true });
     console.log(`race${suffix}.png:`, await race.textContent('#race-clock'));

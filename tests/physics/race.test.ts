@@ -146,4 +146,22 @@ describe('a race of two bodies', () => {
       world.destroy();
     }
   });
+
+  it('says once how many walkers meet a ground other than their own', () => {
+    const settings = resolveSettings(thesis.settings);
+    const world = new RaceWorld(
+      ammo,
+      [
+        entrant('person', 8, person.genes, resolveSettings(person.settings)),
+        entrant('a', 7, thesis.genes, settings),
+        entrant('b', 7, thesis.genes, settings),
+      ],
+      { lanes: 'lanes', collide: false },
+    );
+    try {
+      expect(world.notes).toEqual(['2 walkers meet a ground that pushes only where it touches here']);
+    } finally {
+      world.destroy();
+    }
+  });
 });
