@@ -28,7 +28,7 @@ try {
   console.log('first-open-preset.png:', await page.textContent('#walker-source'));
 
   await page.selectOption('#type', '3');
-  await useThesisGa(page); // the form opens set up as the preset was evolved (type 6, CMA-ES)
+  await useThesisGa(page); // the form opens set up as the opener was evolved (type 8, CMA-ES)
   await page.fill('#population', '20');
   await page.fill('#seconds', '2');
   await page.click('#start');
