@@ -33,12 +33,6 @@ export interface RaceParts {
   starting(): void;
 }
 
-/** The runners of one body: their figures, and for each, its index in the race. */
-interface BodyFigures {
-  figures: WalkerFigures;
-  runners: number[];
-}
-
 interface Candidate {
   name: string;
   walk: () => Walk | null;
@@ -48,7 +42,7 @@ interface Candidate {
 export class RaceView implements ViewLayer {
   readonly object = new Group();
   /** One set of figures per body in the race (a race may mix the thesis's humanoid and the person). */
-  private figures: BodyFigures[] = [];
+  private figures: WalkerFigures[] = [];
   private race: RaceWorld | null = null;
   private ammo: Promise<AmmoModule> | null = null;
   private candidates: Candidate[] = [];
@@ -182,7 +176,7 @@ export class RaceView implements ViewLayer {
       figures.place(instance, this.poses, at);
       figures.rootOf(this.poses, at, this.pelvises[i]!);
     });
-    for (const { figures } of this.figures) figures.commit();
+    for (const figures of this.figures) figures.commit();
     const now = performance.now();
     if (now - this.lastStandings > STANDINGS_MS) {
       this.lastStandings = now;
@@ -212,13 +206,13 @@ export class RaceView implements ViewLayer {
         this.drawnBy[runner] = { at: race.poseOffset(runner), figures, instance };
       });
       this.object.add(figures.object);
-      this.figures.push({ figures, runners: group.runners });
+      this.figures.push(figures);
     }
     this.reach = crowdReach([...byBody.values()].map((g) => g.geometry));
   }
 
   private dropFigures(): void {
-    for (const { figures } of this.figures) figures.dispose();
+    for (const figures of this.figures) figures.dispose();
     this.figures = [];
     this.drawnBy = [];
   }
