@@ -20,9 +20,14 @@ beforeAll(async () => {
 });
 
 describe('public/presets.json', () => {
-  it('is not empty and opens on a walker that walks', () => {
+  // The file's lead and the opener (the body with a trunk) go forward on their feet; by the strides'
+  // phases (classifyGait) they may run rather than walk, as the type-7 lead does (a flight in every
+  // stride), or walk and run by turns, as the opener does. Walkers that walk come first after the lead.
+  it('is not empty, opens on a walker that steps forward, and has walkers that walk', () => {
     expect(presets.length).toBeGreaterThan(0);
-    expect(openingPreset(presets)!.replay.gait).toBe('walking');
+    expect(['walking', 'walk-run', 'running']).toContain(presets[0]!.replay.gait);
+    expect(presets[1]!.replay.gait).toBe('walking');
+    expect(['walking', 'walk-run']).toContain(openingPreset(presets)!.replay.gait);
   });
 
   it('opens on the body with a trunk, set up as walk-person finds it: Start evolves walkers like it', () => {
@@ -57,7 +62,7 @@ describe('public/presets.json', () => {
   // The issue's bar for "it walks": 20 m in 30 s without falling, at least 20 touch-downs, left and
   // right alternating, each foot off the ground between its touch-downs (the hysteresis that counts
   // a touch-down needs the foot to lift 1.5 cm first).
-  it('has a walker that walks 20 m in 30 s with at least 20 alternating steps and never falls', () => {
+  it("has a walker (the file's first) that goes 20 m in 30 s with at least 20 alternating steps and never falls", () => {
     const walker = presets[0]!;
     const replay = simulate(ammo, walker.type, walker.genes, {
       ...resolveSettings(walker.settings),

@@ -86,10 +86,13 @@ export interface TraceSample {
   torques: SegmentTorques;
   /** In a recorded trace: each segment's centre of mass, m, and pitch in the world, rad (+ forward,
    *  0 at the start pose), by the body's segment names; and each foot's ankle (its segment's origin
-   *  in the body description), m. */
-  segments?: Record<string, { position: Vec3; pitch: number }>;
+   *  in the body description), m. A spatial body's (src/core/body.ts isSpatial) also carry each
+   *  segment's rotation in the world [x, y, z, w] (its pitch is then that of a planar reading). */
+  segments?: Record<string, { position: Vec3; pitch: number; rotation?: [number, number, number, number] }>;
   leftAnklePosition?: Vec3;
   rightAnklePosition?: Vec3;
+  /** By the body's angle names: a planar body's joints' (JointAngles), a spatial body's every
+   *  axis's (e.g. leftHipAbduction), rad. */
   joints: JointAngles;
 }
 
@@ -128,6 +131,14 @@ export interface GaitDiagnostics {
   airborneFootFraction: number;
   /** Fraction of the time with both feet in the air (hopping, running). */
   flightFraction: number;
+  /** Strides (a left touch-down to the next; the time before the first and after the last is no
+   *  stride), those with both feet down at some sample, and those with a flight (both feet off
+   *  longer than FLIGHT_TOLERANCE); the longest flight anywhere, s. Contact as `contact` reads it.
+   *  Absent in runs saved before them: unknown, not none. */
+  strides?: number;
+  stridesWithDoubleSupport?: number;
+  stridesWithFlight?: number;
+  longestFlight?: number;
   /** Horizontal travel of the feet's centres while down by the height measure (FOOT_CONTACT), both
    *  feet, m: sliding, but also rolling on the capsule and the start and end of each swing. */
   stanceSlip: number;
@@ -143,6 +154,10 @@ export interface GaitDiagnostics {
    *  m·g·max(1 m, |distance|) (the cost of transport). */
   positiveWork?: number;
   costOfTransport?: number;
+  /** With a smoothness weight: the actuated joints' RMS rate of torque change, N·m/s (every
+   *  channel, every step after the first), and that over m·g·leg length per second. */
+  torqueRateRms?: number;
+  relativeTorqueRate?: number;
   /** First time the pelvis was below FALL_HEIGHT_FRACTION·h0, s; null if never. */
   fallTime: number | null;
   minPelvisHeight: number;
