@@ -6,6 +6,7 @@ import { Group, Vector3 } from 'three';
 import { loadAmmoBrowser } from '../physics/ammo-browser.ts';
 import type { AmmoModule } from '../physics/ammo.ts';
 import { MAX_RACERS, RaceWorld, type LaneMode, type RaceEntrant } from '../physics/race.ts';
+import { featuredInOrder } from '../core/presets.ts';
 import { byId, element } from './controls.ts';
 import { bodyGeometry, type BodyGeometry } from './body-geometry.ts';
 import { WalkerFigures } from './crowd-figures.ts';
@@ -81,7 +82,8 @@ export class RaceView implements ViewLayer {
     return RACE_SECONDS;
   }
 
-  /** The runners offered: the walker on screen, then the gallery; the first three of the gallery ticked. */
+  /** The runners offered: the walker on screen, then the gallery; the gallery's first three featured
+   *  walkers (its first row, the type-8 opener first) ticked. */
   async listWalkers(): Promise<void> {
     if (this.listed) return;
     this.listed = true;
@@ -100,9 +102,10 @@ export class RaceView implements ViewLayer {
       list.lastElementChild!.append(box, ` ${name}`);
       return { name, walk, box };
     };
+    const ticked = new Set(featuredInOrder(presets).slice(0, 3));
     this.candidates = [
       offer('the walker on screen', () => this.parts.onScreen(), false),
-      ...presets.map((preset, i) => offer(preset.name, () => preset, i < 3)),
+      ...presets.map((preset) => offer(preset.name, () => preset, ticked.has(preset))),
     ];
   }
 

@@ -217,7 +217,7 @@ async function crowdFigures(page: Page): Promise<void> {
   await page.click('#start');
   await page.waitForFunction(`document.querySelector('#status')?.dataset.state === 'paused'`, null, WAIT);
 
-  // The race's default: the gallery's first three walkers in one lane, collisions on.
+  // The race's default: the gallery's first three featured walkers in one lane, collisions on.
   await page.click('#race-panel summary');
   await page.waitForFunction(`document.querySelectorAll('#race-walkers input').length > 1`, null, WAIT);
   await page.click('#race-start');

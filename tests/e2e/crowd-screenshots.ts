@@ -63,7 +63,7 @@ try {
     await person.click('#start');
     await person.context().close();
 
-    // The race: the gallery's first three (among them the type-8 body with a trunk) and the
+    // The race: the gallery's first three featured (the type-8 body with a trunk first) and the
     // thesis's type 3, in one lane.
     const race = await open(browser, url, { width, height });
     await race.click('#race-panel summary');

@@ -5,7 +5,8 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { BrowserContext, Page } from 'playwright-core';
 import { readFileSync } from 'node:fs';
 import { encodeShareLink } from '../../src/app/share.ts';
-import { openingPreset, type Preset } from '../../src/core/presets.ts';
+import { parsePresets } from '../../src/app/files.ts';
+import { featuredInOrder, openingPreset, type Preset } from '../../src/core/presets.ts';
 import { resolveSettings } from '../../src/core/settings.ts';
 import { canvasColourCount, recordErrors, useThesisGa } from './browser.ts';
 import { useBuiltPage } from './built-page.ts';
@@ -22,10 +23,18 @@ async function openPage(context: BrowserContext): Promise<{ page: Page; errors: 
   return { page, errors };
 }
 
-/** Ticks exactly the race's walkers named (their labels' text), after opening the race panel. */
-async function chooseRacers(page: Page, names: string[]): Promise<void> {
+/** Opens the race panel and waits for its list; returns the walkers ticked by default. */
+async function openRacePanel(page: Page): Promise<string[]> {
   await page.click('#race-panel summary');
   await page.waitForFunction(`document.querySelectorAll('#race-walkers input').length > 1`, null, WAIT);
+  return page
+    .locator('#race-walkers label')
+    .evaluateAll((labels) => labels.filter((l) => l.querySelector('input')!.checked).map((l) => l.textContent!.trim()));
+}
+
+/** Ticks exactly the race's walkers named (their labels' text), opening the race panel unless it is open. */
+async function chooseRacers(page: Page, names: string[], open = true): Promise<void> {
+  if (open) await openRacePanel(page);
   const labels = page.locator('#race-walkers label');
   for (let i = 0; i < (await labels.count()); i++) {
     const label = labels.nth(i);
@@ -86,7 +95,16 @@ describe('the crowd: population, race, video', () => {
 
   it('races the body with a trunk beside the thesis humanoid, each drawn from its own body', async () => {
     const { page, errors } = await openPage(context);
-    await chooseRacers(page, ['A body with a trunk and ankles (type 8)', "Walker, thesis's knee (type 6)"]);
+    // Ticked by default: the gallery's first row's first three, the type-8 opener among them.
+    const gallery = parsePresets(JSON.parse(readFileSync(new URL('../../public/presets.json', import.meta.url), 'utf8'))).presets;
+    const firstRow = new Set(
+      featuredInOrder(gallery)
+        .slice(0, 3)
+        .map((p) => p.name),
+    );
+    expect(await openRacePanel(page)).toEqual(gallery.filter((p) => firstRow.has(p.name)).map((p) => p.name));
+    expect(firstRow.has('A body with a trunk and ankles (type 8)')).toBe(true);
+    await chooseRacers(page, ['A body with a trunk and ankles (type 8)', "Walker, thesis's knee (type 6)"], false);
     await page.selectOption('#race-lanes', 'lanes');
     await page.click('#race-start');
     await page.waitForFunction(`document.querySelector('#view')?.dataset.raceWalkers === '2'`, null, WAIT);
