@@ -3,7 +3,9 @@ import { readFileSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { FALL_HEIGHT_FRACTION } from '../src/core/constants.ts';
 import { validateGenes } from '../src/core/genome.ts';
-import { curate, FEATURED, type Preset } from '../src/core/presets.ts';
+import { EXPERIMENTS } from '../src/core/experiments.ts';
+import { presetOptimizer } from '../src/app/files.ts';
+import { curate, FEATURED, featuredInOrder, openingPreset, type Preset } from '../src/core/presets.ts';
 import { replayWalker } from '../src/physics/replay.ts';
 import { resolveSettings } from '../src/core/settings.ts';
 import type { AmmoModule } from '../src/physics/ammo.ts';
@@ -18,16 +20,27 @@ beforeAll(async () => {
 });
 
 describe('public/presets.json', () => {
-  // The opener balances and goes forward on its feet; by the strides' phases (classifyGait) it may
-  // run rather than walk, as the type-7 opener does (a flight in every stride): the lead sets which
-  // gait the page opens on. Walkers that walk come first after it.
+  // The file's lead and the opener (the body with a trunk) go forward on their feet; by the strides'
+  // phases (classifyGait) they may run rather than walk, as the type-7 lead does (a flight in every
+  // stride), or walk and run by turns, as the opener does. Walkers that walk come first after the lead.
   it('is not empty, opens on a walker that steps forward, and has walkers that walk', () => {
     expect(presets.length).toBeGreaterThan(0);
     expect(['walking', 'walk-run', 'running']).toContain(presets[0]!.replay.gait);
     expect(presets[1]!.replay.gait).toBe('walking');
+    expect(['walking', 'walk-run']).toContain(openingPreset(presets)!.replay.gait);
   });
 
-  it("is curated: a handful featured, named for what they do, the page's first walker among them", () => {
+  it('opens on the body with a trunk, set up as walk-person finds it: Start evolves walkers like it', () => {
+    const opener = openingPreset(presets)!;
+    expect(opener.name).toBe('A body with a trunk and ankles (type 8)');
+    expect(featuredInOrder(presets)[0]).toBe(opener);
+    const config = EXPERIMENTS['walk-person']!;
+    expect(config.types).toEqual([opener.type]);
+    expect(resolveSettings(opener.settings)).toEqual(config.simulation);
+    expect(presetOptimizer(opener.type)).toBe(config.optimizer);
+  });
+
+  it("is curated: a handful featured, named for what they do, the file's first walker among them", () => {
     // What npm run presets writes: regenerating applies the curation again and changes nothing.
     expect(curate(presets)).toEqual(presets);
     const featured = presets.filter((p) => p.featured !== undefined);
@@ -49,7 +62,7 @@ describe('public/presets.json', () => {
   // The issue's bar for "it walks": 20 m in 30 s without falling, at least 20 touch-downs, left and
   // right alternating, each foot off the ground between its touch-downs (the hysteresis that counts
   // a touch-down needs the foot to lift 1.5 cm first).
-  it('opens on a walker that goes 20 m in 30 s with at least 20 alternating steps and never falls', () => {
+  it("has a walker (the file's first) that goes 20 m in 30 s with at least 20 alternating steps and never falls", () => {
     const walker = presets[0]!;
     const replay = simulate(ammo, walker.type, walker.genes, {
       ...resolveSettings(walker.settings),
