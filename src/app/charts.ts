@@ -29,7 +29,21 @@ export type ChartSample = Pick<TraceSample, 't' | 'pelvis' | 'pelvisVelocity' | 
 type LineChart = Chart<'line', Point[]>;
 
 const MODULE_COLOURS = { H: '#1f6fb2', V: '#d9730d', D: '#2e8540', S: '#8e44ad', PA: '#b3261e' } as const;
-const TORQUE_COLOURS = { leftThigh: '#2f6db5', rightThigh: '#d0722a', leftShin: '#7fa8da', rightShin: '#ecb07a' } as const;
+/** Each torque channel's colour: left blue, right orange, lighter down the leg (a body with ankles has the last two). */
+const TORQUE_COLOURS = {
+  leftThigh: '#2f6db5',
+  rightThigh: '#d0722a',
+  leftShin: '#7fa8da',
+  rightShin: '#ecb07a',
+  leftFoot: '#b9cfe9',
+  rightFoot: '#f4d3b5',
+} as const;
+type TorqueChannel = keyof typeof TORQUE_COLOURS;
+
+function torqueLine(channel: TorqueChannel): ChartDataset<'line', Point[]> {
+  const dash = channel.endsWith('Shin') ? { borderDash: [4, 3] } : channel.endsWith('Foot') ? { borderDash: [1, 2] } : {};
+  return line(channel.replace(/([A-Z])/, ' $1').toLowerCase(), TORQUE_COLOURS[channel], dash);
+}
 
 /** Most points drawn per line: long traces are thinned (every n-th sample), which is plenty to read. */
 const MAX_TRACE_POINTS = 600;
@@ -142,9 +156,7 @@ export class PageCharts {
     );
     this.torques = lineChart(
       canvases.torques,
-      (Object.keys(TORQUE_COLOURS) as (keyof typeof TORQUE_COLOURS)[]).map((k) =>
-        line(k.replace(/([A-Z])/, ' $1').toLowerCase(), TORQUE_COLOURS[k], k.endsWith('Shin') ? { borderDash: [4, 3] } : {}),
-      ),
+      (['leftThigh', 'rightThigh', 'leftShin', 'rightShin'] as const).map(torqueLine),
       'time (s)',
       'torque (N·m)',
     );
@@ -171,17 +183,16 @@ export class PageCharts {
     markPoints(this.modules);
   }
 
-  /** Pelvis speed and height, and the four torques, of the walker on screen over its replay. */
+  /** Pelvis speed and height, and the torques (each channel the body has), of the walker on screen over its replay. */
   showWalker(trace: readonly ChartSample[]): void {
     const [speed, height] = this.motion.data.datasets as ChartDataset<'line', Point[]>[];
     speed!.data = thin(trace, (s) => s.pelvisVelocity[2]);
     height!.data = thin(trace, (s) => s.pelvis[1]);
     this.motion.update('none');
     markPoints(this.motion);
-    const keys = Object.keys(TORQUE_COLOURS) as (keyof typeof TORQUE_COLOURS)[];
-    keys.forEach((k, i) => {
-      this.torques.data.datasets[i]!.data = thin(trace, (s) => s.torques[k]);
-    });
+    const first = trace[0]?.torques;
+    const channels = (Object.keys(TORQUE_COLOURS) as TorqueChannel[]).filter((k) => !first || first[k] !== undefined);
+    this.torques.data.datasets = channels.map((k) => ({ ...torqueLine(k), data: thin(trace, (s) => s.torques[k]!) }));
     this.torques.update('none');
     markPoints(this.torques);
   }
