@@ -20,21 +20,21 @@ beforeAll(async () => {
 });
 
 describe('public/presets.json', () => {
-  // The file's lead and the opener (the body with a trunk) go forward on their feet; by the strides'
-  // phases (classifyGait) they may run rather than walk, as the type-7 lead does (a flight in every
-  // stride), or walk and run by turns, as the opener does. Walkers that walk come first after the lead.
+  // The file's lead goes forward on its feet; by the strides' phases (classifyGait) it may run rather
+  // than walk, as the type-7 lead does (a flight in every stride). The opener (the body with a trunk
+  // and smooth joints) walks, and walkers that walk come first after the lead.
   it('is not empty, opens on a walker that steps forward, and has walkers that walk', () => {
     expect(presets.length).toBeGreaterThan(0);
     expect(['walking', 'walk-run', 'running']).toContain(presets[0]!.replay.gait);
     expect(presets[1]!.replay.gait).toBe('walking');
-    expect(['walking', 'walk-run']).toContain(openingPreset(presets)!.replay.gait);
+    expect(openingPreset(presets)!.replay.gait).toBe('walking');
   });
 
-  it('opens on the body with a trunk, set up as walk-person finds it: Start evolves walkers like it', () => {
+  it('opens on the body with a trunk, set up as walk-person-smooth finds it: Start evolves walkers like it', () => {
     const opener = openingPreset(presets)!;
-    expect(opener.name).toBe('A body with a trunk and ankles (type 8)');
+    expect(opener.name).toBe('A body with a trunk and smooth joints (type 8)');
     expect(featuredInOrder(presets)[0]).toBe(opener);
-    const config = EXPERIMENTS['walk-person']!;
+    const config = EXPERIMENTS['walk-person-smooth']!;
     expect(config.types).toEqual([opener.type]);
     expect(resolveSettings(opener.settings)).toEqual(config.simulation);
     expect(presetOptimizer(opener.type)).toBe(config.optimizer);

@@ -40,6 +40,12 @@ const SOURCES: { config: string; name: (type: number) => string; description: st
       "A 61 kg trunk on the hips and feet on actuated ankles; type 7's balance, its torques through a 40 ms activation, effort counted in F; CMA-ES on level ground. It lands on its heels, rolls to the toe and has double support in every stride, but a flight in some (between walking and running), its feet slide and it falls on slopes (docs/RESULTS.md §6).",
   },
   {
+    config: 'walk-person-smooth',
+    name: () => 'A body with a trunk and smooth joints (type 8)',
+    description:
+      "The body with a trunk and ankles, its joints on a stable PD whose targets move through a 40 ms lag, effort and torque changes counted in F; CMA-ES on level ground. It walks (double support in every stride, no flight), lands on its heel in every step with a person's step length and cadence, and takes every push of 150 N; but its stance knee stays bent (39°), its torques still change by 11 N·m a step, it rests its ankles on their stop 30 % of the time, and it falls on slopes (docs/RESULTS.md §6.1). Seed 2.",
+  },
+  {
     config: 'walk-balance',
     name: () => 'Walker that balances on its own (type 7)',
     description:

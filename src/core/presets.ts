@@ -45,6 +45,7 @@ export interface Preset {
  *  the walker the page opens on (openingPreset). npm run presets applies it on every regeneration,
  *  to the presets it keeps as well. */
 export const FEATURED: readonly { preset: string; title: string }[] = [
+  { preset: 'A body with a trunk and smooth joints (type 8)', title: 'Walks with a trunk, feet and smooth joints' },
   { preset: 'A body with a trunk and ankles (type 8)', title: 'Has a trunk and feet, and lands on its heels' },
   {
     preset: "Walker that balances on its own, SIMBICON's feedback signs (type 7)",
@@ -53,7 +54,6 @@ export const FEATURED: readonly { preset: string; title: string }[] = [
   { preset: "Walker, thesis's knee (type 6)", title: 'Runs by feeling the ground with its feet' },
   { preset: 'Walker on its own (type 7)', title: 'Walks with nothing holding it up' },
   { preset: 'Thesis type 5', title: "The thesis's Fourier walker: lurches 11 m, then falls" },
-  { preset: 'Thesis type 3', title: "The thesis's best type 3 (falls within seconds)" },
 ];
 
 /** A gallery entry as far as its place goes (the page's and the file's presets alike). */
