@@ -85,6 +85,20 @@ const ALL_DRAWN_PUSHED_TRIALS: DrawnPushes = { ...DRAWN_PUSHED_TRIALS, trials: 4
 const SIMBICON_SIGNS: GeneRanges = { 'bal.feedback.distance': [0, 3], 'bal.feedback.velocity': [0, 1.5] };
 
 /** CMA-ES restarting (IPOP) once 40 generations in a row improve the best F by less than 0.005. */
+/** Type 8's searches: 10 s that stop at a fall, the gait term with same-foot steps charged, V at
+ *  1 m/s and the effort term; no pushed or sloped trials (with the robust training's, F stayed below
+ *  0.001 for 2,500 evaluations). */
+const PERSON_TRAINING = {
+  stopAtFall: true,
+  gaitReward: true,
+  seconds: 10,
+  alternationWeight: 4,
+  targetSpeed: 1,
+  effortWeight: 1,
+} as const;
+/** With the joints on a stable PD and the torque changes charged (docs/RESULTS.md §6.1). */
+const SMOOTH_PERSON_TRAINING = { ...PERSON_TRAINING, jointPd: 'stable', smoothnessWeight: 1 } as const;
+
 const QUICK_RESTARTS = { stallGenerations: 40, fitnessTolerance: 0.005 };
 
 /** A type-7 search of seeds 1–3 with CMA-ES, `simulation` over the type's new-run settings. */
@@ -479,14 +493,7 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     seeds: [1, 2, 3],
     optimizer: 'cmaes',
     optimizerSettings: {},
-    simulation: settingsForType(8, {
-      stopAtFall: true,
-      gaitReward: true,
-      seconds: 10,
-      alternationWeight: 4,
-      targetSpeed: 1,
-      effortWeight: 1,
-    }),
+    simulation: settingsForType(8, PERSON_TRAINING),
     evaluations: 4_800,
   },
   'walk-person-smooth': {
@@ -497,16 +504,7 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     seeds: [1, 2, 3],
     optimizer: 'cmaes',
     optimizerSettings: {},
-    simulation: settingsForType(8, {
-      stopAtFall: true,
-      gaitReward: true,
-      seconds: 10,
-      alternationWeight: 4,
-      targetSpeed: 1,
-      effortWeight: 1,
-      jointPd: 'stable',
-      smoothnessWeight: 1,
-    }),
+    simulation: settingsForType(8, SMOOTH_PERSON_TRAINING),
     evaluations: 4_800,
   },
   'walk-person-smooth-limits': {
@@ -517,17 +515,7 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     seeds: [1, 2, 3],
     optimizer: 'cmaes',
     optimizerSettings: {},
-    simulation: settingsForType(8, {
-      stopAtFall: true,
-      gaitReward: true,
-      seconds: 10,
-      alternationWeight: 4,
-      targetSpeed: 1,
-      effortWeight: 1,
-      jointPd: 'stable',
-      smoothnessWeight: 1,
-      limitWeight: 5,
-    }),
+    simulation: settingsForType(8, { ...SMOOTH_PERSON_TRAINING, limitWeight: 5 }),
     evaluations: 4_800,
   },
   'smoke-quick': {

@@ -1,7 +1,7 @@
 // The page's gait lab: opened on the gallery's type-8 walker, it shows the figures that `npm run
 // gait` reads from the same 30 s replay (the same physics in Node and in the browser), and the
 // walker's hip, knee and ankle curves over the gait cycle beside the published ones.
-import { mkdirSync, readFileSync } from 'node:fs';
+import { mkdirSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
@@ -9,23 +9,17 @@ import { encodeShareLink } from '../../src/app/share.ts';
 import { CYCLE_POINTS, gaitLab, gaitLabInput } from '../../src/core/gait-lab.ts';
 import { bodyOf, INDIVIDUAL_TYPE_TABLE } from '../../src/core/individual-types.ts';
 import { resolveSettings } from '../../src/core/settings.ts';
-import type { IndividualType } from '../../src/core/types.ts';
 import { loadAmmoNode } from '../../src/physics/ammo-node.ts';
 import { replayWalker } from '../../src/physics/replay.ts';
 import { recordErrors } from './browser.ts';
+import { galleryWalker } from '../gallery.ts';
 import { useBuiltPage } from './built-page.ts';
 
 const built = useBuiltPage();
 /** Where the test leaves its screenshots, to be looked at. */
 const SHOTS = join(tmpdir(), 'walker-screenshots');
 
-interface Entry {
-  type: IndividualType;
-  genes: number[];
-  settings: Record<string, unknown>;
-}
-const presets = JSON.parse(readFileSync(new URL('../../public/presets.json', import.meta.url), 'utf8')) as Entry[];
-const person = presets.find((p) => p.type === 8)!;
+const person = galleryWalker(8);
 
 describe('the gait lab', () => {
   it("opened, shows the CLI's figures for the walker on screen and its joint curves", { timeout: 240_000 }, async () => {

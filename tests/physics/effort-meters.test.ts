@@ -1,7 +1,7 @@
 // The effort, smoothness and joint-limit figures an evaluation streams (no trace kept) are those
 // read back from the trace of the same walk: positive joint work Σ max(0, τ·Δθ), the RMS rate of
 // torque change over every channel and every step after the first, and the time on a limit.
-import { readFileSync } from 'node:fs';
+import { galleryWalker } from '../gallery.ts';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { personBody } from '../../src/core/bodies.ts';
 import { legLengthOf } from '../../src/core/body.ts';
@@ -9,7 +9,6 @@ import { GRAVITY } from '../../src/core/constants.ts';
 import { evaluationFitness } from '../../src/core/fitness.ts';
 import { LIMIT_TOLERANCE } from '../../src/core/gait-lab.ts';
 import { resolveSettings } from '../../src/core/settings.ts';
-import type { IndividualType } from '../../src/core/types.ts';
 import type { AmmoModule } from '../../src/physics/ammo.ts';
 import { simulate } from '../../src/physics/simulate.ts';
 import { ammoPromise } from './ammo.ts';
@@ -19,13 +18,7 @@ beforeAll(async () => {
   ammo = await ammoPromise;
 });
 
-interface Entry {
-  type: IndividualType;
-  genes: number[];
-  settings: Record<string, unknown>;
-}
-const presets = JSON.parse(readFileSync(new URL('../../public/presets.json', import.meta.url), 'utf8')) as Entry[];
-const person = presets.find((p) => p.type === 8)!;
+const person = galleryWalker(8);
 
 describe('the effort meters', () => {
   it('stream the positive work and the torque rate that the trace gives, and F counts both', () => {
