@@ -7,12 +7,12 @@
 // seconds per CPU second, both held by a PD), the worst joint-limit overrun, the cost of building and
 // freeing one world, evaluations/s with 1 worker and with all workers with the parallel efficiency,
 // and the wall time of a thesis-sized run.
-import { FALL_HEIGHT_FRACTION, JOINT_LIMITS } from '../core/constants.ts';
+import { FALL_HEIGHT_FRACTION } from '../core/constants.ts';
 import { randomGenes, typeInfo } from '../core/genome.ts';
 import { Random } from '../core/random.ts';
 import { type SimulationSettings, stepsPerRun } from '../core/settings.ts';
 import type { BodyDescription } from '../core/body.ts';
-import { ownBody, settingsForType } from '../core/individual-types.ts';
+import { bodyOf, ownBody, settingsForType } from '../core/individual-types.ts';
 import { personBody, personBody3d } from '../core/bodies.ts';
 import { createHoldPoseController, personHoldGains } from '../core/controllers/hold-pose.ts';
 import type { IndividualType } from '../core/types.ts';
@@ -226,16 +226,19 @@ runMain('bench', async () => {
     );
   }
 
-  // Joint limits (docs/MODEL.md §2.1): the worst overrun over whole evaluations of random genomes of every type,
-  // half of them with every amplitude and constant at its range's edge (the largest torques); the hips'
-  // also apart for the part of each evaluation after its first fall, where a body lying on the ground
-  // has the ground pressing its legs against their limits as well as its torques.
-  let hipOverrun = 0;
-  let hipOverrunFallen = 0;
-  let kneeOverrun = 0;
+  // Joint limits (docs/MODEL.md §2.1): the worst overrun of any hinge past the limits its body
+  // declares, over whole evaluations of random genomes of every type, half of them with every
+  // amplitude and constant at its range's edge (the largest torques); apart for the part of each
+  // evaluation after its first fall, where a body lying on the ground has the ground pressing its
+  // legs against their limits as well as its torques.
+  const worst = { before: { overrun: 0, where: '' }, after: { overrun: 0, where: '' } };
   for (const knee of ['thesis', 'anatomical'] as const) {
     for (const type of INDIVIDUAL_TYPES) {
       const limitSettings = settingsForType(type, { knee });
+      const hinges = bodyOf(type, limitSettings).joints.flatMap((joint) => {
+        const limits = joint.kind === 'hinge' ? joint.axes[0]?.limits : null;
+        return limits ? [{ name: joint.name, ...limits }] : [];
+      });
       const specs = typeInfo(type).genes;
       for (let k = 0; k < 8; k++) {
         const genes = randomGenes(type, rng).map((g, i) =>
@@ -249,22 +252,25 @@ runMain('bench', async () => {
         const fallHeight = FALL_HEIGHT_FRACTION * evaluation.reference.pelvisHeight;
         let fallen = false;
         for (const s of evaluation.trace!) {
-          const j = s.joints;
+          const angles = s.joints as unknown as Record<string, number>;
           fallen ||= s.pelvisHeight < fallHeight;
-          const overrun = Math.max(Math.abs(j.leftHip), Math.abs(j.rightHip)) - JOINT_LIMITS.hip.high;
-          if (fallen) hipOverrunFallen = Math.max(hipOverrunFallen, overrun);
-          else hipOverrun = Math.max(hipOverrun, overrun);
-          if (knee === 'anatomical') {
-            const flexionLimit = -JOINT_LIMITS.anatomicalKnee.high;
-            kneeOverrun = Math.max(kneeOverrun, j.leftKnee, j.rightKnee, flexionLimit - j.leftKnee, flexionLimit - j.rightKnee);
+          const record = fallen ? worst.after : worst.before;
+          for (const hinge of hinges) {
+            const angle = angles[hinge.name]!;
+            const overrun = Math.max(hinge.low - angle, angle - hinge.high);
+            if (overrun > record.overrun) {
+              record.overrun = overrun;
+              record.where = `type ${type}'s ${hinge.name}, ${knee} knee`;
+            }
           }
         }
       }
     }
   }
+  const overrunText = (r: { overrun: number; where: string }) =>
+    r.where === '' ? 'none' : `${r.overrun.toFixed(3)} rad (${r.where})`;
   log(
-    `joint limits: worst hip overrun ${hipOverrun.toFixed(3)} rad (limit ±π/4) before a fall, ${hipOverrunFallen.toFixed(3)} rad after one; ` +
-      `anatomical knee ${kneeOverrun.toFixed(3)} rad; ankles rigid (one body)`,
+    `joint limits: worst overrun of a body's declared limits ${overrunText(worst.before)} before a fall, ${overrunText(worst.after)} after one`,
   );
 
   // The person body in 3D against type 8's planar one (issue 32's speed): each held at its start
@@ -366,7 +372,7 @@ runMain('bench', async () => {
         hold3d,
         contact,
         limitModes,
-        limits: { hipOverrun, hipOverrunFallen, kneeOverrun },
+        limits: { overrunBeforeFall: worst.before, overrunAfterFall: worst.after },
         worldMicroseconds: worldMs * 1000,
         pool: { type: 3 as IndividualType, dt: settings.dt, oneWorker: one, workers, allWorkers: all, efficiency },
         thesisRun: {
