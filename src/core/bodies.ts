@@ -193,13 +193,28 @@ export function personBody(): BodyDescription {
   };
 }
 
+/** The 3D person's foot (PERSON_3D.foot): two capsules side by side under the ankle, so that the
+ *  sole has a width to stand on and inversion something to push against; both feet share it (it is
+ *  its own mirror image). */
+const FOOT_3D_PARTS: readonly PartDescription[] = (() => {
+  const { length, heel, ankleHeight } = PERSON.foot;
+  const { radius, halfSpacing } = PERSON_3D.foot;
+  const capsule = (name: string, x: number): PartDescription => ({
+    name,
+    shape: { kind: 'capsule', axis: 'z', radius, length: length - 2 * radius },
+    mass: foot.mass / 2,
+    offset: [x, radius - ankleHeight, length / 2 - heel],
+  });
+  return [capsule('foot', -halfSpacing), capsule('footTwin', halfSpacing)];
+})();
+
 /** One axis of a joint of the 3D person: its angle and its torque channel share the name. */
 function axis(name: string, direction: Vec3, limits: AngleLimits): JointDescription['axes'][0] {
   return { name, axis: direction, limits, actuator: name };
 }
 
-/** The person body in 3D (docs/MODEL.md §2.6): type 8's trunk, thighs, shins and feet, the hips
- *  0.18 m apart (PERSON_3D), free of the sagittal plane. Hips of 3 axes — flexion (about −X, as the
+/** The person body in 3D (docs/MODEL.md §2.6): type 8's trunk, thighs and shins, feet of two
+ *  capsules side by side (0.10 m wide), the hips 0.18 m apart (PERSON_3D), free of the sagittal plane. Hips of 3 axes — flexion (about −X, as the
  *  planar hip), ab/adduction, rotation about the thigh — hinge knees, ankles of 2 — flexion, then
  *  inversion about the foot's long axis — each axis with a human range and a torque channel of its
  *  own name (leftHipFlexion, …, leftKnee, …, leftAnkleInversion). Positive abduction takes each
@@ -245,7 +260,9 @@ export function personBody3d(): BodyDescription {
   ];
   const sideways = (segment: SegmentDescription): SegmentDescription => {
     const x = segment.origin[0];
-    return x === 0 ? segment : { ...segment, origin: [Math.sign(x) * side, segment.origin[1], segment.origin[2]] };
+    if (x === 0) return segment;
+    const parts = segment.name.endsWith('Foot') ? FOOT_3D_PARTS : segment.parts;
+    return { ...segment, origin: [Math.sign(x) * side, segment.origin[1], segment.origin[2]], parts };
   };
   const [left, right] = [leg('left', 1), leg('right', -1)];
   return {
@@ -254,6 +271,10 @@ export function personBody3d(): BodyDescription {
     segments: planar.segments.map(sideways),
     // The planar body's order: hips, knees, ankles.
     joints: [left[0]!, right[0]!, left[1]!, right[1]!, left[2]!, right[2]!],
+    feet: [
+      { segment: 'leftFoot', part: 'foot', twin: 'footTwin' },
+      { segment: 'rightFoot', part: 'foot', twin: 'footTwin' },
+    ],
     plane: 'none',
   };
 }

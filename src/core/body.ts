@@ -17,7 +17,8 @@ export interface PartDescription {
   /** kg. */
   mass: number;
   /** The shape's centre relative to the segment's `origin`, in world axes at the start pose, m.
-   *  Parts of one segment must lie in the plane x = origin's x (the sagittal plane) for now. */
+   *  Parts of one segment lie in the plane x = origin's x (the sagittal plane), or mirror each other
+   *  about it in pairs (same shape and mass at x and −x), so that X stays a principal axis. */
   offset: Vec3;
 }
 
@@ -79,6 +80,10 @@ export interface JointDescription {
 export interface FootDescription {
   segment: string;
   part: string;
+  /** A foot of two capsules side by side: the other capsule, of `part`'s shape. The foot's centre
+   *  is then the two's midpoint and its clearance the lower one's; its manifold contact points and
+   *  a slope's lift still read `part` alone. */
+  twin?: string;
 }
 
 /** "sagittal": every body held in the Y–Z plane by Bullet's per-body factors (no sideways motion,

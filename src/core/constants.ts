@@ -234,4 +234,8 @@ export const PERSON_3D = {
   hipRotation: { low: -0.79, high: 0.79 },
   /** Inversion + (the sole turned in), eversion −. */
   ankleInversion: { low: -0.26, high: 0.61 },
+  /** Each foot: two capsules side by side, each of this radius, m, their axes this far either side
+   *  of the foot's midline, m: a sole 0.10 m wide (chosen: an adult's forefoot is 0.09–0.10), the
+   *  type 8 foot's length, heel and ankle height, half its mass each. */
+  foot: { radius: 0.025, halfSpacing: 0.025 },
 } as const;

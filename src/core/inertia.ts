@@ -19,11 +19,13 @@ export function capsuleInertia(mass: number, radius: number, segment: number): {
   return { axial, transverse };
 }
 
-/** A part of a rigid body lying in the Y–Z plane: position of its centre, inertia tensor about that
- *  centre in the parts' common axes (diagonal: each part is a capsule along Y or Z). */
+/** A part of a rigid body: position of its centre, inertia tensor about that centre in the parts'
+ *  common axes (diagonal: each part is a capsule along Y or Z). The parts lie in the Y–Z plane or
+ *  mirrored about it in pairs (x and −x), so that X stays a principal axis. */
 export interface BodyPart {
   mass: number;
-  /** Centre, m, in a common frame (y, z); x = 0. */
+  /** Centre, m, in a common frame (x, y, z); x absent is 0. */
+  x?: number;
   y: number;
   z: number;
   ixx: number;
@@ -42,8 +44,9 @@ export interface PrincipalFrame {
   inertia: [number, number, number];
 }
 
-/** Combines parts into one body: centre of mass, principal axes (a rotation about X, since every
- *  part lies in the Y–Z plane) and principal moments, by the parallel-axis theorem. */
+/** Combines parts into one body: centre of mass, principal axes (a rotation about X, since the
+ *  parts lie in the Y–Z plane or mirror each other about it) and principal moments, by the
+ *  parallel-axis theorem. */
 export function principalFrame(parts: readonly BodyPart[]): PrincipalFrame {
   let mass = 0;
   let my = 0;
@@ -63,8 +66,10 @@ export function principalFrame(parts: readonly BodyPart[]): PrincipalFrame {
     const dy = p.y - cy;
     const dz = p.z - cz;
     ixx += p.ixx + p.mass * (dy * dy + dz * dz);
-    iyy += p.iyy + p.mass * dz * dz;
-    izz += p.izz + p.mass * dy * dy;
+    // A part off the plane adds m·x² about Y and Z; written so that x = 0 leaves the sums' bits as they were.
+    const dx2 = p.x === undefined ? 0 : p.x * p.x;
+    iyy += p.iyy + p.mass * (dx2 === 0 ? dz * dz : dz * dz + dx2);
+    izz += p.izz + p.mass * (dx2 === 0 ? dy * dy : dy * dy + dx2);
     iyz -= p.mass * dy * dz;
   }
   // Eigenvectors of the Y–Z block [[iyy, iyz], [iyz, izz]]: local Y = (cos a, sin a).

@@ -47,6 +47,8 @@ export interface FootLayout {
   radius: number;
   /** The foot capsule's centre in the body frame, m. */
   centre: Point;
+  /** A foot of two capsules side by side (FootDescription.twin): the other's ends, as `ends`. */
+  twinEnds?: [Point, Point];
 }
 
 export interface BodyLayout {
@@ -79,13 +81,30 @@ function capsuleEnds(part: PartDescription, from: { y: number; z: number }): [Po
   const half = shape.length / 2;
   if (shape.axis === 'z')
     return [
-      [0, offset[1] - from.y, offset[2] - half - from.z],
-      [0, offset[1] - from.y, offset[2] + half - from.z],
+      [offset[0], offset[1] - from.y, offset[2] - half - from.z],
+      [offset[0], offset[1] - from.y, offset[2] + half - from.z],
     ];
   return [
-    [0, offset[1] - half - from.y, offset[2] - from.z],
-    [0, offset[1] + half - from.y, offset[2] - from.z],
+    [offset[0], offset[1] - half - from.y, offset[2] - from.z],
+    [offset[0], offset[1] + half - from.y, offset[2] - from.z],
   ];
+}
+
+/** The first part off the plane x = 0 that has no mirror image (same shape, mass, y and z at −x),
+ *  or undefined: only then is X a principal axis of the compound. */
+function mirrorFailure(parts: readonly PartDescription[]): PartDescription | undefined {
+  return parts.find(
+    (p) =>
+      p.offset[0] !== 0 &&
+      !parts.some(
+        (q) =>
+          q.offset[0] === -p.offset[0] &&
+          q.offset[1] === p.offset[1] &&
+          q.offset[2] === p.offset[2] &&
+          q.mass === p.mass &&
+          JSON.stringify(q.shape) === JSON.stringify(p.shape),
+      ),
+  );
 }
 
 interface Placed {
@@ -116,14 +135,25 @@ function layoutSegment(segment: SegmentDescription): Placed {
       centre: { y: part.offset[1], z: part.offset[2] },
     };
   }
-  // A compound: every part in the sagittal plane through the origin, so the principal axes are a
-  // rotation about X (inertia.ts principalFrame).
-  const offPlane = parts.find((p) => p.offset[0] !== 0);
-  if (offPlane)
+  // A compound: its parts in the sagittal plane through the origin, or mirrored about it in pairs
+  // (a foot of two side-by-side capsules), so the principal axes are a rotation about X
+  // (inertia.ts principalFrame).
+  const asymmetric = mirrorFailure(parts);
+  if (asymmetric)
     throw new Error(
-      `segment '${segment.name}': part '${offPlane.name}' is off its plane (x ≠ 0); compounds in 3D are not built yet`,
+      `segment '${segment.name}': part '${asymmetric.name}' is off its plane (x ≠ 0) without a mirror image; such compounds are not built`,
     );
-  const frame = principalFrame(parts.map((p): BodyPart => ({ mass: p.mass, y: p.offset[1], z: p.offset[2], ...partInertia(p) })));
+  const frame = principalFrame(
+    parts.map(
+      (p): BodyPart => ({
+        mass: p.mass,
+        ...(p.offset[0] !== 0 ? { x: p.offset[0] } : {}),
+        y: p.offset[1],
+        z: p.offset[2],
+        ...partInertia(p),
+      }),
+    ),
+  );
   const toLocal = axisAngle([1, 0, 0], -frame.angle);
   return {
     layout: {
@@ -133,7 +163,9 @@ function layoutSegment(segment: SegmentDescription): Placed {
       inertia: segment.inertia ?? frame.inertia,
       position: [origin[0], origin[1] + frame.y, frame.z + origin[2]],
       rotation: axisAngle([1, 0, 0], frame.angle),
-      shapes: parts.map((p) => placement(p, rotate(toLocal, [0, p.offset[1] - frame.y, p.offset[2] - frame.z]), toLocal)),
+      shapes: parts.map((p) =>
+        placement(p, rotate(toLocal, [p.offset[0], p.offset[1] - frame.y, p.offset[2] - frame.z]), toLocal),
+      ),
       centre: [0, frame.y, frame.z],
     },
     toLocal,
@@ -151,12 +183,20 @@ export function layoutBody(description: BodyDescription): BodyLayout {
     if (!part) throw new Error(`body '${description.name}': segment '${foot.segment}' has no part '${foot.part}'`);
     const { toLocal, centre } = placed[index]!;
     const ends = capsuleEnds(part, centre);
-    return {
+    const layout: FootLayout = {
       segment: index,
       ends: [rotate(toLocal, ends[0]), rotate(toLocal, ends[1])],
       radius: part.shape.radius,
       centre: rotate(toLocal, [0, part.offset[1] - centre.y, part.offset[2] - centre.z]),
     };
+    if (foot.twin !== undefined) {
+      const twin = segment.parts.find((p) => p.name === foot.twin);
+      if (!twin || JSON.stringify(twin.shape) !== JSON.stringify(part.shape))
+        throw new Error(`body '${description.name}': foot '${foot.segment}' has no twin part '${foot.twin}' of its shape`);
+      const twinEnds = capsuleEnds(twin, centre);
+      layout.twinEnds = [rotate(toLocal, twinEnds[0]), rotate(toLocal, twinEnds[1])];
+    }
+    return layout;
   });
   return { description, segments: placed.map((p) => p.layout), feet: feet as [FootLayout, FootLayout] };
 }

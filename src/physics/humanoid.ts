@@ -157,11 +157,13 @@ export class HumanoidWorld {
     this.segments = buildSegments(this.context, this.layout);
     this.root = this.segments[description.segments.indexOf(segmentNamed(description, description.root))]!;
     const foot = (i: 0 | 1): SampledFoot => {
-      const { segment, ends, radius } = this.layout.feet[i];
+      const { segment, ends, radius, twinEnds } = this.layout.feet[i];
       // The foot segment's origin, its ankle, from its centre of mass in its body frame.
       const { centre, rotation } = this.layout.segments[segment]!;
       const ankle = rotate(conjugate(rotation), [-centre[0], -centre[1], -centre[2]]);
-      return { segment: this.segments[segment]!, ends, radius, ankle };
+      const sampled: SampledFoot = { segment: this.segments[segment]!, ends, radius, ankle };
+      if (twinEnds) sampled.twinEnds = twinEnds;
+      return sampled;
     };
     this.feet = [foot(0), foot(1)];
     this.channels = actuatorChannels(description);

@@ -18,6 +18,8 @@ export interface SampledFoot {
   radius: number;
   /** The foot segment's origin (its ankle) in its body frame, m. */
   ankle: Point;
+  /** A foot of two capsules: the other's end-sphere centres in the body frame, m. */
+  twinEnds?: readonly [Point, Point];
 }
 
 export class TraceSampler {
@@ -147,10 +149,16 @@ export class TraceSampler {
 
   /** Foot centre into `out`; returns the height of the foot's lowest point above the ground, m. */
   private readFoot(heap: Float32Array, foot: SampledFoot, out: Vec3): number {
+    if (foot.twinEnds) return this.readTwinFoot(heap, foot, foot.twinEnds, out);
+    return this.readCapsule(heap, foot, foot.ends, out);
+  }
+
+  /** One capsule of a foot: its centre into `out`; returns its lowest point's height above the ground, m. */
+  private readCapsule(heap: Float32Array, foot: SampledFoot, ends: readonly [Point, Point], out: Vec3): number {
     const q = this.reader.rotation(heap, foot.segment);
     const state = foot.segment.state;
-    const back = rotateInto(q, foot.ends[0], this.footBack);
-    const front = rotateInto(q, foot.ends[1], this.footFront);
+    const back = rotateInto(q, ends[0], this.footBack);
+    const front = rotateInto(q, ends[1], this.footFront);
     const ox = originOf(heap, state, 0);
     const oy = originOf(heap, state, 1);
     const oz = originOf(heap, state, 2);
@@ -160,5 +168,18 @@ export class TraceSampler {
     if (!this.ground.normal) return oy + Math.min(back[1], front[1]) - foot.radius;
     const end = (r: Point): Point => [ox + r[0], oy + r[1], oz + r[2]];
     return Math.min(this.ground.distance(end(back)), this.ground.distance(end(front))) - foot.radius;
+  }
+
+  /** A foot of two capsules: its centre the midpoint of both, its clearance the lower one's. */
+  private readTwinFoot(heap: Float32Array, foot: SampledFoot, twinEnds: readonly [Point, Point], out: Vec3): number {
+    const first = this.readCapsule(heap, foot, foot.ends, out);
+    const x = out[0];
+    const y = out[1];
+    const z = out[2];
+    const second = this.readCapsule(heap, foot, twinEnds, out);
+    out[0] = (out[0] + x) / 2;
+    out[1] = (out[1] + y) / 2;
+    out[2] = (out[2] + z) / 2;
+    return Math.min(first, second);
   }
 }

@@ -199,7 +199,16 @@ describe('the person body in 3D', () => {
      *  symmetry). On the ground the two depart within 0.25 s (2.8 cm, the extra axes held by a PD):
      *  a foot in 3D rolls and slides sideways at its contacts, which the plane forbids. */
     const air = { ...SETTINGS, ground: false, gravity: 0 };
-    const planar = new HumanoidWorld(ammo, { ...air, body: personBody() });
+    // The planar body with the 3D body's feet (two capsules side by side), so that only the joints differ.
+    const planarBody = personBody();
+    const withFeet: BodyDescription = {
+      ...planarBody,
+      segments: planarBody.segments.map((s) =>
+        s.name.endsWith('Foot') ? { ...s, parts: BODY.segments.find((t) => t.name === s.name)!.parts } : s,
+      ),
+      feet: BODY.feet,
+    };
+    const planar = new HumanoidWorld(ammo, { ...air, body: withFeet });
     const spatial = new HumanoidWorld(ammo, { ...air, body: BODY });
     try {
       const a = planar.emptySample();

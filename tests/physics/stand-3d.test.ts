@@ -37,8 +37,8 @@ function standingTime(dt: number, seconds: number): number {
 
 describe('the 3D person standing', () => {
   it('stands at 1/240 s for seconds, and at 1/120 s falls within one', () => {
-    // Measured: 11.2 s, then it topples sideways (its capsule feet roll); at 1/120 s 0.74 s, the
-    // stiff ankles' explicit PD kicking the light feet.
+    // Measured on feet of two capsules (0.10 m wide): 12.7 s, then it topples sideways (nothing
+    // balances it that way); at 1/120 s 0.48 s, the stiff ankles' explicit PD kicking the light feet.
     expect(standingTime(1 / 240, 12)).toBeGreaterThan(6);
     expect(standingTime(1 / 120, 2)).toBeLessThan(1.5);
   });
