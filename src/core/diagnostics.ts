@@ -61,6 +61,12 @@ export class GaitAccumulator {
   private stridesWithFlight = 0;
   private flightRun = 0;
   private longestFlight = 0;
+  /** A spatial body's (samples with pelvisRotation): the pelvis's sideways start and end, m, and the
+   *  root's largest tilt from upright, rad. */
+  private spatial = false;
+  private startX = 0;
+  private lastX = 0;
+  private largestTilt = 0;
 
   /** The distance counts from ref.pelvisStartZ, or from the first sample's pelvis z when it is absent. */
   constructor(ref: TraceReference, contact: ContactMode = 'height') {
@@ -86,6 +92,7 @@ export class GaitAccumulator {
     this.lastT = sample.t;
     if (pelvisY < this.minPelvisHeight) this.minPelvisHeight = pelvisY;
     if (this.fallTime === null && pelvisY < this.fallHeight) this.fallTime = sample.t;
+    if (sample.pelvisRotation) this.addSpatial(sample, sample.pelvisRotation);
 
     // Left before right: when both touch down in one step, the order between them is a convention.
     const left = sample.leftFootClearance;
@@ -180,6 +187,18 @@ export class GaitAccumulator {
     this.lastTouchdownFoot = foot;
   }
 
+  /** Sideways drift and tilt of a spatial body: the root's up axis from the world's, by its rotation. */
+  private addSpatial(sample: TraceSample, q: readonly number[]): void {
+    if (!this.spatial) {
+      this.spatial = true;
+      this.startX = sample.pelvis[0];
+    }
+    this.lastX = sample.pelvis[0];
+    const up = 1 - 2 * (q[0]! * q[0]! + q[2]! * q[2]!);
+    const tilt = Math.acos(Math.max(-1, Math.min(1, up)));
+    if (tilt > this.largestTilt) this.largestTilt = tilt;
+  }
+
   /** The simulation produced a non-finite number somewhere the trace does not show. */
   markNonFinite(): void {
     this.nonFinite = true;
@@ -216,6 +235,7 @@ export class GaitAccumulator {
       samples: this.sampleCount,
       nonFinite: this.nonFinite,
       ...contactSlip,
+      ...(this.spatial ? { lateralDrift: this.lastX - this.startX, largestTilt: this.largestTilt } : {}),
     };
   }
 }

@@ -509,6 +509,17 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     }),
     evaluations: 4_800,
   },
+  'walk-person-3d': {
+    name: 'walk-person-3d',
+    description:
+      "Type 9, the person body in 3D (SIMBICON's balance in both planes): CMA-ES, 10 s evaluations at 1/240 s that stop at a fall, V aiming at 1 m/s, as walk-person but without the gait term or the effort term: every random genome falls within 1.4 s with at most 4 alternating touch-downs, where the gait term makes F 0 and leaves the search nothing to climb.",
+    types: [9],
+    seeds: [1, 2, 3],
+    optimizer: 'cmaes',
+    optimizerSettings: {},
+    simulation: settingsForType(9, { stopAtFall: true, seconds: 10, targetSpeed: 1 }),
+    evaluations: 4_800,
+  },
   'smoke-quick': {
     name: 'smoke-quick',
     description: "smoke in 8 generations (50 evaluations a run), for the unit suite's sharding test.",

@@ -64,6 +64,7 @@ function vecIsFinite(v: Vec3): boolean {
 /** True when every number the physics put in the sample is finite (otherwise F = 0; docs/MODEL.md §6). */
 export function sampleIsFinite(sample: TraceSample): boolean {
   const { torques: q, joints: j } = sample;
+  if (sample.pelvisRotation) return spatialSampleIsFinite(sample, sample.pelvisRotation);
   return (
     Number.isFinite(sample.t) &&
     vecIsFinite(sample.pelvis) &&
@@ -83,6 +84,26 @@ export function sampleIsFinite(sample: TraceSample): boolean {
     Number.isFinite(j.leftAnkle) &&
     Number.isFinite(j.rightAnkle)
   );
+}
+
+/** A spatial body's sample (its channels and angles are the axes', not the thesis's four): every
+ *  torque, every angle and the root's rotation checked. */
+function spatialSampleIsFinite(sample: TraceSample, rotation: readonly number[]): boolean {
+  if (
+    !Number.isFinite(sample.t) ||
+    !vecIsFinite(sample.pelvis) ||
+    !vecIsFinite(sample.pelvisVelocity) ||
+    !vecIsFinite(sample.leftFoot) ||
+    !vecIsFinite(sample.rightFoot) ||
+    !Number.isFinite(sample.leftFootClearance) ||
+    !Number.isFinite(sample.rightFootClearance)
+  )
+    return false;
+  for (const value of rotation) if (!Number.isFinite(value)) return false;
+  for (const key in sample.torques)
+    if (!Number.isFinite((sample.torques as unknown as Record<string, number>)[key])) return false;
+  for (const key in sample.joints) if (!Number.isFinite((sample.joints as unknown as Record<string, number>)[key])) return false;
+  return true;
 }
 
 /**

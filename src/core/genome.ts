@@ -114,7 +114,12 @@ export function clampGenes(type: IndividualType, genes: readonly number[]): numb
  */
 export function decodeGenome(type: IndividualType, genes: readonly unknown[]): DecodedGenome {
   const info = typeInfo(type);
-  if (info.controller === 'stateMachine' || info.controller === 'balance' || info.controller === 'person')
+  if (
+    info.controller === 'stateMachine' ||
+    info.controller === 'balance' ||
+    info.controller === 'person' ||
+    info.controller === 'person3d'
+  )
     throw new GenomeError(`type ${type} has no periodic actuators`);
   return decodePeriodic(type, info.controller, info.hasStartFunction, validateGenes(type, genes));
 }

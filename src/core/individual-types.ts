@@ -4,10 +4,11 @@
 // compiler and tests/core/genome.test.ts check that they agree): the genome, the page, the CLI and
 // the optimisers read everything else from this table.
 import type { BodyDescription } from './body.ts';
-import { personBody, thesisHumanoid } from './bodies.ts';
+import { personBody, personBody3d, thesisHumanoid } from './bodies.ts';
 import { PERSON } from './constants.ts';
 import { BALANCE_GENES, BALANCE_TORQUE_LIMIT, createBalanceController, decodeBalance } from './controllers/balance.ts';
 import { createPersonController, decodePerson, PERSON_GENES } from './controllers/person.ts';
+import { createPerson3dController, decodePerson3d, PERSON_3D_GENES } from './controllers/person-3d.ts';
 import type { GeneSpec, RetunableController } from './controllers/controller.ts';
 import { createPeriodicController, decodePeriodic, periodicGenes } from './controllers/periodic.ts';
 import {
@@ -107,6 +108,17 @@ function capsOf(hip: number, knee: number, ankle?: number): Readonly<Record<stri
   return Object.freeze(caps);
 }
 
+/** The 3D person's torque caps by its channels (each hip axis the hip's, …), N·m. */
+function caps3d(hip: number, knee: number, ankle: number): Readonly<Record<string, number>> {
+  const caps: Record<string, number> = {};
+  for (const side of ['left', 'right']) {
+    for (const axis of ['HipFlexion', 'HipAbduction', 'HipRotation']) caps[`${side}${axis}`] = hip;
+    caps[`${side}Knee`] = knee;
+    for (const axis of ['AnkleFlexion', 'AnkleInversion']) caps[`${side}${axis}`] = ankle;
+  }
+  return Object.freeze(caps);
+}
+
 export const INDIVIDUAL_TYPE_TABLE: Readonly<Record<IndividualType, IndividualTypeSpec>> = Object.freeze({
   1: periodicType(1, 'generic', false, '#1f6fb2'),
   2: periodicType(2, 'generic', true, '#d9730d'),
@@ -162,6 +174,34 @@ export const INDIVIDUAL_TYPE_TABLE: Readonly<Record<IndividualType, IndividualTy
     createController: (genes, settings) => {
       const controller = createPersonController(decodePerson(genes), settings.jointPd);
       return Object.assign(controller, { retune: (next: readonly number[]) => controller.setParams(decodePerson(next)) });
+    },
+  }),
+  9: frozen({
+    type: 9,
+    colour: '#00695c',
+    label: 'Type 9: the person body in 3D, balancing sideways too (beyond the thesis)',
+    controller: 'person3d',
+    hasStartFunction: false,
+    genes: PERSON_3D_GENES,
+    optimizer: 'cmaes',
+    // Type 8's settings on the body in 3D, at 1/240 s: at 1/120 s its light feet on stiff ankles
+    // and its contacts misbehave (docs/MODEL.md §8: the standing body falls in 0.5 s, a falling
+    // body sinks up to 9.4 cm into the ground); its PDs are all stable PDs. Bullet's own contacts:
+    // with only the touching points a flat foot is held at one point, which resists no turn about
+    // the vertical (the standing body toppled at 12.7 s; with Bullet's, it stood 60 s).
+    simulation: {
+      dt: 1 / 240,
+      torqueMode: 'joint',
+      pelvis: 'free',
+      knee: 'anatomical',
+      contactForces: 'bullet',
+      jointPd: 'stable',
+    },
+    body: personBody3d,
+    torqueCaps: caps3d(PERSON.torqueLimits.hip, PERSON.torqueLimits.knee, PERSON.torqueLimits.ankle),
+    createController: (genes) => {
+      const controller = createPerson3dController(decodePerson3d(genes));
+      return Object.assign(controller, { retune: (next: readonly number[]) => controller.setParams(decodePerson3d(next)) });
     },
   }),
 });

@@ -5,16 +5,16 @@ export type Vec3 = [number, number, number];
 /** Individual types: 1–5 of thesis Table 6; 6 and 7 are beyond the thesis (stance/swing state
  *  machines that sense their feet; 7 balances a free pelvis). Each is one entry of
  *  src/core/individual-types.ts. */
-export type IndividualType = 1 | 2 | 3 | 4 | 5 | 6 | 7 | 8;
+export type IndividualType = 1 | 2 | 3 | 4 | 5 | 6 | 7 | 8 | 9;
 /** The thesis's five types (Table 6). */
 export type ThesisType = 1 | 2 | 3 | 4 | 5;
 export const THESIS_TYPES: readonly ThesisType[] = [1, 2, 3, 4, 5];
-export const INDIVIDUAL_TYPES: readonly IndividualType[] = [1, 2, 3, 4, 5, 6, 7, 8];
+export const INDIVIDUAL_TYPES: readonly IndividualType[] = [1, 2, 3, 4, 5, 6, 7, 8, 9];
 
 export type ActuatorKind = 'generic' | 'doubleCosine' | 'fourier2' | 'fourier9';
 /** How a type turns its genes into torques: a periodic actuator of the thesis, type 6's state
  *  machine, or type 7's balancing state machine. */
-export type ControllerKind = ActuatorKind | 'stateMachine' | 'balance' | 'person';
+export type ControllerKind = ActuatorKind | 'stateMachine' | 'balance' | 'person' | 'person3d';
 
 /** "seed": Δ = π/2 s as eq. 14 writes; "half-period": half the actuator's fundamental period. */
 export type PhaseMode = 'seed' | 'half-period';
@@ -72,6 +72,9 @@ export interface TraceSample {
   /** Pelvis pitch in the world, rad, in the joint angles' sense (positive tips it forward, +Z):
    *  a segment's pitch is the pelvis's plus the joint angles down its chain. 0 with a locked pelvis. */
   pelvisPitch: number;
+  /** A spatial body's root (src/core/body.ts isSpatial): its rotation in the world [x, y, z, w], in
+   *  every sample (a 3D controller reads its roll and yaw); absent for a planar body. */
+  pelvisRotation?: [number, number, number, number];
   /** Foot centres, m. */
   leftFoot: Vec3;
   rightFoot: Vec3;
@@ -158,6 +161,10 @@ export interface GaitDiagnostics {
    *  channel, every step after the first), and that over m·g·leg length per second. */
   torqueRateRms?: number;
   relativeTorqueRate?: number;
+  /** A body in 3D only (its samples carry pelvisRotation): the pelvis's sideways travel, start to
+   *  end, m (+ toward the left, +X), and its root's largest tilt from upright, rad. */
+  lateralDrift?: number;
+  largestTilt?: number;
   /** First time the pelvis was below FALL_HEIGHT_FRACTION·h0, s; null if never. */
   fallTime: number | null;
   minPelvisHeight: number;

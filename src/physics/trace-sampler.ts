@@ -67,6 +67,10 @@ export class TraceSampler {
     out.leftFootClearance = this.readFoot(heap, this.feet[0], out.leftFoot);
     out.rightFootClearance = this.readFoot(heap, this.feet[1], out.rightFoot);
     out.pelvisPitch = this.reader.pitch(heap, this.root);
+    if (out.pelvisRotation) {
+      const q = this.reader.rotation(heap, this.root);
+      for (let c = 0; c < 4; c++) out.pelvisRotation[c] = q[c]!;
+    }
     // The description's joint names (the thesis's: JointAngles); a rigid joint stays at 0.
     const angles = out.joints as unknown as Record<string, number>;
     if (this.spatial) this.sampleAxes(heap, angles);
@@ -128,6 +132,7 @@ export class TraceSampler {
       torques: Object.fromEntries(this.channels.map((c) => [c, 0])) as unknown as SegmentTorques,
       joints: Object.fromEntries(this.angleNames.map((name) => [name, 0])) as unknown as JointAngles,
     };
+    if (this.spatial) sample.pelvisRotation = [0, 0, 0, 1];
     if (withContacts) {
       sample.leftContact = emptyFootContact();
       sample.rightContact = emptyFootContact();
