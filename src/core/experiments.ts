@@ -518,7 +518,7 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     optimizer: 'cmaes',
     optimizerSettings: {},
     simulation: settingsForType(9, { stopAtFall: true, seconds: 10, targetSpeed: 1 }),
-    evaluations: 4_800,
+    evaluations: 12_000,
   },
   'smoke-quick': {
     name: 'smoke-quick',

@@ -413,18 +413,22 @@ export function createPerson3dController(
         stablePd(params.hip.kp, params.hip.kd, target - angles[name], rates[name], dt, load);
       const flexionWanted = hipPd(pitchTarget - angles.pitch, `${swing}HipFlexion`, L.swingHip);
       const abductionWanted = hipPd(leanTarget - OUT[swing] * angles.roll, `${swing}HipAbduction`, L.swingHip);
-      const rotationWanted = hipPd(0, `${swing}HipRotation`, L.swingHipRotation);
-      // While the swing foot is still down, it bears its share of the trunk's torque (SIMBICON's
-      // split by the feet's vertical loads, the loads estimated from where the trunk lies between
-      // the feet sideways) instead of tracking its targets: else the stance hip turns a leg that
-      // carries little weight, and the leg moves rather than the trunk (measured: the stance foot
-      // lifted within 0.6 s with every target at the pose).
+      // The swing foot turned to the heading in the world, so that it lands pointing where the
+      // walk goes and the trunk can be turned against it: the thigh's yaw is the trunk's less
+      // out · rotation.
+      const rotationTarget = within(OUT[swing] * trunk.yaw, PERSON_3D.hipRotation);
+      const rotationWanted = hipPd(rotationTarget, `${swing}HipRotation`, L.swingHipRotation);
+      // While the swing foot is still down, its hip bears its share of the trunk's torque
+      // (SIMBICON's split by the feet's vertical loads, the loads estimated from where the trunk
+      // lies between the feet sideways) instead of tracking its targets: else the stance hip turns
+      // a leg that carries little weight, and the leg moves rather than the trunk (measured: the
+      // stance foot lifted within 0.6 s with every target at the pose); its knee lifts it.
       const swingFoot = swing === 'left' ? state.leftFoot : state.rightFoot;
       const swingDown = (swing === 'left' ? state.leftFootClearance : state.rightFootClearance) < FOOT_CONTACT.touchDownClearance;
       const swingShare = swingDown ? swingLoadShare(state.pelvis, foot, swingFoot, c, s) : 0;
       const split = (axis: 'flexion' | 'abduction' | 'rotation', trunkTorque: number, swingPd: number) => {
         const swingOn = hipOnTrunk(axis, OUT[swing]);
-        const swingWanted = (1 - swingShare) * swingPd + swingOn * swingShare * trunkTorque;
+        const swingWanted = swingDown ? swingOn * swingShare * trunkTorque : swingPd;
         const hips = splitHip(trunkTorque, swingWanted, hipOnTrunk(axis, OUT[stance]), swingOn, hipLimit);
         const channel = axis === 'flexion' ? 'HipFlexion' : axis === 'abduction' ? 'HipAbduction' : 'HipRotation';
         torques[`${stance}${channel}`] = hips.stance;
