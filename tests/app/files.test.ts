@@ -20,7 +20,7 @@ describe('the presets loader', () => {
         fitness: 0.5,
         description: 'x',
       },
-      { name: 'Bad type', type: 9, genes },
+      { name: 'Bad type', type: 99, genes },
       { name: 'Short', type: 2, genes: genes.slice(0, 3) },
       'nonsense',
       { type: 2, genes },
@@ -30,7 +30,7 @@ describe('the presets loader', () => {
     expect(presets[0]!.fitness).toBe(0.5);
     expect(presets[1]!.settings).toEqual(ABSENT_SETTINGS);
     expect(skipped).toHaveLength(3);
-    expect(skipped[0]).toBe(`preset 2: type: expected one of ${INDIVIDUAL_TYPES.join(', ')}, got 9`);
+    expect(skipped[0]).toBe(`preset 2: type: expected one of ${INDIVIDUAL_TYPES.join(', ')}, got 99`);
     expect(skipped[1]).toMatch(/preset 3: genes: type 2 needs 36 genes, the file has 3/);
     // A setting of a newer writer is dropped, and said so.
     expect(ignored).toEqual(['preset 1: settings.futureSetting (not a setting this page knows; ignored)']);

@@ -259,7 +259,7 @@ describe('faulty share links', () => {
 
   it('report unreadable genes, bad settings, an unknown type and unknown fields', () => {
     const mangled = link
-      .replace('t=3', 't=9')
+      .replace('t=3', 't=99')
       .replace('s=4', 's=-1')
       .replace('tq=segment', 'tq=sideways')
       .replace('ct=height', 'ct=grip')
@@ -267,7 +267,7 @@ describe('faulty share links', () => {
       .concat('/zz=1');
     const decoded = decodeShareLink(mangled, fallback);
     const text = decoded.problems.join('; ');
-    expect(text).toMatch(/individual type must be one of 1, 2, 3, .*, got '9'/);
+    expect(text).toMatch(/individual type must be one of 1, 2, 3, .*, got '99'/);
     expect(text).toMatch(/seconds must be a positive number, got '-1'/);
     expect(text).toMatch(/torqueMode must be one of segment, joint, got 'sideways'/);
     expect(text).toMatch(/contact must be one of height, manifold, got 'grip'/);

@@ -14,9 +14,9 @@ beforeAll(async () => {
 });
 
 /** Seconds until the pelvis is below 0.8 of its start height (Infinity if not within `seconds`). */
-function standingTime(dt: number, seconds: number): number {
+function standingTime(dt: number, seconds: number, contactForces: 'touching' | 'bullet' = 'touching'): number {
   const body = personBody3d();
-  const settings = settingsForType(8, { dt });
+  const settings = settingsForType(8, { dt, contactForces });
   const world = new HumanoidWorld(ammo, { ...settings, body });
   try {
     const controller = createStand3dController(body, dt);
@@ -41,5 +41,10 @@ describe('the 3D person standing', () => {
     // balances it that way); at 1/120 s 0.48 s, the stiff ankles' explicit PD kicking the light feet.
     expect(standingTime(1 / 240, 12)).toBeGreaterThan(6);
     expect(standingTime(1 / 120, 2)).toBeLessThan(1.5);
+  });
+
+  it("stands on with Bullet's contacts (type 9's), whose flat feet hold at more than one point", () => {
+    // Measured: the whole 60 s at 1/240 s, the pelvis 2 cm sideways at the end.
+    expect(standingTime(1 / 240, 20, 'bullet')).toBe(Number.POSITIVE_INFINITY);
   });
 });

@@ -38,9 +38,28 @@ function genesAt(type: (typeof INDIVIDUAL_TYPES)[number], fraction: number): num
   return typeInfo(type).genes.map((g) => g.min + fraction * (g.max - g.min));
 }
 
-function drive(controller: RetunableController, from: number, to: number): SegmentTorques[] {
+/** The made-up walk for a body in 3D (type 9): the trunk's rotation, every axis's angle. */
+function spatialStateAt(step: number): TraceSample {
+  const s = stateAt(step);
+  const t = step * DT;
+  const yaw = 0.1 * Math.sin(1.5 * t);
+  s.pelvisRotation = [0.02 * Math.sin(2 * t), Math.sin(yaw / 2), 0.03 * Math.sin(3 * t), Math.cos(yaw / 2)];
+  const j = s.joints as unknown as Record<string, number>;
+  for (const side of ['left', 'right']) {
+    const sign = side === 'left' ? 1 : -1;
+    j[`${side}HipFlexion`] = sign * 0.4 * Math.sin(5 * t);
+    j[`${side}HipAbduction`] = 0.05 * Math.sin(3 * t);
+    j[`${side}HipRotation`] = 0.02 * Math.sin(4 * t);
+    j[`${side}AnkleFlexion`] = 0.1 * Math.sin(5 * t);
+    j[`${side}AnkleInversion`] = 0.03 * Math.sin(6 * t);
+  }
+  return s;
+}
+
+function drive(controller: RetunableController, from: number, to: number, spatial = false): SegmentTorques[] {
   const out: SegmentTorques[] = [];
-  for (let step = from; step < to; step++) out.push({ ...controller.torquesAt(step * DT, stateAt(step)) });
+  for (let step = from; step < to; step++)
+    out.push({ ...controller.torquesAt(step * DT, spatial ? spatialStateAt(step) : stateAt(step)) });
   return out;
 }
 
@@ -51,17 +70,19 @@ describe('a controller retuned mid-walk', () => {
       const after = genesAt(type, 0.3);
       // The state machines' switching depends on the early part's length alone: keep it.
       const { controller } = typeInfo(type);
-      if (controller === 'stateMachine' || controller === 'balance' || controller === 'person') after[0] = before[0]!;
+      if (controller === 'stateMachine' || controller === 'balance' || controller === 'person' || controller === 'person3d')
+        after[0] = before[0]!;
+      const spatial = controller === 'person3d';
       const retuned = createWalkerController(type, before, ABSENT_SETTINGS);
       const old = createWalkerController(type, before, ABSENT_SETTINGS);
       const fresh = createWalkerController(type, after, ABSENT_SETTINGS);
-      drive(retuned, 0, RETUNE_AT);
-      drive(old, 0, RETUNE_AT);
-      drive(fresh, 0, RETUNE_AT);
+      drive(retuned, 0, RETUNE_AT, spatial);
+      drive(old, 0, RETUNE_AT, spatial);
+      drive(fresh, 0, RETUNE_AT, spatial);
       retuned.retune(after);
-      const got = drive(retuned, RETUNE_AT, STEPS);
-      const expected = drive(fresh, RETUNE_AT, STEPS);
-      if (controller === 'person') {
+      const got = drive(retuned, RETUNE_AT, STEPS, spatial);
+      const expected = drive(fresh, RETUNE_AT, STEPS, spatial);
+      if (controller === 'person' || controller === 'person3d') {
         // Its torques follow through an activation: the retuned one starts from the torques under
         // way and reaches the fresh one's as the activation settles, (1 − dt/(T + dt))^n, 1e-8 after 100 steps.
         expect(got[0]).not.toEqual(expected[0]);
@@ -71,7 +92,7 @@ describe('a controller retuned mid-walk', () => {
         });
       } else expect(got).toEqual(expected);
       // And not what the old genes would have given.
-      expect(got).not.toEqual(drive(old, RETUNE_AT, STEPS));
+      expect(got).not.toEqual(drive(old, RETUNE_AT, STEPS, controller === 'person3d'));
     });
   }
 
