@@ -185,10 +185,9 @@ export const INDIVIDUAL_TYPE_TABLE: Readonly<Record<IndividualType, IndividualTy
     genes: PERSON_3D_GENES,
     optimizer: 'cmaes',
     // Type 8's settings on the body in 3D, at 1/240 s: at 1/120 s its light feet on stiff ankles
-    // and its contacts misbehave (docs/MODEL.md §8: the standing body falls in 0.5 s, a falling
-    // body sinks up to 9.4 cm into the ground); its PDs are all stable PDs. Bullet's own contacts:
-    // with only the touching points a flat foot is held at one point, which resists no turn about
-    // the vertical (the standing body toppled at 12.7 s; with Bullet's, it stood 60 s).
+    // are kicked and its contacts let a falling body sink (docs/MODEL.md §8); its PDs are all
+    // stable PDs. Bullet's own contacts: with only the touching points a flat foot is held at one
+    // point, which resists no turn about the vertical (§2.6).
     simulation: {
       dt: 1 / 240,
       torqueMode: 'joint',

@@ -401,8 +401,7 @@ export function createPerson3dController(
       );
       const trunkRoll = stablePd(params.trunkRoll.kp, params.trunkRoll.kd, -trunk.roll, rates.roll, dt, L.trunk);
       // Its load the stance leg's about its own axis, not the trunk's: a foot on few contact points
-      // spins under it (measured: with the trunk's load the stance thigh spun to its rotation limit
-      // within 0.2 s), and the smaller load keeps the PD stable in both cases.
+      // spins under it, and the smaller load keeps the PD stable either way (docs/MODEL.md §8).
       const trunkYaw = stablePd(params.trunkYaw.kp, params.trunkYaw.kd, -trunk.yaw, rates.yaw, dt, L.swingHipRotation);
 
       // The swing hip: its thigh's targets in the world, less the trunk's angles, as hip angles.
@@ -421,8 +420,7 @@ export function createPerson3dController(
       // While the swing foot is still down, its hip bears its share of the trunk's torque
       // (SIMBICON's split by the feet's vertical loads, the loads estimated from where the trunk
       // lies between the feet sideways) instead of tracking its targets: else the stance hip turns
-      // a leg that carries little weight, and the leg moves rather than the trunk (measured: the
-      // stance foot lifted within 0.6 s with every target at the pose); its knee lifts it.
+      // a leg that carries little weight, and the leg moves rather than the trunk; its knee lifts it.
       const swingFoot = swing === 'left' ? state.leftFoot : state.rightFoot;
       const swingDown = (swing === 'left' ? state.leftFootClearance : state.rightFootClearance) < FOOT_CONTACT.touchDownClearance;
       const swingShare = swingDown ? swingLoadShare(state.pelvis, foot, swingFoot, c, s) : 0;
