@@ -3,7 +3,7 @@
 
 import { CONTACT_POINTS, FALL_HEIGHT_FRACTION, FLIGHT_TOLERANCE, FOOT_CONTACT } from './constants.ts';
 import { gaitSlip, sampleIsFinite } from './fitness.ts';
-import { hypot } from './math.ts';
+import { atan2, hypot } from './math.ts';
 import type { ContactMode } from './settings.ts';
 import type { FootContact, GaitDiagnostics, TraceReference, TraceSample } from './types.ts';
 
@@ -194,8 +194,9 @@ export class GaitAccumulator {
       this.startX = sample.pelvis[0];
     }
     this.lastX = sample.pelvis[0];
-    const up = 1 - 2 * (q[0]! * q[0]! + q[2]! * q[2]!);
-    const tilt = Math.acos(Math.max(-1, Math.min(1, up)));
+    const [x, y, z, w] = q as [number, number, number, number];
+    // The root's up axis (its rotated +Y) against the world's.
+    const tilt = atan2(hypot(2 * (x * y - w * z), 2 * (y * z + w * x)), 1 - 2 * (x * x + z * z));
     if (tilt > this.largestTilt) this.largestTilt = tilt;
   }
 

@@ -15,6 +15,7 @@
 import { personBody3d } from '../bodies.ts';
 import { FOOT_CONTACT, PERSON, PERSON_3D } from '../constants.ts';
 import { capsuleInertia } from '../inertia.ts';
+import { atan2, cos, sin } from '../math.ts';
 import { jointCentre, jointPitchLoads, pitchInertiaAbout } from '../joint-inertia.ts';
 import type { SegmentTorques, TraceSample } from '../types.ts';
 import { clampTo, rate, stablePd } from './balance-parts.ts';
@@ -158,15 +159,15 @@ export function trunkAngles(q: readonly number[], out: { pitch: number; roll: nu
   const ux = 2 * (x * y - w * z);
   const uy = 1 - 2 * (x * x + z * z);
   const uz = 2 * (y * z + w * x);
-  const yaw = Math.atan2(fx, fz);
-  const c = Math.cos(yaw);
-  const s = Math.sin(yaw);
+  const yaw = atan2(fx, fz);
+  const c = cos(yaw);
+  const s = sin(yaw);
   // The up axis in the heading frame (turned back by the yaw).
   const hx = ux * c - uz * s;
   const hz = ux * s + uz * c;
   out.yaw = yaw;
-  out.pitch = Math.atan2(-hz, uy);
-  out.roll = Math.atan2(-hx, uy);
+  out.pitch = atan2(-hz, uy);
+  out.roll = atan2(-hx, uy);
 }
 
 /** How much a hip axis's torque turns the trunk about the matching world axis (pitch about −X,
@@ -379,8 +380,8 @@ export function createPerson3dController(
 
       // The trunk's offset from the stance foot and its velocity, in the heading frame.
       const foot = stance === 'left' ? state.leftFoot : state.rightFoot;
-      const c = Math.cos(trunk.yaw);
-      const s = Math.sin(trunk.yaw);
+      const c = cos(trunk.yaw);
+      const s = sin(trunk.yaw);
       const dx = state.pelvis[0] - foot[0];
       const dz = state.pelvis[2] - foot[2];
       offset.x = dx * c - dz * s;
