@@ -179,7 +179,7 @@ export const INDIVIDUAL_TYPE_TABLE: Readonly<Record<IndividualType, IndividualTy
   9: frozen({
     type: 9,
     colour: '#00695c',
-    label: 'Type 9: the person body in 3D, balancing sideways too (beyond the thesis)',
+    label: 'Type 9: the person body in 3D (beyond the thesis)',
     controller: 'person3d',
     hasStartFunction: false,
     genes: PERSON_3D_GENES,
