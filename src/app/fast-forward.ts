@@ -77,7 +77,12 @@ export class FastForward {
     const fast = perMinute(this.timing.fast);
     const figures = [
       fast === null ? null : `${fast.toFixed(1)} generations/min without drawing`,
-      drawing === null ? null : `${drawing.toFixed(1)} with`,
+      // "…without drawing, Y with" beside the fast figure; alone it names its unit.
+      drawing === null
+        ? null
+        : fast === null
+          ? `${drawing.toFixed(1)} generations/min with drawing`
+          : `${drawing.toFixed(1)} with`,
     ].filter((f) => f !== null);
     const ratio = fast !== null && drawing !== null ? ` (${(fast / drawing).toFixed(2)}× as fast)` : '';
     this.note.textContent = this.fast

@@ -51,3 +51,37 @@ describe('the page with ?body=', () => {
     expect(drawn.error).toMatch(/body 'no-such-body' is not one of thesis, fixed-knee/);
   });
 });
+
+describe('a body in 3D in the page', () => {
+  it('type 9 evolves from Start, its best drawn from its description, without an error', { timeout: 180_000 }, async () => {
+    const page = await built.browser.newPage({ viewport: { width: 1366, height: 768 } });
+    const errors = recordErrors(page);
+    try {
+      await page.goto(built.server.url);
+      await page.waitForFunction(
+        () => document.querySelector<HTMLElement>('#walker-fitness')?.dataset.current === 'true',
+        null,
+        WAIT,
+      );
+      await page.selectOption('#type', '9');
+      await page.click('#start');
+      // A few generations, and the view showing the run's best: the 3D person, seven bodies.
+      await page.waitForFunction(
+        () => /generation ([3-9]|\d\d)/.test(document.querySelector('#status')?.textContent ?? ''),
+        null,
+        WAIT,
+      );
+      await page.waitForFunction(
+        () => document.querySelector<HTMLElement>('#view')?.dataset.walkerBody === 'person-3d/7',
+        null,
+        WAIT,
+      );
+      await page.click('#start'); // pause
+      expect(await page.textContent('#status')).toMatch(/^Type 9 · generation \d+ · best F \d/);
+      expect(await canvasColourCount(page)).toBeGreaterThan(10);
+      expect(errors.filter((e) => !/Failed to load resource: .*404/.test(e))).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  });
+});
