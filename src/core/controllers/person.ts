@@ -195,6 +195,38 @@ export function createPersonController(
   const targets = { leftThigh: 0, rightThigh: 0, leftKnee: 0, rightKnee: 0, leftAnkle: 0, rightAnkle: 0 };
   let lastStance: StancePhase['stance'] | null = null;
 
+  // The stable mode's step: its helpers are made once, and read the step's lag and time from here.
+  let follow = 0;
+  let stepDt = 0;
+  const ease = (channel: keyof typeof targets, target: number) => {
+    targets[channel] += follow * (target - targets[channel]);
+    return targets[channel];
+  };
+  const kneePd = (target: number, angle: number, rate: number, stance: boolean) =>
+    clampTo(
+      stablePd(
+        params.kneeKp,
+        params.kneeKd,
+        target - angle,
+        rate,
+        stepDt,
+        stance ? PERSON_LOADS.stanceKnee : PERSON_LOADS.swingKnee,
+      ),
+      kneeLimit,
+    );
+  const anklePd = (target: number, angle: number, rate: number, stance: boolean) =>
+    clampTo(
+      stablePd(
+        params.ankleKp,
+        params.ankleKd,
+        target - angle,
+        rate,
+        stepDt,
+        stance ? PERSON_LOADS.stanceAnkle : PERSON_LOADS.swingAnkle,
+      ),
+      ankleLimit,
+    );
+
   return {
     phase,
     setParams(next: PersonParams): void {
@@ -242,44 +274,32 @@ export function createPersonController(
       else targets.leftThigh = leftThigh;
     }
     lastStance = phase.stance;
-    const follow = dt / (ACTIVATION_TIME + dt);
-    const ease = (channel: keyof typeof targets, target: number) => {
-      targets[channel] += follow * (target - targets[channel]);
-      return targets[channel];
-    };
+    follow = dt / (ACTIVATION_TIME + dt);
+    stepDt = dt;
     const swingTarget = ease(
       left ? 'rightThigh' : 'leftThigh',
       swingThighTarget(params.swingThigh[k], params.feedbackDistance, params.feedbackVelocity, state, left),
     );
-    const kneeTarget = (leg: 'left' | 'right', stance: boolean) =>
-      ease(leg === 'left' ? 'leftKnee' : 'rightKnee', within(stance ? params.stanceKnee : params.swingKnee[k], KNEE_RANGE));
-    const ankleTarget = (leg: 'left' | 'right', stance: boolean) =>
-      ease(
-        leg === 'left' ? 'leftAnkle' : 'rightAnkle',
-        within(stance ? params.stanceAnkle[k] : params.swingAnkle, PERSON.ankleLimits),
-      );
-    const L = PERSON_LOADS;
+    const swingKnee = params.swingKnee[k];
+    const stanceAnkle = params.stanceAnkle[k];
     const trunkTorque = clampTo(
-      stablePd(params.trunkKp, params.trunkKd, params.trunkTarget - trunk, rates.root, dt, L.trunk),
+      stablePd(params.trunkKp, params.trunkKd, params.trunkTarget - trunk, rates.root, dt, PERSON_LOADS.trunk),
       hipLimit,
     );
     const swingAngle = left ? rightThigh : leftThigh;
     const swingRate = left ? rates.rightThigh : rates.leftThigh;
-    const swingWanted = stablePd(params.hipKp, params.hipKd, swingTarget - swingAngle, swingRate, dt, L.swingHip);
+    const swingWanted = stablePd(params.hipKp, params.hipKd, swingTarget - swingAngle, swingRate, dt, PERSON_LOADS.swingHip);
     const hips = hipTorques(trunkTorque, swingWanted, hipLimit);
     torques.leftThigh = left ? hips.stance : hips.swing;
     torques.rightThigh = left ? hips.swing : hips.stance;
-    const kneePd = (target: number, angle: number, rate: number, stance: boolean) =>
-      clampTo(stablePd(params.kneeKp, params.kneeKd, target - angle, rate, dt, stance ? L.stanceKnee : L.swingKnee), kneeLimit);
-    const anklePd = (target: number, angle: number, rate: number, stance: boolean) =>
-      clampTo(
-        stablePd(params.ankleKp, params.ankleKd, target - angle, rate, dt, stance ? L.stanceAnkle : L.swingAnkle),
-        ankleLimit,
-      );
-    torques.leftShin = kneePd(kneeTarget('left', left), j.leftKnee, rates.leftKnee, left);
-    torques.rightShin = kneePd(kneeTarget('right', !left), j.rightKnee, rates.rightKnee, !left);
-    torques.leftFoot = anklePd(ankleTarget('left', left), j.leftAnkle, rates.leftAnkle, left);
-    torques.rightFoot = anklePd(ankleTarget('right', !left), j.rightAnkle, rates.rightAnkle, !left);
+    const leftKnee = ease('leftKnee', within(left ? params.stanceKnee : swingKnee, KNEE_RANGE));
+    const rightKnee = ease('rightKnee', within(left ? swingKnee : params.stanceKnee, KNEE_RANGE));
+    const leftAnkle = ease('leftAnkle', within(left ? stanceAnkle : params.swingAnkle, PERSON.ankleLimits));
+    const rightAnkle = ease('rightAnkle', within(left ? params.swingAnkle : stanceAnkle, PERSON.ankleLimits));
+    torques.leftShin = kneePd(leftKnee, j.leftKnee, rates.leftKnee, left);
+    torques.rightShin = kneePd(rightKnee, j.rightKnee, rates.rightKnee, !left);
+    torques.leftFoot = anklePd(leftAnkle, j.leftAnkle, rates.leftAnkle, left);
+    torques.rightFoot = anklePd(rightAnkle, j.rightAnkle, rates.rightAnkle, !left);
     return torques;
   }
 }
