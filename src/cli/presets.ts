@@ -46,6 +46,12 @@ const SOURCES: { config: string; name: (type: number) => string; description: st
       "The body with a trunk and ankles, its joints on a stable PD whose targets move through a 40 ms lag, effort and torque changes counted in F; CMA-ES on level ground. It walks (double support in every stride, no flight), lands on its heel in every step with a person's step length and cadence, and takes every push of 150 N; but its stance knee stays bent (39°), its torques still change by 11 N·m a step, it rests its ankles on their stop 30 % of the time, and it falls on slopes (docs/RESULTS.md §6.1). Seed 2.",
   },
   {
+    config: 'walk-person-smoother',
+    name: () => 'A body with a trunk and smoother joints (type 8)',
+    description:
+      "The body with smooth joints, its torque changes charged twice as much. It walks (double support in every stride, no flight), lands on its heel, stands on a nearly straight knee (5.5° at mid-stance) and its hip and knee follow a person's curves (r 0.92 and 0.897), at a cost of transport of 0.17; but its trunk pitches up to 0.37 rad, its steps are short (0.58 leg lengths), its torques still change by 6.2 N·m a step, its ankles rest on their stop 10 % of the time, and it takes 7 of 10 pushes of 150 N (docs/RESULTS.md §6.1). One seed of three. Seed 3.",
+  },
+  {
     config: 'walk-balance',
     name: () => 'Walker that balances on its own (type 7)',
     description:

@@ -507,6 +507,16 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     simulation: settingsForType(8, SMOOTH_PERSON_TRAINING),
     evaluations: 4_800,
   },
+  'walk-person-smoother': {
+    name: 'walk-person-smoother',
+    description: 'walk-person-smooth with the torque changes charged twice as much (s = 2).',
+    types: [8],
+    seeds: [1, 2, 3],
+    optimizer: 'cmaes',
+    optimizerSettings: {},
+    simulation: settingsForType(8, { ...SMOOTH_PERSON_TRAINING, smoothnessWeight: 2 }),
+    evaluations: 4_800,
+  },
   'walk-person-smooth-limits': {
     name: 'walk-person-smooth-limits',
     description:

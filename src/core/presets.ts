@@ -46,7 +46,7 @@ export interface Preset {
  *  to the presets it keeps as well. */
 export const FEATURED: readonly { preset: string; title: string }[] = [
   { preset: 'A body with a trunk and smooth joints (type 8)', title: 'Walks with a trunk, feet and smooth joints' },
-  { preset: 'A body with a trunk and ankles (type 8)', title: 'Has a trunk and feet, and lands on its heels' },
+  { preset: 'A body with a trunk and smoother joints (type 8)', title: 'Lands on its heels and walks on a straight knee' },
   {
     preset: "Walker that balances on its own, SIMBICON's feedback signs (type 7)",
     title: 'Balances on its own and takes a shove',
