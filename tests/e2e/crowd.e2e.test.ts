@@ -103,8 +103,10 @@ describe('the crowd: population, race, video', () => {
         .map((p) => p.name),
     );
     expect(await openRacePanel(page)).toEqual(gallery.filter((p) => firstRow.has(p.name)).map((p) => p.name));
-    expect(firstRow.has('A body with a trunk and ankles (type 8)')).toBe(true);
-    await chooseRacers(page, ['A body with a trunk and ankles (type 8)', "Walker, thesis's knee (type 6)"], false);
+    const opener = openingPreset(gallery)!;
+    expect(opener.type).toBe(8);
+    expect(firstRow.has(opener.name)).toBe(true);
+    await chooseRacers(page, [opener.name, "Walker, thesis's knee (type 6)"], false);
     await page.selectOption('#race-lanes', 'lanes');
     await page.click('#race-start');
     await page.waitForFunction(`document.querySelector('#view')?.dataset.raceWalkers === '2'`, null, WAIT);
