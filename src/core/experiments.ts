@@ -101,7 +101,28 @@ const SMOOTH_PERSON_TRAINING = { ...PERSON_TRAINING, jointPd: 'stable', smoothne
 
 const QUICK_RESTARTS = { stallGenerations: 40, fitnessTolerance: 0.005 };
 
-/** A type-7 search of seeds 1–3 with CMA-ES, `simulation` over the type's new-run settings. */
+/** A CMA-ES search of `type` on seeds 1–3, `simulation` over the type's new-run settings. */
+function cmaesSearch(
+  type: IndividualType,
+  name: string,
+  description: string,
+  simulation: Partial<Record<keyof SimulationSettings, unknown>>,
+  optimizerSettings: ExperimentConfig['optimizerSettings'],
+  evaluations: number,
+): ExperimentConfig {
+  return {
+    name,
+    description,
+    types: [type],
+    seeds: [1, 2, 3],
+    optimizer: 'cmaes',
+    optimizerSettings,
+    simulation: settingsForType(type, simulation),
+    evaluations,
+  };
+}
+
+/** A type-7 search (3,500 evaluations unless told). */
 function balanceSearch(
   name: string,
   description: string,
@@ -109,16 +130,16 @@ function balanceSearch(
   optimizerSettings: ExperimentConfig['optimizerSettings'] = {},
   evaluations = 3_500,
 ): ExperimentConfig {
-  return {
-    name,
-    description,
-    types: [7],
-    seeds: [1, 2, 3],
-    optimizer: 'cmaes',
-    optimizerSettings,
-    simulation: settingsForType(7, simulation),
-    evaluations,
-  };
+  return cmaesSearch(7, name, description, simulation, optimizerSettings, evaluations);
+}
+
+/** A type-8 search of 4,800 evaluations. */
+function personSearch(
+  name: string,
+  description: string,
+  training: Partial<Record<keyof SimulationSettings, unknown>>,
+): ExperimentConfig {
+  return cmaesSearch(8, name, description, training, {}, 4_800);
 }
 
 /** A search as walk-balance-between's (CMA-ES with quick restarts, 6,000 evaluations) with its two
@@ -485,49 +506,26 @@ export const EXPERIMENTS: Record<string, ExperimentConfig> = {
     evaluations: 176,
     forTests: true,
   },
-  'walk-person': {
-    name: 'walk-person',
-    description:
-      "Type 8, the body with a trunk and ankles: CMA-ES, 10 s evaluations that stop at a fall, the gait term with same-foot steps charged (a = 4), V aiming at 1 m/s and the effort term (w = 1); no pushed or sloped trials (with the robust training's, F stayed below 0.001 for 2,500 evaluations).",
-    types: [8],
-    seeds: [1, 2, 3],
-    optimizer: 'cmaes',
-    optimizerSettings: {},
-    simulation: settingsForType(8, PERSON_TRAINING),
-    evaluations: 4_800,
-  },
-  'walk-person-smooth': {
-    name: 'walk-person-smooth',
-    description:
-      "walk-person with smooth joints: every PD on the state at the step's end, its targets (kept 0.1 rad inside the knees' and ankles' ranges) through the 40 ms lag (jointPd 'stable'); the smoothness term (s = 1) beside the effort term.",
-    types: [8],
-    seeds: [1, 2, 3],
-    optimizer: 'cmaes',
-    optimizerSettings: {},
-    simulation: settingsForType(8, SMOOTH_PERSON_TRAINING),
-    evaluations: 4_800,
-  },
-  'walk-person-smoother': {
-    name: 'walk-person-smoother',
-    description: 'walk-person-smooth with the torque changes charged twice as much (s = 2).',
-    types: [8],
-    seeds: [1, 2, 3],
-    optimizer: 'cmaes',
-    optimizerSettings: {},
-    simulation: settingsForType(8, { ...SMOOTH_PERSON_TRAINING, smoothnessWeight: 2 }),
-    evaluations: 4_800,
-  },
-  'walk-person-smooth-limits': {
-    name: 'walk-person-smooth-limits',
-    description:
-      'walk-person-smooth with the joint-limit term (l = 5): its walkers rest their ankles on the dorsiflexion stop 19–42 % of the time.',
-    types: [8],
-    seeds: [1, 2, 3],
-    optimizer: 'cmaes',
-    optimizerSettings: {},
-    simulation: settingsForType(8, { ...SMOOTH_PERSON_TRAINING, limitWeight: 5 }),
-    evaluations: 4_800,
-  },
+  'walk-person': personSearch(
+    'walk-person',
+    "Type 8, the body with a trunk and ankles: CMA-ES, 10 s evaluations that stop at a fall, the gait term with same-foot steps charged (a = 4), V aiming at 1 m/s and the effort term (w = 1); no pushed or sloped trials (with the robust training's, F stayed below 0.001 for 2,500 evaluations).",
+    PERSON_TRAINING,
+  ),
+  'walk-person-smooth': personSearch(
+    'walk-person-smooth',
+    "walk-person with smooth joints: every PD on the state at the step's end, its targets (kept 0.1 rad inside the knees' and ankles' ranges) through the 40 ms lag (jointPd 'stable'); the smoothness term (s = 1) beside the effort term.",
+    SMOOTH_PERSON_TRAINING,
+  ),
+  'walk-person-smoother': personSearch(
+    'walk-person-smoother',
+    'walk-person-smooth with the torque changes charged twice as much (s = 2).',
+    { ...SMOOTH_PERSON_TRAINING, smoothnessWeight: 2 },
+  ),
+  'walk-person-smooth-limits': personSearch(
+    'walk-person-smooth-limits',
+    'walk-person-smooth with the joint-limit term (l = 5): its walkers rest their ankles on the dorsiflexion stop 19–42 % of the time.',
+    { ...SMOOTH_PERSON_TRAINING, limitWeight: 5 },
+  ),
   'walk-person-3d': {
     name: 'walk-person-3d',
     description:

@@ -28,8 +28,8 @@ const LIMIT_SUBSTEP_MARGIN = 0.05;
 /** Speculative limits: the small distance (rad) past the joint's angle at which Bullet's limit is
  *  set so that it is active now, and the solver's error reduction that scales its target rate
  *  (Bullet's default ERP, 0.2). */
-const SPECULATIVE_OFFSET = 1e-3;
-const SOLVER_ERP = 0.2;
+export const SPECULATIVE_OFFSET = 1e-3;
+export const SOLVER_ERP = 0.2;
 /** Speculative limits: a step in which a limited joint may move more than this (rad) is split in
  *  LIMIT_SUBSTEPS (chosen, measured: docs/MODEL.md, "Joint limits"). */
 const FAST_STEP = 0.2;

@@ -6,15 +6,12 @@
 import type { AmmoModule } from './ammo.ts';
 import type { Joint, SegmentReader } from './body-builder.ts';
 import { LIMIT_SOFTNESS } from './body-builder.ts';
+import { SOLVER_ERP, SPECULATIVE_OFFSET } from './joint-limits.ts';
 import { readAngles, sixDofLimits } from './spatial-joints.ts';
 
 type SixDof = InstanceType<AmmoModule['btGeneric6DofConstraint']>;
 type Vector = InstanceType<AmmoModule['btVector3']>;
 
-/** The distance past the joint's angle at which the armed limit is set (active now), rad, and
- *  Bullet's error reduction for hinge limits that the bias scales (its default, 0.2). */
-const SPECULATIVE_OFFSET = 1e-3;
-const SOLVER_ERP = 0.2;
 /** btGeneric6DofConstraint's angular axes in setParam: 3 + Bullet's X, Y, Z. */
 const ANGULAR_AXIS = 3;
 

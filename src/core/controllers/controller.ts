@@ -26,6 +26,19 @@ export interface GeneSpec {
   readonly unit: string;
 }
 
+/** A controller's gene builder: each gene under `actuator`, its name prefixed "`prefix`.". */
+export function geneBuilder(actuator: ControllerKind, prefix: string = actuator) {
+  return (
+    name: string,
+    group: string,
+    segment: GeneSegment,
+    min: number,
+    max: number,
+    unit: string,
+    description: string,
+  ): GeneSpec => ({ actuator, name: `${prefix}.${name}`, group, segment, min, max, unit, description });
+}
+
 /** What the simulation asks of any controller: torques for the step starting at t, s, given the state then. */
 export interface WalkerController {
   /** Called once per physics step, in order. Returns a reused object: copy it before the next call. */

@@ -19,21 +19,11 @@ import { atan2, cos, sin } from '../math.ts';
 import { jointCentre, jointPitchLoads, pitchInertiaAbout } from '../joint-inertia.ts';
 import type { SegmentTorques, TraceSample } from '../types.ts';
 import { clampTo, rate, stablePd } from './balance-parts.ts';
-import type { GeneSpec, WalkerController } from './controller.ts';
+import { geneBuilder, type GeneSpec, type WalkerController } from './controller.ts';
 import { ACTIVATION_TIME, TARGET_MARGIN } from './person.ts';
 import { createStanceSwitch, type StancePhase } from './stance-switch.ts';
 
-function gene(
-  name: string,
-  group: string,
-  segment: GeneSpec['segment'],
-  min: number,
-  max: number,
-  unit: string,
-  description: string,
-): GeneSpec {
-  return { actuator: 'person3d', name: `person3d.${name}`, group, segment, min, max, unit, description };
-}
+const gene = geneBuilder('person3d');
 
 /** Gene layout and ranges (chosen; type 8's where the two share a meaning). Angles in rad: thigh
  *  pitch + = forward in the world, its lean + = out to its own side, knee − = flexion, ankle + = toe

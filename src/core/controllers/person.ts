@@ -17,24 +17,14 @@ import { PERSON } from '../constants.ts';
 import { jointCentre, jointPitchLoads, pitchInertiaAbout } from '../joint-inertia.ts';
 import type { JointPdMode } from '../modes.ts';
 import type { SegmentTorques, TraceSample } from '../types.ts';
-import type { GeneSpec, WalkerController } from './controller.ts';
+import { geneBuilder, type GeneSpec, type WalkerController } from './controller.ts';
 import { clampTo, hipTorques, LegAngles, stablePd, swingThighTarget } from './balance-parts.ts';
 import { createStanceSwitch, type StancePhase } from './stance-switch.ts';
 
 /** How fast a torque follows what the controller asks, s (chosen: a muscle's activation, 30–50 ms). */
 export const ACTIVATION_TIME = 0.04;
 
-function gene(
-  name: string,
-  group: string,
-  segment: GeneSpec['segment'],
-  min: number,
-  max: number,
-  unit: string,
-  description: string,
-): GeneSpec {
-  return { actuator: 'person', name: `person.${name}`, group, segment, min, max, unit, description };
-}
+const gene = geneBuilder('person');
 
 /** Gene layout and ranges (chosen). Angles in rad: thigh + = forward in the world, knee − = flexion,
  *  ankle + = toe up (dorsiflexion); the trunk's target is its pitch in the world (+ = leaning forward). */
