@@ -281,6 +281,24 @@ const ANGLE_NAMES = [
 ] as const;
 type AngleName = (typeof ANGLE_NAMES)[number];
 
+/** One side's names in the angles, the targets and the torques. */
+function sideKeys<S extends Side>(side: S) {
+  return {
+    hipFlexion: `${side}HipFlexion` as const,
+    hipAbduction: `${side}HipAbduction` as const,
+    hipRotation: `${side}HipRotation` as const,
+    knee: `${side}Knee` as const,
+    ankleFlexion: `${side}AnkleFlexion` as const,
+    ankleInversion: `${side}AnkleInversion` as const,
+    pitch: `${side}Pitch` as const,
+    lean: `${side}Lean` as const,
+    ankle: `${side}Ankle` as const,
+  };
+}
+/** Made once, so that no step builds a name. */
+const KEYS = { left: sideKeys('left'), right: sideKeys('right') };
+const HIP_CHANNELS = { flexion: 'hipFlexion', abduction: 'hipAbduction', rotation: 'hipRotation' } as const;
+
 /**
  * The controller: call torquesAt once per physics step, in order, with the state at the step's start
  * (a spatial body's sample: it needs `pelvisRotation`); its torques are for joint mode, by the 3D
@@ -323,8 +341,8 @@ export function createPerson3dController(
   const velocity = { x: 0, z: 0 };
 
   /** The thigh's pitch and lean out to its side in the world (small angles: trunk plus hip). */
-  const thighPitch = (side: Side) => angles.pitch + angles[`${side}HipFlexion`];
-  const thighLean = (side: Side) => OUT[side] * angles.roll + angles[`${side}HipAbduction`];
+  const thighPitch = (side: Side) => angles.pitch + angles[KEYS[side].hipFlexion];
+  const thighLean = (side: Side) => OUT[side] * angles.roll + angles[KEYS[side].hipAbduction];
 
   return {
     phase,
@@ -351,15 +369,15 @@ export function createPerson3dController(
       const swing: Side = stance === 'left' ? 'right' : 'left';
       if (lastStance === null) {
         for (const side of SIDES) {
-          targets[`${side}Pitch`] = thighPitch(side);
-          targets[`${side}Lean`] = thighLean(side);
-          targets[`${side}Knee`] = angles[`${side}Knee`];
-          targets[`${side}Ankle`] = angles[`${side}AnkleFlexion`];
+          targets[KEYS[side].pitch] = thighPitch(side);
+          targets[KEYS[side].lean] = thighLean(side);
+          targets[KEYS[side].knee] = angles[KEYS[side].knee];
+          targets[KEYS[side].ankle] = angles[KEYS[side].ankleFlexion];
         }
       } else if (lastStance !== stance) {
         // A leg that has just begun to swing aims from where its thigh is.
-        targets[`${swing}Pitch`] = thighPitch(swing);
-        targets[`${swing}Lean`] = thighLean(swing);
+        targets[KEYS[swing].pitch] = thighPitch(swing);
+        targets[KEYS[swing].lean] = thighLean(swing);
       }
       lastStance = stance;
       const follow = dt / (ACTIVATION_TIME + dt);
@@ -397,17 +415,17 @@ export function createPerson3dController(
 
       // The swing hip: its thigh's targets in the world, less the trunk's angles, as hip angles.
       const wanted = swingTargets(params, k, offset, velocity, OUT[swing]);
-      const pitchTarget = ease(`${swing}Pitch`, wanted.pitch);
-      const leanTarget = ease(`${swing}Lean`, wanted.lean);
+      const pitchTarget = ease(KEYS[swing].pitch, wanted.pitch);
+      const leanTarget = ease(KEYS[swing].lean, wanted.lean);
       const hipPd = (target: number, name: AngleName, load: number) =>
         stablePd(params.hip.kp, params.hip.kd, target - angles[name], rates[name], dt, load);
-      const flexionWanted = hipPd(pitchTarget - angles.pitch, `${swing}HipFlexion`, L.swingHip);
-      const abductionWanted = hipPd(leanTarget - OUT[swing] * angles.roll, `${swing}HipAbduction`, L.swingHip);
+      const flexionWanted = hipPd(pitchTarget - angles.pitch, KEYS[swing].hipFlexion, L.swingHip);
+      const abductionWanted = hipPd(leanTarget - OUT[swing] * angles.roll, KEYS[swing].hipAbduction, L.swingHip);
       // The swing foot turned to the heading in the world, so that it lands pointing where the
       // walk goes and the trunk can be turned against it: the thigh's yaw is the trunk's less
       // out · rotation.
       const rotationTarget = within(OUT[swing] * trunk.yaw, PERSON_3D.hipRotation);
-      const rotationWanted = hipPd(rotationTarget, `${swing}HipRotation`, L.swingHipRotation);
+      const rotationWanted = hipPd(rotationTarget, KEYS[swing].hipRotation, L.swingHipRotation);
       // While the swing foot is still down, its hip bears its share of the trunk's torque
       // (SIMBICON's split by the feet's vertical loads, the loads estimated from where the trunk
       // lies between the feet sideways) instead of tracking its targets: else the stance hip turns
@@ -419,9 +437,9 @@ export function createPerson3dController(
         const swingOn = hipOnTrunk(axis, OUT[swing]);
         const swingWanted = swingDown ? swingOn * swingShare * trunkTorque : swingPd;
         const hips = splitHip(trunkTorque, swingWanted, hipOnTrunk(axis, OUT[stance]), swingOn, hipLimit);
-        const channel = axis === 'flexion' ? 'HipFlexion' : axis === 'abduction' ? 'HipAbduction' : 'HipRotation';
-        torques[`${stance}${channel}`] = hips.stance;
-        torques[`${swing}${channel}`] = hips.swing;
+        const channel = HIP_CHANNELS[axis];
+        torques[KEYS[stance][channel]] = hips.stance;
+        torques[KEYS[swing][channel]] = hips.swing;
       };
       split('flexion', trunkPitch, flexionWanted);
       split('abduction', trunkRoll, abductionWanted);
@@ -429,28 +447,28 @@ export function createPerson3dController(
 
       for (const side of SIDES) {
         const inStance = side === stance;
-        const kneeTarget = ease(`${side}Knee`, within(inStance ? params.stanceKnee : params.swingKnee[k], KNEE_RANGE));
-        torques[`${side}Knee`] = clampTo(
+        const kneeTarget = ease(KEYS[side].knee, within(inStance ? params.stanceKnee : params.swingKnee[k], KNEE_RANGE));
+        torques[KEYS[side].knee] = clampTo(
           stablePd(
             params.knee.kp,
             params.knee.kd,
-            kneeTarget - angles[`${side}Knee`],
-            rates[`${side}Knee`],
+            kneeTarget - angles[KEYS[side].knee],
+            rates[KEYS[side].knee],
             dt,
             inStance ? L.stanceKnee : L.swingKnee,
           ),
           kneeLimit,
         );
         const ankleTarget = ease(
-          `${side}Ankle`,
+          KEYS[side].ankle,
           within(inStance ? params.stanceAnkle[k] : params.swingAnkle, PERSON.ankleLimits),
         );
-        torques[`${side}AnkleFlexion`] = clampTo(
+        torques[KEYS[side].ankleFlexion] = clampTo(
           stablePd(
             params.ankle.kp,
             params.ankle.kd,
-            ankleTarget - angles[`${side}AnkleFlexion`],
-            rates[`${side}AnkleFlexion`],
+            ankleTarget - angles[KEYS[side].ankleFlexion],
+            rates[KEYS[side].ankleFlexion],
             dt,
             inStance ? L.stanceAnkle : L.swingAnkle,
           ),
@@ -462,12 +480,12 @@ export function createPerson3dController(
         // in double support: the body swayed over and fell within 1 s).
         const down = (side === 'left' ? state.leftFootClearance : state.rightFootClearance) < FOOT_CONTACT.touchDownClearance;
         const inversionTarget = inStance ? 0 : within(thighLean(side), PERSON_3D.ankleInversion);
-        torques[`${side}AnkleInversion`] = clampTo(
+        torques[KEYS[side].ankleInversion] = clampTo(
           stablePd(
             params.inversion.kp,
             params.inversion.kd,
-            inversionTarget - angles[`${side}AnkleInversion`],
-            rates[`${side}AnkleInversion`],
+            inversionTarget - angles[KEYS[side].ankleInversion],
+            rates[KEYS[side].ankleInversion],
             dt,
             inStance && down ? L.stanceInversion : L.inversion,
           ),
